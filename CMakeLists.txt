@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(microimpact VERSION 0.1.0
+        DESCRIPTION "Normal impact of adhesive elastic-plastic micro-particles"
+        LANGUAGES C CXX)
+
+# The legacy Fortran reference is built where a Fortran compiler exists; elsewhere the
+# cross-validation compares against the committed reference outputs in tests/reference/.
+include(CheckLanguage)
+check_language(Fortran)
+if(CMAKE_Fortran_COMPILER)
+  set(_fortran_default ON)
+else()
+  set(_fortran_default OFF)
+endif()
+option(MICROIMPACT_WITH_FORTRAN "Build the legacy Fortran reference" ${_fortran_default})
+option(MICROIMPACT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(MICROIMPACT_WITH_FORTRAN)
+  enable_language(Fortran)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+# Bit-close means identical floating-point code on both compilers: -O2, no contraction into
+# FMA, no fast-math, no -march=native. These come after any build-type flags, so they win.
+set(MICROIMPACT_FP_FLAGS -O2 -ffp-contract=off -fno-fast-math)
+add_compile_options(
+  "$<$<COMPILE_LANGUAGE:CXX>:${MICROIMPACT_FP_FLAGS};-Wall;-Wextra;-Wpedantic>"
+  "$<$<COMPILE_LANGUAGE:Fortran>:${MICROIMPACT_FP_FLAGS};-std=f2008;-Wall;-fimplicit-none>")
+if(MICROIMPACT_SANITIZE)
+  add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=address,undefined;-fno-omit-frame-pointer;-fno-sanitize-recover=all>")
+  add_link_options("$<$<LINK_LANGUAGE:CXX>:-fsanitize=address,undefined>")
+endif()
+
+enable_testing()
+
+# Case files: the one source of truth for every curve and trajectory (cases/*.toml).
+# The Fortran reads a namelist deck generated mechanically from each.
+set(MICROIMPACT_CASES_DIR ${CMAKE_CURRENT_SOURCE_DIR}/cases)
+file(GLOB MICROIMPACT_COR_CASES CONFIGURE_DEPENDS ${MICROIMPACT_CASES_DIR}/cor_*.toml)
+file(GLOB MICROIMPACT_TRAJ_CASES CONFIGURE_DEPENDS ${MICROIMPACT_CASES_DIR}/traj_*.toml)
+list(SORT MICROIMPACT_COR_CASES)
+list(SORT MICROIMPACT_TRAJ_CASES)
+
+if(MICROIMPACT_WITH_FORTRAN)
+  add_subdirectory(legacy_fortran)
+endif()
+add_subdirectory(cpp)
+add_subdirectory(compare)
+add_subdirectory(tests)

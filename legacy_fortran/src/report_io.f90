@@ -1,0 +1,125 @@
+! Formatted text output (docs/formats.md): every real in ES25.17E3, so that a value read
+! back from the text is the same double; a missing value is the word null.
+module report_io
+  use, intrinsic :: iso_fortran_env, only: compiler_version, compiler_options
+  use mi_kinds, only: dp, i8
+  use material, only: material_t
+  use impact, only: report_t, outcome_name, OUTCOME_REBOUND, OUTCOME_UNFINISHED
+  use sweep, only: threshold_t
+  use contact_law, only: branch_name
+  implicit none
+  private
+  public :: write_header, write_impact_table, write_thresholds, write_trace_columns, &
+            trace_to_file, trace_unit, trace_status, real_field
+
+  ! The trajectory dump: simulate_impact hands every step to trace_to_file, which writes it
+  ! to trace_unit; the first failed write is kept in trace_status and stops further writes.
+  integer :: trace_unit = -1
+  integer :: trace_status = 0
+
+  character(len=*), parameter :: RFMT = '(es25.17e3)'
+  character(len=*), parameter :: IMPACT_COLUMNS = &
+    'v0[m/s] cor[-] outcome yielded h_U[m] F_U[N] F_HA[N] h_A[m] contact_time[s] steps ' // &
+    'E_in[J] E_out[J] W_damping[J] W_contact[J] W_contact_closed_form[J] W_plastic[J] ' // &
+    'W_adhesion[J]'
+
+contains
+
+  function real_field(x, valid) result(s)
+    real(dp), intent(in) :: x
+    logical, intent(in) :: valid
+    character(len=25) :: s
+    if (valid) then
+      write(s, RFMT) x
+    else
+      s = '                     null'
+    end if
+  end function real_field
+
+  subroutine write_header(u, mode, deck, mat, ios)
+    integer, intent(in) :: u
+    character(len=*), intent(in) :: mode, deck
+    type(material_t), intent(in) :: mat
+    integer, intent(out) :: ios
+    logical :: plastic
+    plastic = .not. mat%elastic
+    write(u, '(a)', iostat=ios) '# microimpact_f90 '//mode//' (legacy Fortran reference)'
+    if (ios == 0) write(u, '(a)', iostat=ios) '# deck: '//deck
+    if (ios == 0) write(u, '(a)', iostat=ios) '# compiler: '//compiler_version()
+    if (ios == 0) write(u, '(a)', iostat=ios) '# flags: '//compiler_options()
+    if (ios == 0) write(u, '(a)', iostat=ios) '# E_star[Pa] = '//real_field(mat%E_star, .true.)
+    if (ios == 0) write(u, '(a)', iostat=ios) '# k_H[N/m^1.5] = '//real_field(mat%k_H, .true.)
+    if (ios == 0) write(u, '(a)', iostat=ios) '# h_Y[m] = '//real_field(mat%h_Y, plastic)
+    if (ios == 0) write(u, '(a)', iostat=ios) '# F_Y[N] = '//real_field(mat%F_Y, plastic)
+    if (ios == 0) write(u, '(a)', iostat=ios) '# kappa_p[-] = '//real_field(mat%kappa_p, plastic)
+    if (ios == 0) write(u, '(a)', iostat=ios) '# p_vdW[Pa] = '//real_field(mat%p_vdW, .true.)
+    if (ios == 0) write(u, '(a)', iostat=ios) '# gamma[J/m^2] = '//real_field(mat%gamma, .true.)
+    if (ios == 0) write(u, '(a)', iostat=ios) '# s_c[m] = '//real_field(mat%s_c, .true.)
+  end subroutine write_header
+
+  subroutine write_impact_table(u, reps, ios)
+    integer, intent(in) :: u
+    type(report_t), intent(in) :: reps(:)
+    integer, intent(out) :: ios
+    integer :: i
+    logical :: rebound
+    character(len=12) :: steps
+    write(u, '(a)', iostat=ios) '# columns: '//IMPACT_COLUMNS
+    do i = 1, size(reps)
+      if (ios /= 0) return
+      rebound = (reps(i)%outcome == OUTCOME_REBOUND)
+      write(steps, '(i12)') reps(i)%steps
+      write(u, '(a)', iostat=ios) &
+        real_field(reps(i)%v0, .true.)//' '// &
+        real_field(reps(i)%cor, reps(i)%outcome /= OUTCOME_UNFINISHED)//' '// &
+        adjustr(outcome_name(reps(i)%outcome))//' '// &
+        merge('1', '0', reps(i)%hist%yielded)//' '// &
+        real_field(reps(i)%hist%h_U, .true.)//' '//real_field(reps(i)%hist%F_U, .true.)//' '// &
+        real_field(reps(i)%hist%F_HA, .true.)//' '//real_field(reps(i)%hist%h_A, .true.)//' '// &
+        real_field(reps(i)%contact_time, reps(i)%has_contact_time)//' '//steps//' '// &
+        real_field(reps(i)%E_in, .true.)//' '//real_field(reps(i)%E_out, rebound)//' '// &
+        real_field(reps(i)%W_damping, .true.)//' '//real_field(reps(i)%W_contact, rebound)//' '// &
+        real_field(reps(i)%W_contact_closed_form, rebound)//' '// &
+        real_field(reps(i)%W_plastic, rebound)//' '//real_field(reps(i)%W_adhesion, rebound)
+    end do
+  end subroutine write_impact_table
+
+  subroutine write_thresholds(u, th, n_th, ios)
+    integer, intent(in) :: u
+    type(threshold_t), intent(in) :: th(:)
+    integer, intent(in) :: n_th
+    integer, intent(out) :: ios
+    integer :: i
+    character(len=10) :: below, above
+    write(u, '(a)', iostat=ios) '# columns: kind v0[m/s] coincides_with_yield from to'
+    do i = 1, n_th
+      if (ios /= 0) return
+      if (th(i)%is_yield) then
+        write(u, '(a8,1x,a,1x,i1,1x,a10,1x,a10)', iostat=ios) 'yield', &
+          real_field(th(i)%v0, th(i)%found), 0, 'elastic', 'yielded'
+      else
+        below = outcome_name(th(i)%outcome_below)
+        above = outcome_name(th(i)%outcome_above)
+        write(u, '(a8,1x,a,1x,i1,1x,a10,1x,a10)', iostat=ios) 'sticking', &
+          real_field(th(i)%v0, .true.), merge(1, 0, th(i)%coincides_with_yield), &
+          adjustr(below), adjustr(above)
+      end if
+    end do
+  end subroutine write_thresholds
+
+  subroutine write_trace_columns(u, ios)
+    integer, intent(in) :: u
+    integer, intent(out) :: ios
+    write(u, '(a)', iostat=ios) '# columns: step t[s] h[m] v[m/s] F[N] F_d[N] branch'
+  end subroutine write_trace_columns
+
+  subroutine trace_to_file(n, t, h, v, F, F_d, branch)
+    integer(i8), intent(in) :: n
+    real(dp), intent(in) :: t, h, v, F, F_d
+    integer, intent(in) :: branch
+    if (trace_status /= 0) return
+    write(trace_unit, '(i12,5(1x,es25.17e3),1x,a4)', iostat=trace_status) &
+      n, t, h, v, F, F_d, adjustr(branch_name(branch))
+  end subroutine trace_to_file
+
+end module report_io
