@@ -1,0 +1,27 @@
+# libmicroimpact: one physics concept per file; the microimpact command line on top.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+add_library(microimpact_lib
+  src/case_file.cpp
+  src/material.cpp
+  src/contact_law.cpp
+  src/impact.cpp
+  src/reference_integrator.cpp
+  src/adaptive_integrator.cpp
+  src/sweep.cpp
+  src/thresholds.cpp
+  src/output.cpp)
+target_include_directories(microimpact_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(microimpact_lib
+  PUBLIC PkgConfig::GSL Threads::Threads
+  PRIVATE PkgConfig::TOMLPLUSPLUS)
+set_target_properties(microimpact_lib PROPERTIES OUTPUT_NAME microimpact)
+
+add_executable(microimpact app/main.cpp)
+target_link_libraries(microimpact PRIVATE microimpact_lib CLI11::CLI11)
+set_target_properties(microimpact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
