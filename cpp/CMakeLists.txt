@@ -1,10 +1,10 @@
 # libmicroimpact: one physics concept per file; the microimpact command line on top.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(fmt REQUIRED)
 
 add_library(microimpact_lib
   src/case_file.cpp
@@ -15,12 +15,16 @@ add_library(microimpact_lib
   src/adaptive_integrator.cpp
   src/sweep.cpp
   src/thresholds.cpp
-  src/output.cpp)
+  src/output.cpp
+  src/reproduce.cpp)
 target_include_directories(microimpact_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(microimpact_lib
-  PUBLIC PkgConfig::GSL Threads::Threads
+  PUBLIC PkgConfig::GSL Threads::Threads fmt::fmt
   PRIVATE PkgConfig::TOMLPLUSPLUS)
 set_target_properties(microimpact_lib PROPERTIES OUTPUT_NAME microimpact)
+# Where `microimpact reproduce` finds the paper's cases when not told otherwise.
+target_compile_definitions(microimpact_lib PRIVATE
+  MICROIMPACT_DEFAULT_CASES_DIR="${MICROIMPACT_CASES_DIR}")
 
 add_executable(microimpact app/main.cpp)
 target_link_libraries(microimpact PRIVATE microimpact_lib CLI11::CLI11)

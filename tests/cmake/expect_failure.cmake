@@ -1,0 +1,23 @@
+# Run a command that must fail cleanly: exit status EXPECT_RC, stderr matching EXPECT_REGEX
+# (one line), and no file left at each path of NO_FILES (a ;-list, removed before the run).
+#   cmake -DCMD="prog;arg;..." -DEXPECT_RC=2 -DEXPECT_REGEX=... -DNO_FILES=... -P expect_failure.cmake
+foreach(f IN LISTS NO_FILES)
+  file(REMOVE "${f}")
+endforeach()
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+string(STRIP "${err}" err_stripped)
+if(NOT rc STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "exit status ${rc}, expected ${EXPECT_RC}\nstderr: ${err}\nstdout: ${out}")
+endif()
+if(NOT err_stripped MATCHES "${EXPECT_REGEX}")
+  message(FATAL_ERROR "stderr does not match '${EXPECT_REGEX}':\n${err}")
+endif()
+if(err_stripped MATCHES "\n")
+  message(FATAL_ERROR "expected a one-line message, got:\n${err}")
+endif()
+foreach(f IN LISTS NO_FILES)
+  if(EXISTS "${f}")
+    message(FATAL_ERROR "output file left behind: ${f}")
+  endif()
+endforeach()
+message(STATUS "failed as expected (${rc}): ${err_stripped}")

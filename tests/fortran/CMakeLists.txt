@@ -1,0 +1,89 @@
+# The legacy Fortran reference on its own: it runs every case of cases/, and bad decks fail
+# with a one-line message naming the parameter, exit status 2 and no output file.
+set(F90 $<TARGET_FILE:microimpact_f90>)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+file(MAKE_DIRECTORY ${OUT})
+
+foreach(case_file IN LISTS MICROIMPACT_COR_CASES)
+  get_filename_component(name ${case_file} NAME_WE)
+  add_test(NAME fortran.sweep.${name}
+           COMMAND ${F90} sweep ${MICROIMPACT_DECKS_DIR}/${name}.nml ${OUT}/${name}.txt)
+  set_tests_properties(fortran.sweep.${name} PROPERTIES LABELS "fortran")
+endforeach()
+foreach(case_file IN LISTS MICROIMPACT_TRAJ_CASES)
+  get_filename_component(name ${case_file} NAME_WE)
+  add_test(NAME fortran.run.${name}
+           COMMAND ${F90} run ${MICROIMPACT_DECKS_DIR}/${name}.nml - ${OUT}/${name}.txt
+                   ${OUT}/${name}.trace.txt)
+  set_tests_properties(fortran.run.${name} PROPERTIES LABELS "fortran")
+endforeach()
+
+# deck name | the parameter the message must name
+set(bad_decks
+  "radius_zero|radius: must be a finite number > 0"
+  "radius_negative|radius: must be a finite number > 0"
+  "radius_nan|radius: must be a finite number > 0 \\(got NaN\\)"
+  "mass_zero|mass: must be a finite number > 0"
+  "young_negative|young: must be a finite number > 0"
+  "substrate_young_nan|substrate_young: must be a finite number > 0"
+  "a0_zero|a0: must be a finite number > 0"
+  "yield_strength_negative|yield_strength: must be a finite number > 0"
+  "yield_strength_zero|yield_strength: must be a finite number > 0"
+  "v_min_negative|v_min: must be a finite number > 0"
+  "v0_nan|v0: must be a finite number > 0"
+  "adhesion_force_negative|adhesion_force: must be a finite number >= 0"
+  "adhesion_force_nan|adhesion_force: must be a finite number >= 0"
+  "poisson_too_large|poisson: must be in \\(-1, 0.5\\)"
+  "poisson_too_small|poisson: must be in \\(-1, 0.5\\)"
+  "substrate_poisson_large|substrate_poisson: must be in \\(-1, 0.5\\)"
+  "kappa_tomas|yield_strength: kappa_p = p_vdW/p_f = .* must be < 2/3 for adhesion_law \"tomas\""
+  "kappa_plastic_core|yield_strength: kappa_p = p_vdW/p_f = .* must be < 1 for adhesion_law \"plastic-core\""
+  "adhesion_law_unknown|adhesion_law: unknown value \"johnson\""
+  "unknown_key|cannot read namelist &case: .*radius_um"
+  "tail_eps_zero|tail_eps: must be in \\(0, 1. \\(got 0"
+  "n_points_one|n_points: must be an integer >= 2"
+  "v_range_reversed|v_max: must be greater than v_min")
+foreach(entry IN LISTS bad_decks)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  set(deck ${CMAKE_CURRENT_SOURCE_DIR}/bad_decks/${name}.nml)
+  add_test(NAME fortran.bad_deck.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};sweep;${deck};${OUT}/bad_${name}.txt"
+                   -DEXPECT_RC=2 "-DEXPECT_REGEX=^microimpact_f90: error: .*${name}.nml: ${regex}"
+                   "-DNO_FILES=${OUT}/bad_${name}.txt"
+                   -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+  set_tests_properties(fortran.bad_deck.${name} PROPERTIES LABELS "fortran")
+endforeach()
+
+# Bad command lines and unwritable outputs fail the same way.
+set(good_deck ${MICROIMPACT_DECKS_DIR}/cor_elastic_d000.nml)
+add_test(NAME fortran.bad_cli.unknown_mode
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};sweeep;${good_deck};${OUT}/x.txt" -DEXPECT_RC=2
+                 "-DEXPECT_REGEX=unknown mode \"sweeep\"" "-DNO_FILES=${OUT}/x.txt"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+add_test(NAME fortran.bad_cli.v0_not_a_number
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};run;${good_deck};fast;${OUT}/x.txt" -DEXPECT_RC=2
+                 "-DEXPECT_REGEX=V0: not a number: \"fast\"" "-DNO_FILES=${OUT}/x.txt"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+add_test(NAME fortran.bad_cli.v0_negative
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};run;${good_deck};-1;${OUT}/x.txt" -DEXPECT_RC=2
+                 "-DEXPECT_REGEX=V0: must be a finite number > 0" "-DNO_FILES=${OUT}/x.txt"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+add_test(NAME fortran.bad_cli.v0_absent_from_deck
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};run;${good_deck};-;${OUT}/x.txt" -DEXPECT_RC=2
+                 "-DEXPECT_REGEX=v0: not set in the deck" "-DNO_FILES=${OUT}/x.txt"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+add_test(NAME fortran.bad_cli.missing_deck
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};sweep;${OUT}/no_such.nml;${OUT}/x.txt" -DEXPECT_RC=2
+                 "-DEXPECT_REGEX=no_such.nml: cannot open" "-DNO_FILES=${OUT}/x.txt"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+add_test(NAME fortran.bad_cli.unwritable_output
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};sweep;${good_deck};${OUT}/no_such_dir/x.txt"
+                 -DEXPECT_RC=2 "-DEXPECT_REGEX=no_such_dir/x.txt: cannot write"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+# Not tested: a write error after a successful open (disk full). libgfortran does not report
+# ENOSPC on /dev/full through iostat, so the reference cannot promise it; the C++ program does.
+set_tests_properties(fortran.bad_cli.unknown_mode fortran.bad_cli.v0_not_a_number
+  fortran.bad_cli.v0_negative fortran.bad_cli.v0_absent_from_deck fortran.bad_cli.missing_deck
+  fortran.bad_cli.unwritable_output PROPERTIES LABELS "fortran")
