@@ -1,0 +1,8 @@
+# Comparison of the Fortran and C++ output tables (docs/formats.md), see README.md.
+# microimpact-compare is the tool; microimpact-perturb is the helper its tests use to make
+# copies of a table with one cell moved by a chosen number of ULPs or replaced.
+add_executable(microimpact-compare compare_outputs.cpp table.cpp)
+add_executable(microimpact-perturb perturb.cpp table.cpp)
+foreach(_target IN ITEMS microimpact-compare microimpact-perturb)
+  target_compile_features(${_target} PRIVATE cxx_std_20)
+endforeach()
