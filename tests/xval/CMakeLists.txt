@@ -1,0 +1,93 @@
+# Cross-validation of the C++ port against the legacy Fortran reference, strict tier
+# (compare/README.md): identical outcomes, integers and nulls, <= 2 ULP on every real.
+# One comparison per COR curve, per curve's thresholds and per trajectory of CURVES.md.
+# Both programs run from the same case file (the Fortran from its generated deck); CTest
+# fixtures order the runs before the comparisons. Without gfortran the Fortran side is the
+# committed output in tests/reference/ (made by tests/reference/regenerate.sh).
+set(CPP $<TARGET_FILE:microimpact>)
+set(CMP $<TARGET_FILE:microimpact-compare>)
+set(XV ${CMAKE_CURRENT_BINARY_DIR})
+set(REF ${PROJECT_SOURCE_DIR}/tests/reference)
+file(MAKE_DIRECTORY ${XV}/fortran ${XV}/cpp)
+
+# Registers the Fortran side of one output: a run of microimpact_f90 into ${XV}/fortran,
+# or nothing (the committed reference is used). Sets <var> to the file to compare.
+function(xval_fortran_side var name fixture)
+  if(MICROIMPACT_WITH_FORTRAN)
+    set(${var} ${XV}/fortran/${name} PARENT_SCOPE)
+    add_test(NAME xval.run_fortran.${fixture} COMMAND ${ARGN})
+    set_tests_properties(xval.run_fortran.${fixture} PROPERTIES
+      FIXTURES_SETUP f.${fixture} LABELS "xval")
+    # The committed reference must still be what the Fortran produces (comments aside).
+    add_test(NAME xval.reference_current.${fixture}
+             COMMAND ${CMP} ${REF}/${name} ${XV}/fortran/${name})
+    set_tests_properties(xval.reference_current.${fixture} PROPERTIES
+      FIXTURES_REQUIRED f.${fixture} LABELS "xval")
+  else()
+    set(${var} ${REF}/${name} PARENT_SCOPE)
+  endif()
+endfunction()
+
+function(xval_compare fixture fortran_file cpp_file)
+  add_test(NAME xval.${fixture} COMMAND ${CMP} ${fortran_file} ${cpp_file})
+  set(required c.${fixture})
+  if(MICROIMPACT_WITH_FORTRAN)
+    list(APPEND required f.${fixture})
+  endif()
+  set_tests_properties(xval.${fixture} PROPERTIES FIXTURES_REQUIRED "${required}" LABELS "xval")
+endfunction()
+
+function(xval_cpp_side fixture)
+  add_test(NAME xval.run_cpp.${fixture} COMMAND ${ARGN})
+  set_tests_properties(xval.run_cpp.${fixture} PROPERTIES FIXTURES_SETUP c.${fixture} LABELS "xval")
+endfunction()
+
+foreach(case_file IN LISTS MICROIMPACT_COR_CASES)
+  get_filename_component(name ${case_file} NAME_WE)
+  set(deck ${MICROIMPACT_DECKS_DIR}/${name}.nml)
+
+  xval_fortran_side(f_sweep ${name}.txt curve.${name} $<TARGET_FILE_NAME:microimpact_f90>)
+  if(MICROIMPACT_WITH_FORTRAN)
+    set_tests_properties(xval.run_fortran.curve.${name} PROPERTIES
+      COMMAND "$<TARGET_FILE:microimpact_f90>;sweep;${deck};${XV}/fortran/${name}.txt")
+  endif()
+  xval_cpp_side(curve.${name} ${CPP} sweep ${case_file} --jobs 1 --out ${XV}/cpp/${name}.csv)
+  xval_compare(curve.${name} ${f_sweep} ${XV}/cpp/${name}.csv)
+
+  xval_fortran_side(f_th ${name}.thresholds.txt thresholds.${name} microimpact_f90)
+  if(MICROIMPACT_WITH_FORTRAN)
+    set_tests_properties(xval.run_fortran.thresholds.${name} PROPERTIES
+      COMMAND "$<TARGET_FILE:microimpact_f90>;thresholds;${deck};${XV}/fortran/${name}.thresholds.txt")
+  endif()
+  xval_cpp_side(thresholds.${name} ${CPP} thresholds ${case_file} --jobs 1
+                --out ${XV}/cpp/${name}.thresholds.csv)
+  xval_compare(thresholds.${name} ${f_th} ${XV}/cpp/${name}.thresholds.csv)
+endforeach()
+
+foreach(case_file IN LISTS MICROIMPACT_TRAJ_CASES)
+  get_filename_component(name ${case_file} NAME_WE)
+  set(deck ${MICROIMPACT_DECKS_DIR}/${name}.nml)
+  # One run of each program gives the report and the trace; both are compared.
+  xval_fortran_side(f_rep ${name}.txt trajectory.${name} microimpact_f90)
+  if(MICROIMPACT_WITH_FORTRAN)
+    set_tests_properties(xval.run_fortran.trajectory.${name} PROPERTIES
+      COMMAND "$<TARGET_FILE:microimpact_f90>;run;${deck};-;${XV}/fortran/${name}.txt;${XV}/fortran/${name}.trace.txt")
+    add_test(NAME xval.reference_current.trace.${name}
+             COMMAND ${CMP} ${REF}/${name}.trace.txt ${XV}/fortran/${name}.trace.txt)
+    set_tests_properties(xval.reference_current.trace.${name} PROPERTIES
+      FIXTURES_REQUIRED f.trajectory.${name} LABELS "xval")
+    set(f_trace ${XV}/fortran/${name}.trace.txt)
+  else()
+    set(f_trace ${REF}/${name}.trace.txt)
+  endif()
+  xval_cpp_side(trajectory.${name} ${CPP} run ${case_file} --out ${XV}/cpp/${name}.csv
+                --trace ${XV}/cpp/${name}.trace.csv)
+  xval_compare(trajectory.${name} ${f_rep} ${XV}/cpp/${name}.csv)
+  add_test(NAME xval.trajectory.${name}.trace COMMAND ${CMP} ${f_trace} ${XV}/cpp/${name}.trace.csv)
+  set(required c.trajectory.${name})
+  if(MICROIMPACT_WITH_FORTRAN)
+    list(APPEND required f.trajectory.${name})
+  endif()
+  set_tests_properties(xval.trajectory.${name}.trace PROPERTIES
+    FIXTURES_REQUIRED "${required}" LABELS "xval")
+endforeach()
