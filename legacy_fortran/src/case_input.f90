@@ -9,6 +9,10 @@ module case_input
   integer, parameter :: ADH_TOMAS = 1, ADH_PLASTIC_CORE = 2
   ! Marks a name the deck did not set (for the defaults that depend on other names).
   real(dp), parameter :: ABSENT = -huge(1.0_dp)
+  ! Physical-range guards (docs/model.md): the model is for micro-particles, and fewer than
+  ! 50 steps per Hertz contact time cannot resolve the contact.
+  real(dp), parameter :: MAX_RADIUS = 1.0e-3_dp
+  integer(i8), parameter :: MIN_N_HERTZ = 50_i8
 
   type case_t
     real(dp) :: radius, mass, young, poisson, substrate_young, substrate_poisson
@@ -116,6 +120,11 @@ contains
     end select
 
     if (.not. positive(path, 'radius', radius, msg)) return
+    if (.not. (radius <= MAX_RADIUS)) then
+      msg = trim(path)//': radius: must be <= 1e-3 m: the contact model is for micro-particles (got ' &
+            //real_text(radius)//')'
+      return
+    end if
     if (.not. positive(path, 'mass', mass, msg)) return
     if (.not. positive(path, 'young', young, msg)) return
     if (.not. poisson_ratio(path, 'poisson', poisson, msg)) return
@@ -132,7 +141,10 @@ contains
       msg = trim(path)//': tail_eps: must be in (0, 1] (got '//real_text(tail_eps)//')'
       return
     end if
-    if (.not. at_least(path, 'n_hertz', n_hertz, 1_i8, msg)) return
+    if (.not. at_least(path, 'n_hertz', n_hertz, MIN_N_HERTZ, msg)) then
+      msg = trim(msg)//': fewer steps per Hertz contact time cannot resolve the contact'
+      return
+    end if
     if (.not. at_least(path, 'n_gap', n_gap, 1_i8, msg)) return
     if (.not. at_least(path, 'max_steps', max_steps, 1_i8, msg)) return
     if (.not. at_least(path, 'n_points', n_points, 2_i8, msg)) return

@@ -5,7 +5,7 @@ module material
   use case_input, only: case_t, ADH_TOMAS
   implicit none
   private
-  public :: material_t, derive_material
+  public :: material_t, derive_material, overlap_estimate, check_velocity
 
   type material_t
     real(dp) :: R, m, a0, F_H0, p_f, alpha_d, tail_eps
@@ -90,5 +90,37 @@ contains
       end if
     end if
   end subroutine derive_material
+
+  ! Largest overlap an impact at V0 reaches, estimated without adhesion and damping: Hertz,
+  ! and for a yielding case also the plastic branch (0.5 m v0^2 = 0.5 k_P h^2).
+  real(dp) function overlap_estimate(mat, v0)
+    type(material_t), intent(in) :: mat
+    real(dp), intent(in) :: v0
+    overlap_estimate = (5.0_dp*mat%m*v0*v0/(4.0_dp*mat%k_H))**0.4_dp
+    if (.not. mat%elastic) overlap_estimate = max(overlap_estimate, v0*sqrt(mat%m/mat%k_P))
+  end function overlap_estimate
+
+  ! The contact model needs small overlaps, h << R: reject a velocity whose estimated overlap
+  ! exceeds R/2. NAME is the key or flag that set V0.
+  subroutine check_velocity(mat, path, name, v0, ok, msg)
+    type(material_t), intent(in) :: mat
+    character(len=*), intent(in) :: path, name
+    real(dp), intent(in) :: v0
+    logical, intent(out) :: ok
+    character(len=*), intent(out) :: msg
+    real(dp) :: h
+    character(len=32) :: a, b, c
+    h = overlap_estimate(mat, v0)
+    ok = (h <= 0.5_dp*mat%R)
+    msg = ''
+    if (.not. ok) then
+      write(a, '(g0)') v0
+      write(b, '(es10.3)') h
+      write(c, '(es10.3)') 0.5_dp*mat%R
+      msg = trim(path)//': '//name//': an impact at '//trim(adjustl(a))// &
+            ' m/s would overlap by about '//trim(adjustl(b))//' m > R/2 = '//trim(adjustl(c))// &
+            ' m; the contact model needs h << R'
+    end if
+  end subroutine check_velocity
 
 end module material

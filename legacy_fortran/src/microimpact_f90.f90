@@ -12,7 +12,7 @@ program microimpact_f90
   use, intrinsic :: iso_fortran_env, only: error_unit, output_unit
   use mi_kinds, only: dp, i8
   use case_input, only: case_t, read_case
-  use material, only: material_t, derive_material
+  use material, only: material_t, derive_material, check_velocity
   use impact, only: report_t, simulate_impact
   use sweep, only: velocity_grid, run_sweep, threshold_t, find_thresholds
   use report_io, only: write_header, write_impact_table, write_thresholds, &
@@ -73,6 +73,8 @@ program microimpact_f90
 
   select case (mode)
   case ('sweep', 'thresholds')
+    call check_velocity(mat, deck, 'v_max', c%v_max, ok, msg)
+    if (.not. ok) call fail(trim(msg))
     allocate(v(c%n_points), reps(c%n_points))
     call velocity_grid(c%v_min, c%v_max, c%n_points, v)
     call run_sweep(mat, v, reps)
@@ -102,6 +104,12 @@ program microimpact_f90
       if (.not. (v0 > 0.0_dp .and. v0 <= huge(v0))) &
         call fail('V0: must be a finite number > 0 (got "'//v0_text//'")')
     end if
+    if (v0_text == '-') then
+      call check_velocity(mat, deck, 'v0', v0, ok, msg)
+    else
+      call check_velocity(mat, deck, 'V0', v0, ok, msg)
+    end if
+    if (.not. ok) call fail(trim(msg))
     allocate(reps(1))
     if (len(trace_path) > 0) then
       call open_output(trace_path, trace_unit)

@@ -42,7 +42,10 @@ set(bad_decks
   "unknown_key|cannot read namelist &case: .*radius_um"
   "tail_eps_zero|tail_eps: must be in \\(0, 1. \\(got 0"
   "n_points_one|n_points: must be an integer >= 2"
-  "v_range_reversed|v_max: must be greater than v_min")
+  "v_range_reversed|v_max: must be greater than v_min"
+  "radius_too_large|radius: must be <= 1e-3 m: the contact model is for micro-particles"
+  "n_hertz_too_coarse|n_hertz: must be an integer >= 50 \\(got 49\\): fewer steps per Hertz contact time"
+  "v_max_absurd|v_max: an impact at .* m/s would overlap by about .* m > R/2")
 foreach(entry IN LISTS bad_decks)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
