@@ -29,3 +29,6 @@ target_compile_definitions(microimpact_lib PRIVATE
 add_executable(microimpact app/main.cpp)
 target_link_libraries(microimpact PRIVATE microimpact_lib CLI11::CLI11)
 set_target_properties(microimpact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+target_compile_definitions(microimpact PRIVATE
+  MICROIMPACT_DEFAULT_CASES_DIR="${MICROIMPACT_CASES_DIR}"
+  MICROIMPACT_VERSION="${PROJECT_VERSION}")
