@@ -1,0 +1,197 @@
+# The microimpact command line (label `cli`): bad case files, bad flags and unwritable outputs
+# fail with exit status 2, one line on stderr naming the file/key/flag and no output file
+# left behind; good runs print what they promise. Test inputs are in data/.
+set(MI $<TARGET_FILE:microimpact>)
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+set(EXPECT_FAILURE ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+set(EXPECT_OUTPUT ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake)
+file(MAKE_DIRECTORY ${OUT})
+
+# cli_failure(NAME <test> REGEX <stderr regex> [NO_FILE <path>] COMMAND <args of microimpact>...)
+function(cli_failure)
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;REGEX;NO_FILE" "COMMAND")
+  string(REPLACE ";" "\\;" regex "^microimpact: error: ${arg_REGEX}")
+  add_test(NAME cli.${arg_NAME}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};${arg_COMMAND}" -DEXPECT_RC=2
+                   "-DEXPECT_REGEX=${regex}" "-DNO_FILES=${arg_NO_FILE}" -P ${EXPECT_FAILURE})
+endfunction()
+
+# cli_output(NAME <test> REGEX <stdout regex> [FILE <path> FILE_REGEX <regex>] COMMAND ...)
+function(cli_output)
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;REGEX;FILE;FILE_REGEX" "COMMAND")
+  set(file_args "")
+  if(arg_FILE)
+    set(file_args "-DFILE=${arg_FILE}" "-DFILE_REGEX=${arg_FILE_REGEX}")
+  endif()
+  add_test(NAME cli.${arg_NAME}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};${arg_COMMAND}" "-DEXPECT_REGEX=${arg_REGEX}"
+                   ${file_args} -P ${EXPECT_OUTPUT})
+endfunction()
+
+# ---- case files that are not valid TOML case files -------------------------------------
+# name | the message (after "microimpact: error: ")
+set(bad_files
+  "unknown_key|.*unknown_key.toml:2:1: radius_um: unknown key \\(expected one of: radius, mass, "
+  "wrong_type|.*wrong_type.toml:2:1: radius: expected a number, got a string$"
+  "real_for_integer|.*real_for_integer.toml:2:1: n_points: expected an integer, got a floating-point number$"
+  "syntax_error|.*syntax_error.toml:2:[0-9]+: TOML syntax error: "
+  "duplicate_key|.*duplicate_key.toml:3:[0-9]+: TOML syntax error: .*'radius'"
+  "table|.*table.toml:2:[0-9]+: particle: a table is not allowed"
+  "array|.*array.toml:1:1: yield_strength: an array is not allowed"
+  "binary_junk|.*binary_junk.toml:1:[0-9]+: TOML syntax error: ")
+foreach(entry IN LISTS bad_files)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  cli_failure(NAME bad_file.${name} REGEX "${regex}" NO_FILE ${OUT}/bad_${name}.csv
+              COMMAND sweep ${DATA}/${name}.toml --out ${OUT}/bad_${name}.csv)
+endforeach()
+cli_failure(NAME missing_case_file REGEX ".*no_such_case.toml: cannot open: No such file or directory$"
+            NO_FILE ${OUT}/missing.csv COMMAND sweep ${DATA}/no_such_case.toml --out ${OUT}/missing.csv)
+cli_failure(NAME case_file_is_directory REGEX ".*data: cannot open: is a directory$"
+            COMMAND run ${DATA} --v0 1)
+
+# ---- valid TOML, invalid values: the rules and messages of legacy_fortran/src/case_input.f90
+# The numbers are gfortran's g0 text of the values in the files. (No "]" or ";" in an entry: CMake
+# would not split the list after it.)
+set(invalid_cases
+  "radius_negative|radius: must be a finite number > 0 \\(got -0\\.99999999999999995E-6\\)$"
+  "radius_too_large|radius: must be <= 1e-3 m: the contact model is for micro-particles \\(got 1\\.0000000000000000\\)$"
+  "radius_nan|radius: must be a finite number > 0 \\(got NaN\\)$"
+  "mass_zero|mass: must be a finite number > 0 \\(got 0\\.0000000000000000\\)$"
+  "poisson_too_large|poisson: must be in \\(-1, 0\\.5\\) \\(got 0\\.50000000000000000\\)$"
+  "substrate_poisson_small|substrate_poisson: must be in \\(-1, 0\\.5\\) \\(got -1\\.0000000000000000\\)$"
+  "substrate_young_inf|substrate_young: must be a finite number > 0 \\(got -Inf\\)$"
+  "adhesion_force_negative|adhesion_force: must be a finite number >= 0 \\(got "
+  "hamaker_negative|hamaker: must be a finite number >= 0 \\(got "
+  "damping_negative|damping: must be a finite number >= 0 \\(got -0\\.14999999999999999\\)$"
+  "yield_strength_zero|yield_strength: must be a finite number > 0 \\(got 0\\.0000000000000000\\)$"
+  "tail_eps_zero|tail_eps: must be in \\(0, 1. \\(got 0\\.0000000000000000\\)$"
+  "tail_eps_large|tail_eps: must be in \\(0, 1. \\(got 1\\.5000000000000000\\)$"
+  "n_hertz_too_coarse|n_hertz: must be an integer >= 50 \\(got 49\\): fewer steps per Hertz contact time cannot resolve the contact$"
+  "max_steps_negative|max_steps: must be an integer >= 1 \\(got -5\\)$"
+  "n_points_one|n_points: must be an integer >= 2 \\(got 1\\)$"
+  "v_range_reversed|v_max: must be greater than v_min \\(got 0\\.10000000000000000E-1 <= 50\\.000000000000000\\)$"
+  "v0_negative|v0: must be a finite number > 0 \\(got -1\\.0000000000000000\\)$"
+  "adhesion_law_unknown|adhesion_law: unknown value \"johnson\" \\(expected \"tomas\" or \"plastic-core\"\\)$"
+  "v_max_absurd|v_max: an impact at 1000000\\.0000000000 m/s would overlap by about [0-9.]+E-0[0-9] m > R/2 = 3\\.000E-07 m. the contact model needs h << R$"
+  "v_max_absurd_plastic|v_max: an impact at 2000\\.0000000000000 m/s would overlap by about [0-9.]+E-0[0-9] m > R/2 = 3\\.000E-07 m"
+  "two_errors|radius: must be a finite number > 0"
+  "kappa_tomas|yield_strength: kappa_p = p_vdW/p_f = [0-9.e+]+ must be < 2/3 for adhesion_law \"tomas\"$"
+  "kappa_plastic_core|yield_strength: kappa_p = p_vdW/p_f = [0-9.e+]+ must be < 1 for adhesion_law \"plastic-core\"$")
+foreach(entry IN LISTS invalid_cases)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  cli_failure(NAME invalid_case.${name} REGEX ".*invalid/${name}.toml: ${regex}"
+              NO_FILE ${OUT}/invalid_${name}.csv
+              COMMAND sweep ${DATA}/invalid/${name}.toml --out ${OUT}/invalid_${name}.csv)
+endforeach()
+
+# The same files through the Fortran reference (decks generated from them): the same text.
+# (Not the kappa_p cases: that message comes from derive_material, not from the case reader.)
+if(MICROIMPACT_WITH_FORTRAN)
+  file(MAKE_DIRECTORY ${OUT}/same_message)
+  foreach(entry IN LISTS invalid_cases)
+    string(REPLACE "|" ";" parts "${entry}")
+    list(GET parts 0 name)
+    if(name MATCHES "^kappa_")
+      continue()
+    endif()
+    add_test(NAME cli.same_message_as_fortran.${name}
+             COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DF90=$<TARGET_FILE:microimpact_f90>
+                     -DCASE=${DATA}/invalid/${name}.toml -DWORK=${OUT}/same_message
+                     -DTOML2NML=${PROJECT_SOURCE_DIR}/cmake/toml_to_namelist.cmake
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/same_message.cmake)
+  endforeach()
+endif()
+
+# ---- valid case files ----------------------------------------------------------------
+cli_output(NAME empty_case_runs REGEX "\"outcome\": \"rebound\""
+           COMMAND run ${DATA}/empty.toml --v0 1 --json)
+cli_output(NAME integers_accepted_for_reals REGEX "\"outcome\": \"rebound\""
+           COMMAND run ${DATA}/integers_for_reals.toml --v0 1 --json)
+# E* = E / (1 - nu^2) = 150e9 / 0.9711 = 1.5446400988569663e11 when the substrate follows
+# the overridden particle (it would be 1.03 e11 with the default substrate).
+cli_output(NAME substrate_follows_particle FILE ${OUT}/young_override.csv
+           FILE_REGEX "\n# E_star\\[Pa\\] = 1\\.5446400988569[0-9]+e\\+11\n"
+           COMMAND sweep ${DATA}/young_override.toml --out ${OUT}/young_override.csv)
+cli_output(NAME run_traj_json REGEX "^{\n.*\"outcome\": \"rebound\",\n.*\"W_adhesion\": [-0-9.e]+\n}\n$"
+           COMMAND run ${MICROIMPACT_CASES_DIR}/traj_pf500_d000_v1.toml --json)
+cli_output(NAME run_readable REGEX "outcome +rebound\n.*COR +0\\.69[0-9]+.*E_in +9e-16 J"
+           COMMAND run ${MICROIMPACT_CASES_DIR}/traj_pf500_d000_v1.toml)
+cli_output(NAME run_trace FILE ${OUT}/trace.csv
+           FILE_REGEX "\nstep,t\\[s\\],h\\[m\\],v\\[m/s\\],F\\[N\\],F_d\\[N\\],branch\n0,0\\.00000000000000000e\\+00,0\\.00000000000000000e\\+00,1\\.00000000000000000e\\+00,-5\\.0[0-9]+e-09,0\\.00000000000000000e\\+00,A\n"
+           COMMAND run ${DATA}/empty.toml --v0 1 --trace ${OUT}/trace.csv)
+cli_output(NAME thresholds_json REGEX "\"yield_velocity\": 0\\.1[0-9]+,"
+           COMMAND thresholds ${DATA}/small.toml --json --jobs 2)
+cli_output(NAME thresholds_csv FILE ${OUT}/thresholds.csv
+           FILE_REGEX "\nkind,v0\\[m/s\\],coincides_with_yield,from,to\nyield,1\\.[0-9]+e-01,0,elastic,yielded\nsticking,[0-9.]+e-0[0-9],0,stick,rebound\n$"
+           COMMAND thresholds ${DATA}/small.toml --out ${OUT}/thresholds.csv)
+cli_output(NAME sweep_csv FILE ${OUT}/sweep.csv
+           FILE_REGEX "^# microimpact sweep\n# case: [^\n]*tiny.toml\n# E_star\\[Pa\\] = [^\n]+\n(# [^\n]+\n)*v0\\[m/s\\],cor\\[-\\],outcome,yielded,h_U\\[m\\],F_U\\[N\\],F_HA\\[N\\],h_A\\[m\\],contact_time\\[s\\],steps,E_in\\[J\\],E_out\\[J\\],W_damping\\[J\\],W_contact\\[J\\],W_contact_closed_form\\[J\\],W_plastic\\[J\\],W_adhesion\\[J\\]\n5\\.00000000000000000e-01,[^\n]+\n1\\.00000000000000000e\\+00,[^\n]+\n$"
+           COMMAND sweep ${DATA}/tiny.toml --out ${OUT}/sweep.csv)
+add_test(NAME cli.sweep_jobs_do_not_change_results
+         COMMAND ${CMAKE_COMMAND} "-DCMD_A=${MI};sweep;${DATA}/small.toml;--jobs;1"
+                 "-DCMD_B=${MI};sweep;${DATA}/small.toml;--jobs;3"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
+
+# ---- the command line itself ---------------------------------------------------------
+cli_output(NAME help REGEX "Subcommands:\n +run +[^\n]+\n +sweep +[^\n]+\n +thresholds +[^\n]+\n +reproduce +.*docs/"
+           COMMAND --help)
+foreach(sub run sweep thresholds reproduce)
+  cli_output(NAME help_${sub} REGEX "Usage: microimpact ${sub} .*Exit status" COMMAND ${sub} --help)
+endforeach()
+cli_output(NAME version REGEX "^microimpact ${PROJECT_VERSION}\n$" COMMAND --version)
+
+set(tiny ${DATA}/tiny.toml)
+foreach(v0 fast 0 -1 nan inf)
+  if(v0 STREQUAL "fast")
+    set(regex "--v0: not a number: \"fast\"$")
+  else()
+    set(regex "--v0: must be a finite number > 0 \\(got \"${v0}\"\\)$")
+  endif()
+  cli_failure(NAME bad_v0_${v0} REGEX "${regex}" NO_FILE ${OUT}/v0_${v0}.csv
+              COMMAND run ${tiny} --v0 ${v0} --out ${OUT}/v0_${v0}.csv)
+endforeach()
+# The velocity guard of docs/model.md also applies to the impact velocity of `run`.
+cli_failure(NAME v0_absurd_flag REGEX ".*tiny.toml: --v0: an impact at 1000000\\.0000000000 m/s would overlap by about .* > R/2"
+            COMMAND run ${tiny} --v0 1e6)
+cli_failure(NAME v0_absurd_key REGEX ".*v0_absurd.toml: v0: an impact at 1000000\\.0000000000 m/s would overlap by about .* > R/2"
+            COMMAND run ${DATA}/v0_absurd.toml)
+cli_failure(NAME v0_missing REGEX "--v0: not given, and .*tiny.toml has no v0 key$" COMMAND run ${tiny})
+cli_failure(NAME unknown_flag REGEX "run: .*--frobnicate" COMMAND run ${tiny} --v0 1 --frobnicate)
+cli_failure(NAME unknown_subcommand REGEX "unknown subcommand \"swep\"" COMMAND swep ${tiny})
+cli_failure(NAME no_subcommand REGEX "A subcommand is required" COMMAND)
+cli_failure(NAME missing_case_argument REGEX "sweep: CASE is required" COMMAND sweep)
+cli_failure(NAME unknown_integrator REGEX "run: --integrator: rk4 not in" COMMAND run ${tiny} --v0 1 --integrator rk4)
+cli_failure(NAME trace_needs_reference REGEX "--trace: only available with --integrator reference$"
+            NO_FILE ${OUT}/adaptive_trace.csv
+            COMMAND run ${tiny} --v0 1 --integrator adaptive --trace ${OUT}/adaptive_trace.csv)
+cli_failure(NAME jobs_negative REGEX "--jobs: must be an integer from 0 \\(all cores\\) to [0-9]+ \\(got -1\\)$"
+            COMMAND sweep ${tiny} --jobs -1)
+cli_failure(NAME jobs_not_a_number REGEX "sweep: .*--jobs" COMMAND sweep ${tiny} --jobs many)
+
+# ---- outputs that cannot be written ----------------------------------------------------
+cli_failure(NAME out_is_directory REGEX ".*/out: cannot write: is a directory$" COMMAND sweep ${tiny} --out ${OUT})
+cli_failure(NAME out_missing_directory REGEX ".*/no_such_dir/x.csv: cannot write: directory .*/no_such_dir does not exist$"
+            NO_FILE ${OUT}/no_such_dir/x.csv COMMAND sweep ${tiny} --out ${OUT}/no_such_dir/x.csv)
+cli_failure(NAME out_dev_full REGEX "/dev/full: cannot write: No space left on device$"
+            COMMAND sweep ${tiny} --out /dev/full)
+cli_failure(NAME trace_dev_full REGEX "/dev/full: cannot write: No space left on device$"
+            COMMAND run ${tiny} --v0 1 --trace /dev/full)
+cli_failure(NAME thresholds_dev_full REGEX "/dev/full: cannot write: No space left on device$"
+            COMMAND thresholds ${tiny} --json --out /dev/full)
+cli_failure(NAME empty_out_name REGEX "sweep: --out: .*missing" COMMAND sweep ${tiny} "--out=")
+# Standard output is checked too.
+add_test(NAME cli.stdout_dev_full
+         COMMAND ${CMAKE_COMMAND} "-DCMD=sh;-c;exec \"$0\" sweep \"$1\" > /dev/full;${MI};${tiny}" -DEXPECT_RC=2
+                 "-DEXPECT_REGEX=^microimpact: error: standard output: cannot write: No space left on device$"
+                 -P ${EXPECT_FAILURE})
+add_test(NAME cli.write_fails_halfway
+         COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${MICROIMPACT_CASES_DIR}/cor_elastic_d000.toml
+                 -DDIR=${OUT}/halfway -P ${CMAKE_CURRENT_SOURCE_DIR}/write_fails_halfway.cmake)
+
+get_property(_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${_tests} PROPERTIES LABELS cli)

@@ -1,0 +1,27 @@
+# Run a command that must succeed: exit status EXPECT_RC (default 0), stdout matching
+# EXPECT_REGEX, and, if FILE is given, that file existing with contents matching FILE_REGEX
+# (FILE is removed before the run, so a stale copy cannot pass).
+#   cmake -DCMD="prog;arg;..." -DEXPECT_REGEX=... [-DFILE=path -DFILE_REGEX=...] -P expect_output.cmake
+if(NOT DEFINED EXPECT_RC)
+  set(EXPECT_RC 0)
+endif()
+if(DEFINED FILE)
+  file(REMOVE "${FILE}")
+endif()
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "exit status ${rc}, expected ${EXPECT_RC}\nstderr: ${err}\nstdout: ${out}")
+endif()
+if(DEFINED EXPECT_REGEX AND NOT out MATCHES "${EXPECT_REGEX}")
+  message(FATAL_ERROR "stdout does not match '${EXPECT_REGEX}':\n${out}")
+endif()
+if(DEFINED FILE)
+  if(NOT EXISTS "${FILE}")
+    message(FATAL_ERROR "no output file ${FILE}")
+  endif()
+  file(READ "${FILE}" contents)
+  if(NOT contents MATCHES "${FILE_REGEX}")
+    message(FATAL_ERROR "${FILE} does not match '${FILE_REGEX}':\n${contents}")
+  endif()
+endif()
+message(STATUS "ok (${rc})")
