@@ -1,19 +1,37 @@
 // A second, independent integration mode: adaptive Runge-Kutta (GSL gsl_odeiv2) per
-// contact phase, with the branch switches and the outcome events located by bisection.
-// It is checked against the reference scheme by convergence, not bit for bit.
+// contact phase, with the branch switches and the outcome events located by a safeguarded
+// Newton iteration on the step length. It is checked against the reference scheme by
+// convergence, not bit for bit. How phases and events work: adaptive_integrator.cpp.
 #pragma once
 
 #include "microimpact/impact.hpp"
 
 namespace microimpact {
 
+// GSL explicit embedded Runge-Kutta pairs usable here (all give an exact dydt_out, so one
+// force evaluation per step is saved by reusing it as the next step's first stage).
+enum class AdaptiveStepper {
+    rk8pd,   // Prince-Dormand 8(9), 13 evaluations per step: the default, best at tight tolerance
+    rkck,    // Cash-Karp 4(5), 6 per step
+    rkf45,   // Runge-Kutta-Fehlberg 4(5), 6 per step
+};
+
 struct AdaptiveOptions {
-    double rel_tol = 1e-10;   // local error control of gsl_odeiv2
-    double abs_tol = 0.0;     // scaled per state component internally when 0
+    // Local error allowed per step in each state component (t, h, v, W_damping), relative to
+    // the component's size plus its scale (t: Hertz contact time, h: min(a0, Hertz overlap
+    // at v0), v: v0, W: E_in). 1e-6 already gives the COR to about 2e-7 on the paper curves;
+    // see cpp/tools/convergence_study.cpp.
+    double rel_tol = 1e-10;
+    // Absolute part, as a fraction of the same scales; 0 means "the same as rel_tol".
+    double abs_tol = 0.0;
+    AdaptiveStepper stepper = AdaptiveStepper::rk8pd;
 };
 
 // Same model (MODEL.md sections 3 and 4) as simulate_impact, with the damping evaluated at
-// the true velocity. report.dt is 0; report.force_evaluations counts force-law calls.
+// the true velocity. report.dt is 0; report.steps counts accepted steps (budget
+// mat.max_steps); report.force_evaluations counts force-law calls, including rejected steps
+// and event location. A step-size collapse is reported as unfinished, like an exhausted
+// budget. Throws std::invalid_argument for v0 <= 0 or tolerances out of range.
 ImpactReport simulate_impact_adaptive(const Material& mat, double v0,
                                       const AdaptiveOptions& options = {});
 
