@@ -6,6 +6,9 @@
 # committed output in tests/reference/ (made by tests/reference/regenerate.sh).
 set(CPP $<TARGET_FILE:microimpact>)
 set(CMP $<TARGET_FILE:microimpact-compare>)
+if(MICROIMPACT_WITH_FORTRAN)
+  set(F90 $<TARGET_FILE:microimpact_f90>)
+endif()
 set(XV ${CMAKE_CURRENT_BINARY_DIR})
 set(REF ${PROJECT_SOURCE_DIR}/tests/reference)
 file(MAKE_DIRECTORY ${XV}/fortran ${XV}/cpp)
@@ -46,19 +49,13 @@ foreach(case_file IN LISTS MICROIMPACT_COR_CASES)
   get_filename_component(name ${case_file} NAME_WE)
   set(deck ${MICROIMPACT_DECKS_DIR}/${name}.nml)
 
-  xval_fortran_side(f_sweep ${name}.txt curve.${name} $<TARGET_FILE_NAME:microimpact_f90>)
-  if(MICROIMPACT_WITH_FORTRAN)
-    set_tests_properties(xval.run_fortran.curve.${name} PROPERTIES
-      COMMAND "$<TARGET_FILE:microimpact_f90>;sweep;${deck};${XV}/fortran/${name}.txt")
-  endif()
+  xval_fortran_side(f_sweep ${name}.txt curve.${name}
+                    ${F90} sweep ${deck} ${XV}/fortran/${name}.txt)
   xval_cpp_side(curve.${name} ${CPP} sweep ${case_file} --jobs 1 --out ${XV}/cpp/${name}.csv)
   xval_compare(curve.${name} ${f_sweep} ${XV}/cpp/${name}.csv)
 
-  xval_fortran_side(f_th ${name}.thresholds.txt thresholds.${name} microimpact_f90)
-  if(MICROIMPACT_WITH_FORTRAN)
-    set_tests_properties(xval.run_fortran.thresholds.${name} PROPERTIES
-      COMMAND "$<TARGET_FILE:microimpact_f90>;thresholds;${deck};${XV}/fortran/${name}.thresholds.txt")
-  endif()
+  xval_fortran_side(f_th ${name}.thresholds.txt thresholds.${name}
+                    ${F90} thresholds ${deck} ${XV}/fortran/${name}.thresholds.txt)
   xval_cpp_side(thresholds.${name} ${CPP} thresholds ${case_file} --jobs 1
                 --out ${XV}/cpp/${name}.thresholds.csv)
   xval_compare(thresholds.${name} ${f_th} ${XV}/cpp/${name}.thresholds.csv)
@@ -68,10 +65,9 @@ foreach(case_file IN LISTS MICROIMPACT_TRAJ_CASES)
   get_filename_component(name ${case_file} NAME_WE)
   set(deck ${MICROIMPACT_DECKS_DIR}/${name}.nml)
   # One run of each program gives the report and the trace; both are compared.
-  xval_fortran_side(f_rep ${name}.txt trajectory.${name} microimpact_f90)
+  xval_fortran_side(f_rep ${name}.txt trajectory.${name}
+                    ${F90} run ${deck} - ${XV}/fortran/${name}.txt ${XV}/fortran/${name}.trace.txt)
   if(MICROIMPACT_WITH_FORTRAN)
-    set_tests_properties(xval.run_fortran.trajectory.${name} PROPERTIES
-      COMMAND "$<TARGET_FILE:microimpact_f90>;run;${deck};-;${XV}/fortran/${name}.txt;${XV}/fortran/${name}.trace.txt")
     add_test(NAME xval.reference_current.trace.${name}
              COMMAND ${CMP} ${REF}/${name}.trace.txt ${XV}/fortran/${name}.trace.txt)
     set_tests_properties(xval.reference_current.trace.${name} PROPERTIES
