@@ -16,7 +16,9 @@ add_library(microimpact_lib
   src/sweep.cpp
   src/thresholds.cpp
   src/output.cpp
-  src/reproduce.cpp)
+  src/reproduce.cpp
+  src/paper.cpp
+  src/figures.cpp)
 target_include_directories(microimpact_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(microimpact_lib
   PUBLIC PkgConfig::GSL Threads::Threads fmt::fmt
