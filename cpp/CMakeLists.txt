@@ -8,6 +8,7 @@ find_package(fmt REQUIRED)
 
 add_library(microimpact_lib
   src/case_file.cpp
+  src/fortran_text.cpp
   src/material.cpp
   src/contact_law.cpp
   src/impact.cpp
@@ -34,3 +35,4 @@ set_target_properties(microimpact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BI
 target_compile_definitions(microimpact PRIVATE
   MICROIMPACT_DEFAULT_CASES_DIR="${MICROIMPACT_CASES_DIR}"
   MICROIMPACT_VERSION="${PROJECT_VERSION}")
+add_subdirectory(tools)

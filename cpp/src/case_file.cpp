@@ -19,9 +19,12 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "fortran_text.hpp"
 #include "microimpact/material.hpp"
 
 namespace microimpact {
+
+using detail::fortran_g0;
 namespace {
 
 // Which Case member a name sets; the member's type decides what the file may give.
@@ -102,36 +105,6 @@ std::string_view type_phrase(toml::node_type type) {
     return "nothing";
 }
 
-// The text gfortran's `write(buf, '(g0)') x` produces for a real(8), so that the value in
-// a message reads exactly as the Fortran's: 17 significant digits, fixed form for
-// 0.1 <= |x| < 1e17 (e.g. 0.50000000000000000, 50.000000000000000), otherwise 0.dddE+n
-// (e.g. 0.10000000000000000E-1); NaN, Inf, -Inf.
-std::string fortran_g0(double x) {
-    if (std::isnan(x)) return "NaN";
-    if (std::isinf(x)) return x > 0 ? "Inf" : "-Inf";
-    const std::string sign = std::signbit(x) ? "-" : "";
-    if (x == 0.0) return sign + "0.0000000000000000";
-    const std::string sci = fmt::format("{:.16e}", std::fabs(x));  // d.dddddddddddddddde+XX
-    const std::size_t e_pos = sci.find('e');
-    const std::string digits = sci.substr(0, 1) + sci.substr(2, e_pos - 2);  // 17 digits
-    const int k = std::stoi(sci.substr(e_pos + 1)) + 1;                      // |x| = 0.digits * 10^k
-    if (k >= 0 && k <= 17)
-        return sign + (k == 0 ? std::string("0") : digits.substr(0, static_cast<std::size_t>(k))) + "." +
-               digits.substr(static_cast<std::size_t>(k));
-    return sign + "0." + digits + "E" + (k < 0 ? "-" : "+") + std::to_string(std::abs(k));
-}
-
-// gfortran's `write(buf, '(es10.3)') x`, left-adjusted: d.dddE+dd, or d.ddd+ddd when the
-// exponent needs three digits; Infinity, NaN.
-std::string fortran_es10_3(double x) {
-    if (std::isnan(x)) return "NaN";
-    if (std::isinf(x)) return x > 0 ? "Infinity" : "-Infinity";
-    const std::string sci = fmt::format("{:.3e}", x);  // -d.ddde+XX
-    const std::size_t e_pos = sci.find('e');
-    const int e = std::stoi(sci.substr(e_pos + 1));
-    return sci.substr(0, e_pos) +
-           (std::abs(e) <= 99 ? fmt::format("E{:+03d}", e) : fmt::format("{:+04d}", e));
-}
 
 // The checks of case_input.f90 (positive, non_negative, poisson_ratio, at_least).
 void check_positive(const std::string& source, std::string_view name, double x) {
@@ -288,25 +261,6 @@ Case read_case_file(const std::string& path) {
     return parse_case(text, path);
 }
 
-namespace {
-// Largest overlap of an impact at v0 without adhesion and damping: Hertz, and for a
-// yielding case also the plastic branch (m v0^2 / 2 = k_P h^2 / 2). Operation order as
-// overlap_estimate in legacy_fortran/src/material.f90.
-double overlap_estimate(const Material& mat, double v0) {
-    double h = std::pow(5.0 * mat.m * v0 * v0 / (4.0 * mat.k_H), 0.4);
-    if (!mat.elastic) h = std::max(h, v0 * std::sqrt(mat.m / mat.k_P));
-    return h;
-}
-}  // namespace
-
-void check_velocity(const Material& mat, double v0, const std::string& source, std::string_view name) {
-    const double h = overlap_estimate(mat, v0);
-    if (!(h <= 0.5 * mat.R))
-        throw InputError(
-            fmt::format("{}: {}: an impact at {} m/s would overlap by about {} m > R/2 = {} m; "
-                        "the contact model needs h << R",
-                        source, name, fortran_g0(v0), fortran_es10_3(h), fortran_es10_3(0.5 * mat.R)));
-}
 
 // Same rules, same order and same messages as read_case in legacy_fortran/src/case_input.f90
 // (the adhesion_law value is checked while parsing, before these, as there).

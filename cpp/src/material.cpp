@@ -3,8 +3,14 @@
 #include <fmt/format.h>
 #include <limits>
 #include <numbers>
+#include <string_view>
+
+#include "fortran_text.hpp"
 
 namespace microimpact {
+
+using detail::fortran_es10_3;
+using detail::fortran_g0;
 
 Material derive_material(const Case& c, const std::string& source) {
     using std::numbers::pi;
@@ -49,11 +55,29 @@ Material derive_material(const Case& c, const std::string& source) {
     // The adhesion laws divide by kappa_A - kappa_p (kappa_A >= 2/3) or by 1 - kappa_p.
     if (mat.adhesion_law == AdhesionLaw::tomas && !(mat.kappa_p < 2.0 / 3.0))
         throw InputError(fmt::format("{}: yield_strength: kappa_p = p_vdW/p_f = {} must be < 2/3 "
-                                     "for adhesion_law \"tomas\"", source, mat.kappa_p));
+                                     "for adhesion_law \"tomas\"", source, fortran_g0(mat.kappa_p)));
     if (mat.adhesion_law == AdhesionLaw::plastic_core && !(mat.kappa_p < 1.0))
         throw InputError(fmt::format("{}: yield_strength: kappa_p = p_vdW/p_f = {} must be < 1 "
-                                     "for adhesion_law \"plastic-core\"", source, mat.kappa_p));
+                                     "for adhesion_law \"plastic-core\"", source, fortran_g0(mat.kappa_p)));
     return mat;
+}
+
+// Largest overlap of an impact at v0 without adhesion and damping: Hertz, and for a
+// yielding case also the plastic branch (m v0^2 / 2 = k_P h^2 / 2). Operation order as
+// overlap_estimate in legacy_fortran/src/material.f90.
+double overlap_estimate(const Material& mat, double v0) {
+    double h = std::pow(5.0 * mat.m * v0 * v0 / (4.0 * mat.k_H), 0.4);
+    if (!mat.elastic) h = std::max(h, v0 * std::sqrt(mat.m / mat.k_P));
+    return h;
+}
+
+void check_velocity(const Material& mat, double v0, const std::string& source, std::string_view name) {
+    const double h = overlap_estimate(mat, v0);
+    if (!(h <= 0.5 * mat.R))
+        throw InputError(
+            fmt::format("{}: {}: an impact at {} m/s would overlap by about {} m > R/2 = {} m; "
+                        "the contact model needs h << R",
+                        source, name, fortran_g0(v0), fortran_es10_3(h), fortran_es10_3(0.5 * mat.R)));
 }
 
 }  // namespace microimpact

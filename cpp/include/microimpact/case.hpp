@@ -55,11 +55,5 @@ void validate_case(const Case& c, const std::string& source);
 
 std::string_view to_string(AdhesionLaw law);
 
-struct Material;
-
-// The physical-range guard on velocities (docs/model.md, check_velocity in material.f90):
-// throws InputError naming `source` and `name` (the key or flag that set v0) when the
-// estimated largest overlap of an impact at v0 exceeds R/2.
-void check_velocity(const Material& mat, double v0, const std::string& source, std::string_view name);
 
 }  // namespace microimpact

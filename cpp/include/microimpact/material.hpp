@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
+#include <string_view>
 
 #include "microimpact/case.hpp"
 
@@ -24,5 +26,14 @@ struct Material {
 
 // Throws InputError (naming `source`) when the adhesion law is undefined for kappa_p.
 Material derive_material(const Case& c, const std::string& source = "case");
+
+// Largest overlap of an impact at v0, estimated without adhesion and damping: Hertz, and for
+// a yielding case also the plastic branch (m v0^2 / 2 = k_P h^2 / 2).
+double overlap_estimate(const Material& mat, double v0);
+
+// The physical-range guard on velocities (docs/model.md, check_velocity in material.f90):
+// throws InputError naming `source` and `name` (the key or flag that set v0) when the
+// estimated largest overlap of an impact at v0 exceeds R/2.
+void check_velocity(const Material& mat, double v0, const std::string& source, std::string_view name);
 
 }  // namespace microimpact

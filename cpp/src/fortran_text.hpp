@@ -1,0 +1,15 @@
+// Numbers in messages written as the Fortran reference writes them, so that both programs
+// give the same text for the same bad input (tests/cli compares them).
+#pragma once
+
+#include <string>
+
+namespace microimpact::detail {
+
+// gfortran's `write(buf, '(g0)') x` for a real(8).
+std::string fortran_g0(double x);
+
+// gfortran's `write(buf, '(es10.3)') x`, left-adjusted.
+std::string fortran_es10_3(double x);
+
+}  // namespace microimpact::detail
