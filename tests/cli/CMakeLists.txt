@@ -90,15 +90,11 @@ foreach(entry IN LISTS invalid_cases)
 endforeach()
 
 # The same files through the Fortran reference (decks generated from them): the same text.
-# (Not the kappa_p cases: that message comes from derive_material, not from the case reader.)
 if(MICROIMPACT_WITH_FORTRAN)
   file(MAKE_DIRECTORY ${OUT}/same_message)
   foreach(entry IN LISTS invalid_cases)
     string(REPLACE "|" ";" parts "${entry}")
     list(GET parts 0 name)
-    if(name MATCHES "^kappa_")
-      continue()
-    endif()
     add_test(NAME cli.same_message_as_fortran.${name}
              COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DF90=$<TARGET_FILE:microimpact_f90>
                      -DCASE=${DATA}/invalid/${name}.toml -DWORK=${OUT}/same_message
