@@ -1,0 +1,50 @@
+# The committed figure numbers are current (label `figures`): docs/figures/*.csv must be what
+# a fresh `microimpact reproduce` writes, within the strict tier of microimpact-compare
+# (2 ULP on reals, words and integers exact), and thresholds.md must be the same text. A
+# change of the physics, a case or a figure definition that moves a plotted number fails here
+# until docs/figures/ is regenerated (docs/figures/README.md says how).
+set(_fresh ${CMAKE_CURRENT_BINARY_DIR}/repro)
+set(_check ${CMAKE_CURRENT_SOURCE_DIR}/check_committed.cmake)
+set(_committed ${PROJECT_SOURCE_DIR}/docs/figures)
+
+add_test(NAME figures.reproduce_numbers
+         COMMAND $<TARGET_FILE:microimpact> reproduce --no-figures --cases ${MICROIMPACT_CASES_DIR}
+                 --out ${_fresh})
+set_tests_properties(figures.reproduce_numbers PROPERTIES
+  FIXTURES_SETUP figures_fresh LABELS "figures")
+
+add_test(NAME figures.committed_numbers_current
+         COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:microimpact-compare>
+                 -DCOMMITTED=${_committed} -DFRESH=${_fresh} -P ${_check})
+set_tests_properties(figures.committed_numbers_current PROPERTIES
+  FIXTURES_REQUIRED figures_fresh LABELS "figures")
+
+# The check can fail: against a copy of the committed numbers with one COR moved by 3 ULP it
+# must report exactly that file as drifted (and pass everything else).
+add_test(NAME figures.drift_is_detected
+         COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:microimpact-compare>
+                 -DCOMMITTED=${_committed} -DFRESH=${_fresh}
+                 -DPERTURB=$<TARGET_FILE:microimpact-perturb>
+                 -DDRIFT_DIR=${CMAKE_CURRENT_BINARY_DIR}/drifted -DDRIFT_FILE=fig3b.csv
+                 -DDRIFT_ROW=60 "-DDRIFT_COLUMN=cor_pf500_d015[-]" -P ${_check})
+set_tests_properties(figures.drift_is_detected PROPERTIES
+  FIXTURES_REQUIRED figures_fresh LABELS "figures")
+
+# With gnuplot: every figure is drawn as PNG and SVG, beside its table, and no temporary
+# file of the drawing is left behind.
+set(_drawn ${CMAKE_CURRENT_BINARY_DIR}/drawn)
+add_test(NAME figures.reproduce_drawn
+         COMMAND $<TARGET_FILE:microimpact> reproduce --cases ${MICROIMPACT_CASES_DIR} --out ${_drawn})
+set_tests_properties(figures.reproduce_drawn PROPERTIES FIXTURES_SETUP figures_drawn LABELS "figures")
+add_test(NAME figures.every_figure_drawn
+         COMMAND ${CMAKE_COMMAND} -DDIR=${_drawn}/figures -P ${CMAKE_CURRENT_SOURCE_DIR}/check_drawn.cmake)
+set_tests_properties(figures.every_figure_drawn PROPERTIES FIXTURES_REQUIRED figures_drawn LABELS "figures")
+
+# Without gnuplot: one line naming gnuplot and the way out, before any work, and no output.
+add_test(NAME figures.no_gnuplot_is_a_clear_error
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=1 "-DREGEX=^microimpact: error: gnuplot not found in PATH.*--no-figures\n$"
+                 -P ${PROJECT_SOURCE_DIR}/tests/compare/expect_exit.cmake --
+                 ${CMAKE_COMMAND} -E env PATH=${CMAKE_CURRENT_BINARY_DIR}/no_such_dir
+                 $<TARGET_FILE:microimpact> reproduce --cases ${MICROIMPACT_CASES_DIR}
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/no_gnuplot)
+set_tests_properties(figures.no_gnuplot_is_a_clear_error PROPERTIES LABELS "figures")
