@@ -1,0 +1,96 @@
+// run_sweep is deterministic: any number of worker threads gives the serial reports, bit for
+// bit and in grid order, and the progress callback counts every impact once.
+#define BOOST_TEST_MODULE sweep_parallel
+#include <boost/test/unit_test.hpp>
+#include <boost/test/data/test_case.hpp>
+#include <boost/test/data/monomorphic.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "microimpact/material.hpp"
+#include "microimpact/sweep.hpp"
+
+namespace bdata = boost::unit_test::data;
+using namespace microimpact;
+
+namespace {
+
+// cor_pf500_d035: yielding, damped, with sticks and rebounds on the default grid. A small
+// max_steps turns the slowest impacts into unfinished ones, so all three outcomes appear.
+Material curve(std::int64_t max_steps) {
+    Case c;
+    c.yield_strength = 500e6;
+    c.damping = 0.35;
+    c.max_steps = max_steps;
+    return derive_material(c);
+}
+
+// Equal to the bit: every field compared with ==, optionals both empty or both equal.
+bool same(const std::optional<double>& a, const std::optional<double>& b) {
+    return a.has_value() == b.has_value() && (!a || *a == *b);
+}
+
+void check_identical(const ImpactReport& a, const ImpactReport& b, std::size_t i) {
+    BOOST_TEST_CONTEXT("grid point " << i << ", v0 = " << a.v0) {
+        BOOST_TEST(a.v0 == b.v0);
+        BOOST_TEST((a.outcome == b.outcome));
+        BOOST_TEST(same(a.cor, b.cor));
+        BOOST_TEST(a.hist.h_U == b.hist.h_U);
+        BOOST_TEST(a.hist.F_U == b.hist.F_U);
+        BOOST_TEST(a.hist.F_HA == b.hist.F_HA);
+        BOOST_TEST(a.hist.h_A == b.hist.h_A);
+        BOOST_TEST(a.hist.yielded == b.hist.yielded);
+        BOOST_TEST(same(a.contact_time, b.contact_time));
+        BOOST_TEST(a.steps == b.steps);
+        BOOST_TEST(a.force_evaluations == b.force_evaluations);
+        BOOST_TEST(a.dt == b.dt);
+        BOOST_TEST(a.E_in == b.E_in);
+        BOOST_TEST(a.W_damping == b.W_damping);
+        BOOST_TEST(same(a.E_out, b.E_out));
+        BOOST_TEST(same(a.W_contact, b.W_contact));
+        BOOST_TEST(same(a.W_contact_closed_form, b.W_contact_closed_form));
+        BOOST_TEST(same(a.W_plastic, b.W_plastic));
+        BOOST_TEST(same(a.W_adhesion, b.W_adhesion));
+    }
+}
+
+const std::vector<unsigned> job_counts = {4, 2, 0, 200};
+
+}  // namespace
+
+BOOST_DATA_TEST_CASE(parallel_sweep_is_bit_identical, bdata::make(job_counts), jobs) {
+    const Case defaults;
+    const std::vector<double> v0s = velocity_grid(defaults.v_min, defaults.v_max, defaults.n_points);
+    const Material mat = curve(20000);
+    const std::vector<ImpactReport> serial = run_sweep(mat, v0s, 1);
+    const std::vector<ImpactReport> parallel = run_sweep(mat, v0s, jobs);
+    BOOST_TEST_REQUIRE(serial.size() == v0s.size());
+    BOOST_TEST_REQUIRE(parallel.size() == v0s.size());
+    int counts[3] = {0, 0, 0};
+    for (std::size_t i = 0; i < v0s.size(); ++i) {
+        BOOST_TEST(serial[i].v0 == v0s[i]);
+        check_identical(serial[i], parallel[i], i);
+        ++counts[static_cast<int>(serial[i].outcome)];
+    }
+    BOOST_TEST_MESSAGE("jobs = " << jobs << ": " << counts[0] << " rebound, " << counts[1] << " stick, "
+                                 << counts[2] << " unfinished");
+    BOOST_TEST(counts[static_cast<int>(Outcome::rebound)] > 0);
+    BOOST_TEST(counts[static_cast<int>(Outcome::stick)] > 0);
+    BOOST_TEST(counts[static_cast<int>(Outcome::unfinished)] > 0);
+}
+
+// Progress: called once per impact with done = 1, 2, ..., n and total = n.
+BOOST_DATA_TEST_CASE(progress_counts_every_impact, bdata::make(job_counts), jobs) {
+    const std::vector<double> v0s = velocity_grid(0.1, 10.0, 17);
+    std::vector<std::size_t> done_seen;
+    bool totals_ok = true;
+    run_sweep(curve(100000000), v0s, jobs, [&](std::size_t done, std::size_t total) {
+        done_seen.push_back(done);
+        totals_ok = totals_ok && total == v0s.size();
+    });
+    BOOST_TEST(totals_ok);
+    BOOST_TEST_REQUIRE(done_seen.size() == v0s.size());
+    for (std::size_t i = 0; i < done_seen.size(); ++i) BOOST_TEST(done_seen[i] == i + 1);
+}
