@@ -1,0 +1,61 @@
+// Impacts and force evaluations per second of the reference scheme (and of the adaptive
+// mode), for one impact at 0.05, 1 and 50 m/s, elastic and p_f = 500 MPa. Run through
+// bench/run_benchmarks.sh, which also times whole sweeps and `reproduce`.
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "microimpact/adaptive_integrator.hpp"
+#include "microimpact/material.hpp"
+#include "microimpact/reference_integrator.hpp"
+
+namespace {
+
+using namespace microimpact;
+
+Material paper_material(bool plastic) {
+    Case c;
+    if (plastic) c.yield_strength = 500e6;
+    return derive_material(c);
+}
+
+template <bool Adaptive>
+void impact(benchmark::State& state, bool plastic, double v0) {
+    const Material mat = paper_material(plastic);
+    std::int64_t evaluations = 0;
+    for (auto _ : state) {
+        const ImpactReport rep =
+            Adaptive ? simulate_impact_adaptive(mat, v0) : simulate_impact(mat, v0);
+        benchmark::DoNotOptimize(rep.cor);
+        evaluations += rep.force_evaluations;
+    }
+    state.counters["impacts/s"] = benchmark::Counter(static_cast<double>(state.iterations()),
+                                                     benchmark::Counter::kIsRate);
+    state.counters["force_evals/s"] =
+        benchmark::Counter(static_cast<double>(evaluations), benchmark::Counter::kIsRate);
+    state.counters["evals/impact"] =
+        static_cast<double>(evaluations) / static_cast<double>(state.iterations());
+}
+
+void register_all() {
+    for (const bool plastic : {false, true})
+        for (const double v0 : {0.05, 1.0, 50.0}) {
+            const std::string tag = std::string(plastic ? "pf500" : "elastic") + "/v0=" +
+                                    (v0 == 0.05 ? "0.05" : v0 == 1.0 ? "1" : "50");
+            benchmark::RegisterBenchmark(("reference/" + tag).c_str(),
+                                         [=](benchmark::State& s) { impact<false>(s, plastic, v0); });
+            benchmark::RegisterBenchmark(("adaptive/" + tag).c_str(),
+                                         [=](benchmark::State& s) { impact<true>(s, plastic, v0); });
+        }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    register_all();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

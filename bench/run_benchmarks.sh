@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Performance figures on this machine (docs/performance.md):
+#  1. impacts/s and force evaluations/s for one impact at 0.05, 1 and 50 m/s, elastic and
+#     p_f = 500 MPa (Google Benchmark, reference scheme and adaptive mode);
+#  2. the wall time of the whole `microimpact reproduce` (with and without figures);
+#  3. the C++ reference scheme against the Fortran reference on the same sweep, serial, as a
+#     ratio of wall times (best of 5), and the C++ sweep on all cores.
+#   bench/run_benchmarks.sh [BUILD_DIR]     (default: build/)
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${1:-"$root/build"}
+cmake -S "$root" -B "$build" >/dev/null
+cmake --build "$build" -j"$(nproc)" >/dev/null
+bin="$build/bin"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+
+# Best wall time in seconds of N runs of a command.
+best_of() {
+  local n=$1; shift
+  local best=""
+  for ((i = 0; i < n; i++)); do
+    local t0 t1 dt
+    t0=$EPOCHREALTIME; "$@" >/dev/null 2>&1; t1=$EPOCHREALTIME
+    dt=$(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }')
+    if [[ -z $best ]] || awk -v d="$dt" -v b="$best" 'BEGIN { exit !(d < b) }'; then best=$dt; fi
+  done
+  printf '%.3f' "$best"
+}
+
+echo "# machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | xargs)"
+echo "# compilers: $(g++ --version | head -1); $(gfortran --version 2>/dev/null | head -1 || echo 'no gfortran')"
+echo
+echo "## 1. One impact"
+"$bin/microimpact-bench" --benchmark_min_time=0.2 --benchmark_counters_tabular=true 2>/dev/null
+
+echo
+echo "## 2. reproduce (all curves, thresholds and trajectories of CURVES.md)"
+echo "numbers only, --jobs $(nproc): $(best_of 3 "$bin/microimpact" reproduce --no-figures --out "$work/r1") s"
+echo "with figures,  --jobs $(nproc): $(best_of 3 "$bin/microimpact" reproduce --out "$work/r2") s"
+echo "numbers only, --jobs 1:      $(best_of 3 "$bin/microimpact" reproduce --no-figures --jobs 1 --out "$work/r3") s"
+
+echo
+echo "## 3. C++ against Fortran, same sweep (p_f = 500 MPa, alpha_d = 0.35, 1200 points)"
+sed 's/^#.*//' "$root/cases/cor_pf500_d035.toml" > "$work/long.toml"
+echo "n_points = 1200" >> "$work/long.toml"
+cmake -DIN="$work/long.toml" -DOUT="$work/long.nml" -P "$root/cmake/toml_to_namelist.cmake"
+if [[ -x $bin/microimpact_f90 ]]; then
+  tf=$(best_of 5 "$bin/microimpact_f90" sweep "$work/long.nml" "$work/long.txt")
+  tc=$(best_of 5 "$bin/microimpact" sweep "$work/long.toml" --jobs 1 --out "$work/long.csv")
+  tp=$(best_of 5 "$bin/microimpact" sweep "$work/long.toml" --jobs 0 --out "$work/long_par.csv")
+  echo "Fortran (serial):        $tf s"
+  echo "C++ reference (serial):  $tc s"
+  echo "C++/Fortran ratio:       $(awk -v c="$tc" -v f="$tf" 'BEGIN { printf "%.3f", c / f }')"
+  echo "C++ on $(nproc) cores:          $tp s"
+  "$bin/microimpact-compare" --quiet "$work/long.txt" "$work/long.csv" | tail -1
+  "$bin/microimpact-compare" --quiet "$work/long.csv" "$work/long_par.csv" | tail -1
+else
+  echo "no Fortran build: ratio not measured"
+fi
