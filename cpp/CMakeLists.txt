@@ -21,9 +21,17 @@ add_library(microimpact_lib
   src/paper.cpp
   src/figures.cpp)
 target_include_directories(microimpact_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(microimpact_lib
-  PUBLIC PkgConfig::GSL Threads::Threads fmt::fmt
-  PRIVATE PkgConfig::TOMLPLUSPLUS)
+target_link_libraries(microimpact_lib PUBLIC PkgConfig::GSL Threads::Threads fmt::fmt)
+if(MICROIMPACT_FUZZ)
+  # The fuzzer needs toml++ compiled into the instrumented reader (header-only mode) to see
+  # its coverage; Debian's shared library is not instrumented. NDEBUG as in Debian's build:
+  # toml++ 3.3 has debug assertions that fire on inputs its parser then rejects properly
+  # (e.g. `[=0`, found by the fuzzer; tests/cli checks the release behaviour).
+  target_compile_definitions(microimpact_lib PRIVATE TOML_HEADER_ONLY=1 NDEBUG)
+  target_include_directories(microimpact_lib PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIRS})
+else()
+  target_link_libraries(microimpact_lib PRIVATE PkgConfig::TOMLPLUSPLUS)
+endif()
 set_target_properties(microimpact_lib PROPERTIES OUTPUT_NAME microimpact)
 # Where `microimpact reproduce` finds the paper's cases when not told otherwise.
 target_compile_definitions(microimpact_lib PRIVATE

@@ -183,7 +183,35 @@ std::string_view to_string(AdhesionLaw law) {
     return "plastic-core";
 }
 
+namespace {
+
+// Case files are ASCII outside comments. Checked before toml++ sees the text: its 3.3 parser
+// reaches __builtin_unreachable on some non-ASCII characters where it expects whitespace or a
+// value (found by fuzz/fuzz_case_reader on `n_points=\u035b`), which is undefined behaviour.
+void require_ascii_outside_comments(std::string_view text, const std::string& source) {
+    std::size_t line = 1, column = 1;
+    bool in_comment = false;
+    for (const char ch : text) {
+        const auto byte = static_cast<unsigned char>(ch);
+        if (ch == '\n') {
+            ++line;
+            column = 1;
+            in_comment = false;
+            continue;
+        }
+        if (ch == '#') in_comment = true;
+        if (byte >= 0x80 && !in_comment)
+            throw InputError(fmt::format("{}:{}:{}: non-ASCII character outside a comment (case files "
+                                         "are ASCII; only comments may hold other text)",
+                                         source, line, column));
+        ++column;
+    }
+}
+
+}  // namespace
+
 Case parse_case(std::string_view toml_text, const std::string& source) {
+    require_ascii_outside_comments(toml_text, source);
     toml::table table;
     try {
         table = toml::parse(toml_text, source);
