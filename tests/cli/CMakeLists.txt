@@ -172,6 +172,17 @@ cli_failure(NAME jobs_negative REGEX "--jobs: must be an integer from 0 \\(all c
             COMMAND sweep ${tiny} --jobs -1)
 cli_failure(NAME jobs_not_a_number REGEX "sweep: .*--jobs" COMMAND sweep ${tiny} --jobs many)
 
+# ---- inputs that must not hang or crash ----------------------------------------------
+cli_failure(NAME truncated_number REGEX ".*truncated_number.toml:2:[0-9]+: TOML syntax error: .*floating-point"
+            COMMAND run ${DATA}/truncated_number.toml --v0 1)
+cli_failure(NAME truncated_string REGEX ".*truncated_string.toml:3:[0-9]+: TOML syntax error: .*string"
+            COMMAND run ${DATA}/truncated_string.toml --v0 1)
+cli_failure(NAME case_is_dev_zero REGEX "/dev/zero: cannot read: larger than [0-9]+ bytes, not a case file$"
+            COMMAND run /dev/zero --v0 1)
+# A budget too small to finish: the outcome is unfinished and there is no COR, never a number.
+cli_output(NAME unfinished_has_no_cor REGEX "\"cor\": null,\n  \"outcome\": \"unfinished\""
+           COMMAND run ${DATA}/tiny_budget.toml --v0 1 --json)
+
 # ---- outputs that cannot be written ----------------------------------------------------
 cli_failure(NAME out_is_directory REGEX ".*/out: cannot write: is a directory$" COMMAND sweep ${tiny} --out ${OUT})
 cli_failure(NAME out_missing_directory REGEX ".*/no_such_dir/x.csv: cannot write: directory .*/no_such_dir does not exist$"
@@ -183,6 +194,10 @@ cli_failure(NAME trace_dev_full REGEX "/dev/full: cannot write: No space left on
 cli_failure(NAME thresholds_dev_full REGEX "/dev/full: cannot write: No space left on device$"
             COMMAND thresholds ${tiny} --json --out /dev/full)
 cli_failure(NAME empty_out_name REGEX "sweep: --out: .*missing" COMMAND sweep ${tiny} "--out=")
+cli_failure(NAME out_unwritable_directory REGEX "/proc/microimpact.csv: cannot write: "
+            NO_FILE /proc/microimpact.csv COMMAND sweep ${tiny} --out /proc/microimpact.csv)
+cli_failure(NAME reproduce_out_unwritable REGEX "/proc/microimpact-repro/curves: cannot create the directory"
+            COMMAND reproduce --no-figures --out /proc/microimpact-repro)
 # Standard output is checked too.
 add_test(NAME cli.stdout_dev_full
          COMMAND ${CMAKE_COMMAND} "-DCMD=sh;-c;exec \"$0\" sweep \"$1\" > /dev/full;${MI};${tiny}" -DEXPECT_RC=2
