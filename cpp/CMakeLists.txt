@@ -14,6 +14,7 @@ add_library(microimpact_lib
   src/impact.cpp
   src/reference_integrator.cpp
   src/adaptive_integrator.cpp
+  src/parallel.cpp
   src/sweep.cpp
   src/thresholds.cpp
   src/output.cpp

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <iostream>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <system_error>
@@ -20,6 +21,7 @@
 #include "microimpact/material.hpp"
 #include "microimpact/output.hpp"
 #include "microimpact/paper.hpp"
+#include "microimpact/parallel.hpp"
 #include "microimpact/reference_integrator.hpp"
 #include "microimpact/sweep.hpp"
 #include "microimpact/thresholds.hpp"
@@ -86,32 +88,30 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// Progress on stderr: on a terminal one line rewritten in place, otherwise one finished line
-// per case (logs stay readable); nothing when disabled.
+// Progress on stderr: one finished line per case, "[k/N] case: what", in the order cases
+// finish; on a terminal a live status line too, while only one case runs at a time.
+// Nothing when disabled. Safe to call from the workers of parallel_for.
 class ProgressLine {
 public:
-    ProgressLine(bool enabled, std::size_t total)
-        : enabled_(enabled), tty_(enabled && ::isatty(STDERR_FILENO) == 1), total_(total) {}
+    ProgressLine(bool enabled, std::size_t total, bool one_at_a_time)
+        : enabled_(enabled), tty_(enabled && ::isatty(STDERR_FILENO) == 1), live_(tty_ && one_at_a_time),
+          total_(total) {}
 
-    void begin(const std::string& name) {
-        ++index_;
-        name_ = name;
-        status("started");
+    void status(const std::string& name, const std::string& what) {
+        if (!live_) return;
+        const std::lock_guard lock(mutex_);
+        std::cerr << '\r' << pad(fmt::format("[{}/{}] {}: {}", done_ + 1, total_, name, what)) << std::flush;
     }
-    void status(const std::string& what) {
-        if (!tty_) return;
-        std::cerr << '\r' << pad(fmt::format("{}: {}", prefix(), what)) << std::flush;
-    }
-    void done(const std::string& what) {
+    void done(const std::string& name, const std::string& what) {
         if (!enabled_) return;
-        const std::string line = fmt::format("{}: {}", prefix(), what);
+        const std::lock_guard lock(mutex_);
+        const std::string line = fmt::format("[{}/{}] {}: {}", ++done_, total_, name, what);
         if (tty_) std::cerr << '\r' << pad(line) << '\n';
         else std::cerr << line << '\n';
         std::cerr << std::flush;
     }
 
 private:
-    std::string prefix() const { return fmt::format("[{}/{}] {}", index_, total_, name_); }
     // Overwrites whatever the previous status left on the line.
     std::string pad(std::string s) {
         const std::size_t width = s.size();
@@ -119,10 +119,10 @@ private:
         last_width_ = width;
         return s;
     }
-    bool enabled_, tty_;
-    std::size_t total_, index_ = 0;
-    std::string name_;
+    bool enabled_, tty_, live_;
+    std::size_t total_, done_ = 0;
     std::size_t last_width_ = 0;
+    std::mutex mutex_;
 };
 
 // `# microimpact reproduce`, the case file and the derived constants, as `microimpact sweep`
@@ -134,19 +134,19 @@ void write_head(std::ostream& out, const CaseFile& file, const Material& mat) {
 
 Curve compute_curve(const CaseFile& file, const fs::path& curves_dir, unsigned jobs, ProgressLine& progress) {
     const auto start = std::chrono::steady_clock::now();
-    progress.begin(file.name);
+    progress.status(file.name, "started");
     Curve curve{file, read_case_file(file.path.string()), {}, {}, {}, {}};
     curve.mat = derive_material(curve.c, file.path.string());
     check_velocity(curve.mat, curve.c.v_max, file.path.string(), "v_max");
     const std::vector<double> v0s = velocity_grid(curve.c.v_min, curve.c.v_max, curve.c.n_points);
     curve.grid = run_sweep(curve.mat, v0s, jobs, [&](std::size_t done, std::size_t total) {
-        progress.status(fmt::format("{}/{} impacts", done, total));
+        progress.status(file.name, fmt::format("{}/{} impacts", done, total));
     });
     write_file_atomically(curves_dir / (file.name + ".csv"), [&](std::ostream& out) {
         write_head(out, file, curve.mat);
         write_impact_csv(out, curve.grid);
     });
-    progress.status("threshold search");
+    progress.status(file.name, "threshold search");
     curve.thresholds = find_thresholds(curve.mat, curve.grid);
     write_file_atomically(curves_dir / (file.name + ".thresholds.csv"), [&](std::ostream& out) {
         write_head(out, file, curve.mat);
@@ -160,7 +160,7 @@ Curve compute_curve(const CaseFile& file, const fs::path& curves_dir, unsigned j
         }
         curve.at_table_velocities[i] = simulate_impact(curve.mat, table_velocities[i]);
     }
-    progress.done(fmt::format("{} impacts, {:.1f} s", curve.grid.size(), seconds_since(start)));
+    progress.done(file.name, fmt::format("{} impacts, {:.1f} s", curve.grid.size(), seconds_since(start)));
     return curve;
 }
 
@@ -179,7 +179,7 @@ private:
 
 Trajectory compute_trajectory(const CaseFile& file, const fs::path& dir, ProgressLine& progress) {
     const auto start = std::chrono::steady_clock::now();
-    progress.begin(file.name);
+    progress.status(file.name, "started");
     Trajectory traj{file, read_case_file(file.path.string()), {}, {}, {}};
     if (!traj.c.v0)
         throw InputError(fmt::format("{}: v0: not set (a trajectory case needs its impact velocity)",
@@ -197,7 +197,7 @@ Trajectory compute_trajectory(const CaseFile& file, const fs::path& dir, Progres
         write_head(out, file, traj.mat);
         write_impact_csv(out, {traj.report});
     });
-    progress.done(fmt::format("1 impact ({}), {} steps, {:.1f} s", to_string(traj.report.outcome),
+    progress.done(file.name, fmt::format("1 impact ({}), {} steps, {:.1f} s", to_string(traj.report.outcome),
                               traj.report.steps, seconds_since(start)));
     return traj;
 }
@@ -330,9 +330,17 @@ void reproduce(const ReproduceOptions& options) {
                    figures_dir = out_dir / "figures";
     for (const fs::path& d : {curves_dir, traj_dir, figures_dir}) make_directory(d);
 
-    ProgressLine progress(options.progress, cor_files.size() + traj_files.size());
+    // The curves run side by side, one per core, each sweep and threshold search serial
+    // inside: the threshold searches (bisections, one impact after the other) are then
+    // parallel too. Results are identical to a serial run (tests/figures compare them).
+    const bool one_at_a_time = resolve_jobs(options.jobs, cor_files.size()) == 1;
+    ProgressLine progress(options.progress, cor_files.size() + traj_files.size(), one_at_a_time);
+    std::vector<std::optional<Curve>> computed(cor_files.size());
+    parallel_for(cor_files.size(), options.jobs, [&](std::size_t i) {
+        computed[i] = compute_curve(cor_files[i], curves_dir, 1, progress);
+    });
     std::map<std::string, Curve> curves;
-    for (const CaseFile& f : cor_files) curves.emplace(f.name, compute_curve(f, curves_dir, options.jobs, progress));
+    for (std::size_t i = 0; i < cor_files.size(); ++i) curves.emplace(cor_files[i].name, std::move(*computed[i]));
     std::map<std::string, Trajectory> trajectories;
     for (const CaseFile& f : traj_files) trajectories.emplace(f.name, compute_trajectory(f, traj_dir, progress));
 
@@ -343,6 +351,7 @@ void reproduce(const ReproduceOptions& options) {
     write_file_atomically(out_dir / "thresholds.md",
                           [&](std::ostream& out) { write_thresholds_table_md(out, ordered); });
 
+    std::vector<std::string> drawn;  // figures whose scripts and numbers are written
     for (const FigureSpec& fig : paper_figures()) {
         std::vector<FigureFile> files;
         bool complete = true;
@@ -372,12 +381,20 @@ void reproduce(const ReproduceOptions& options) {
         if (!complete) continue;
         for (const FigureFile& f : files)
             write_file_atomically(figures_dir / f.name, [&](std::ostream& out) { out << f.text; });
-        if (options.figures) {
-            if (options.progress) std::cerr << fmt::format("figure {}: gnuplot\n", fig.name) << std::flush;
-            for (const std::string& w : run_gnuplot(gnuplot, figures_dir, fig.name))
-                std::cerr << fmt::format("microimpact: {}: gnuplot {}\n", fig.name, w);
-        }
+        drawn.push_back(fig.name);
     }
+    if (!options.figures) return;
+
+    // One gnuplot process per figure, side by side; each draws into a folder of its own.
+    std::vector<std::vector<std::string>> warnings(drawn.size());
+    parallel_for(drawn.size(), options.jobs, [&](std::size_t i) {
+        warnings[i] = run_gnuplot(gnuplot, figures_dir, drawn[i]);
+    });
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+        if (options.progress) std::cerr << fmt::format("figure {}: drawn by gnuplot\n", drawn[i]);
+        for (const std::string& w : warnings[i]) std::cerr << fmt::format("microimpact: {}: gnuplot {}\n", drawn[i], w);
+    }
+    std::cerr << std::flush;
 }
 
 }  // namespace microimpact
