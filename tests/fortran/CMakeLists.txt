@@ -60,33 +60,19 @@ foreach(entry IN LISTS bad_decks)
 endforeach()
 
 # Bad command lines and unwritable outputs fail the same way.
+# fortran_bad_cli(<name> <stderr regex> <arguments of microimpact_f90>...)
+function(fortran_bad_cli name regex)
+  add_test(NAME fortran.bad_cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};${ARGN}" -DEXPECT_RC=2 "-DEXPECT_REGEX=${regex}"
+                   "-DNO_FILES=${OUT}/x.txt" -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+  set_tests_properties(fortran.bad_cli.${name} PROPERTIES LABELS "fortran")
+endfunction()
 set(good_deck ${MICROIMPACT_DECKS_DIR}/cor_elastic_d000.nml)
-add_test(NAME fortran.bad_cli.unknown_mode
-         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};sweeep;${good_deck};${OUT}/x.txt" -DEXPECT_RC=2
-                 "-DEXPECT_REGEX=unknown mode \"sweeep\"" "-DNO_FILES=${OUT}/x.txt"
-                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
-add_test(NAME fortran.bad_cli.v0_not_a_number
-         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};run;${good_deck};fast;${OUT}/x.txt" -DEXPECT_RC=2
-                 "-DEXPECT_REGEX=V0: not a number: \"fast\"" "-DNO_FILES=${OUT}/x.txt"
-                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
-add_test(NAME fortran.bad_cli.v0_negative
-         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};run;${good_deck};-1;${OUT}/x.txt" -DEXPECT_RC=2
-                 "-DEXPECT_REGEX=V0: must be a finite number > 0" "-DNO_FILES=${OUT}/x.txt"
-                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
-add_test(NAME fortran.bad_cli.v0_absent_from_deck
-         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};run;${good_deck};-;${OUT}/x.txt" -DEXPECT_RC=2
-                 "-DEXPECT_REGEX=v0: not set in the deck" "-DNO_FILES=${OUT}/x.txt"
-                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
-add_test(NAME fortran.bad_cli.missing_deck
-         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};sweep;${OUT}/no_such.nml;${OUT}/x.txt" -DEXPECT_RC=2
-                 "-DEXPECT_REGEX=no_such.nml: cannot open" "-DNO_FILES=${OUT}/x.txt"
-                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
-add_test(NAME fortran.bad_cli.unwritable_output
-         COMMAND ${CMAKE_COMMAND} "-DCMD=${F90};sweep;${good_deck};${OUT}/no_such_dir/x.txt"
-                 -DEXPECT_RC=2 "-DEXPECT_REGEX=no_such_dir/x.txt: cannot write"
-                 -P ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+fortran_bad_cli(unknown_mode "unknown mode \"sweeep\"" sweeep ${good_deck} ${OUT}/x.txt)
+fortran_bad_cli(v0_not_a_number "V0: not a number: \"fast\"" run ${good_deck} fast ${OUT}/x.txt)
+fortran_bad_cli(v0_negative "V0: must be a finite number > 0" run ${good_deck} -1 ${OUT}/x.txt)
+fortran_bad_cli(v0_absent_from_deck "v0: not set in the deck" run ${good_deck} - ${OUT}/x.txt)
+fortran_bad_cli(missing_deck "no_such.nml: cannot open" sweep ${OUT}/no_such.nml ${OUT}/x.txt)
+fortran_bad_cli(unwritable_output "no_such_dir/x.txt: cannot write" sweep ${good_deck} ${OUT}/no_such_dir/x.txt)
 # Not tested: a write error after a successful open (disk full). libgfortran does not report
 # ENOSPC on /dev/full through iostat, so the reference cannot promise it; the C++ program does.
-set_tests_properties(fortran.bad_cli.unknown_mode fortran.bad_cli.v0_not_a_number
-  fortran.bad_cli.v0_negative fortran.bad_cli.v0_absent_from_deck fortran.bad_cli.missing_deck
-  fortran.bad_cli.unwritable_output PROPERTIES LABELS "fortran")
