@@ -185,33 +185,36 @@ std::string_view to_string(AdhesionLaw law) {
 
 namespace {
 
-// Case files are ASCII outside comments. Checked before toml++ sees the text: its 3.3 parser
-// reaches __builtin_unreachable on some non-ASCII characters where it expects whitespace or a
-// value (found by fuzz/fuzz_case_reader on `n_points=\u035b`), which is undefined behaviour.
-void require_ascii_outside_comments(std::string_view text, const std::string& source) {
-    std::size_t line = 1, column = 1;
-    bool in_comment = false;
-    for (const char ch : text) {
-        const auto byte = static_cast<unsigned char>(ch);
-        if (ch == '\n') {
-            ++line;
-            column = 1;
-            in_comment = false;
-            continue;
-        }
-        if (ch == '#') in_comment = true;
-        if (byte >= 0x80 && !in_comment)
-            throw InputError(fmt::format("{}:{}:{}: non-ASCII character outside a comment (case files "
-                                         "are ASCII; only comments may hold other text)",
-                                         source, line, column));
-        ++column;
+// Case files are ASCII except on comment lines. Checked before toml++ sees the text: its 3.3
+// parser reaches __builtin_unreachable on some non-ASCII characters where it expects
+// whitespace, a value or string content (found by fuzz/fuzz_case_reader, e.g. on
+// `n_points=\u035b`), which is undefined behaviour. Multi-line strings are refused too: a case
+// file has no use for them, and without them a line starting with `#` is surely a comment.
+void require_ascii_outside_comment_lines(std::string_view text, const std::string& source) {
+    std::size_t line_no = 0;
+    for (std::size_t start = 0; start <= text.size();) {
+        const std::size_t end = std::min(text.find('\n', start), text.size());
+        const std::string_view line = text.substr(start, end - start);
+        ++line_no;
+        start = end + 1;
+        const std::size_t first = line.find_first_not_of(" \t");
+        if (first != std::string_view::npos && line[first] == '#') continue;
+        for (const std::string_view quotes : {R"(""")", "'''"})
+            if (const std::size_t at = line.find(quotes); at != std::string_view::npos)
+                throw InputError(fmt::format("{}:{}:{}: multi-line strings are not allowed in a case file",
+                                             source, line_no, at + 1));
+        for (std::size_t i = 0; i < line.size(); ++i)
+            if (static_cast<unsigned char>(line[i]) >= 0x80)
+                throw InputError(fmt::format("{}:{}:{}: non-ASCII character (case files are ASCII; only "
+                                             "comment lines, starting with #, may hold other text)",
+                                             source, line_no, i + 1));
     }
 }
 
 }  // namespace
 
 Case parse_case(std::string_view toml_text, const std::string& source) {
-    require_ascii_outside_comments(toml_text, source);
+    require_ascii_outside_comment_lines(toml_text, source);
     toml::table table;
     try {
         table = toml::parse(toml_text, source);

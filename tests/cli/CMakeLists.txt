@@ -39,10 +39,12 @@ set(bad_files
   "duplicate_key|.*duplicate_key.toml:3:[0-9]+: TOML syntax error: .*'radius'"
   "table|.*table.toml:2:[0-9]+: particle: a table is not allowed"
   "array|.*array.toml:1:1: yield_strength: an array is not allowed"
-  "binary_junk|.*binary_junk.toml:1:[0-9]+: non-ASCII character outside a comment"
+  "binary_junk|.*binary_junk.toml:1:[0-9]+: non-ASCII character \\(case files are ASCII"
   # Found by fuzz/fuzz_case_reader: a debug assertion and undefined behaviour in toml++ 3.3.
   "fuzz_bracket_equals|.*fuzz_bracket_equals.toml:1:2: TOML syntax error: "
-  "fuzz_non_ascii_value|.*fuzz_non_ascii_value.toml:1:10: non-ASCII character outside a comment")
+  "fuzz_non_ascii_value|.*fuzz_non_ascii_value.toml:1:10: non-ASCII character \\(case files are ASCII"
+  "fuzz_hash_in_string|.*fuzz_hash_in_string.toml:2:61: multi-line strings are not allowed"
+  "fuzz_multiline_string|.*fuzz_multiline_string.toml:1:1: multi-line strings are not allowed")
 foreach(entry IN LISTS bad_files)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
