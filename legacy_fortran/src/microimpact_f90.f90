@@ -156,7 +156,11 @@ contains
     integer, intent(in) :: ios_write
     integer :: ios_close
     if (ios_write /= 0) then
-      close(unit, status='delete', iostat=ios_close)
+      if (is_device(path)) then
+        close(unit, iostat=ios_close)
+      else
+        close(unit, status='delete', iostat=ios_close)
+      end if
       call fail(path//': write failed')
     end if
     flush(unit, iostat=ios_close)
@@ -167,9 +171,17 @@ contains
     end if
   end subroutine close_output
 
+  ! Standard Fortran cannot tell a device from a file; never delete one (as root, deleting
+  ! /dev/full would remove the device node).
+  logical function is_device(path)
+    character(len=*), intent(in) :: path
+    is_device = (index(path, '/dev/') == 1)
+  end function is_device
+
   subroutine delete_file(path)
     character(len=*), intent(in) :: path
     integer :: du, ios_del
+    if (is_device(path)) return
     open(newunit=du, file=path, status='old', iostat=ios_del)
     if (ios_del == 0) close(du, status='delete', iostat=ios_del)
   end subroutine delete_file
