@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
-# Install the Debian 12 packages microimpact builds and runs with, if any is missing.
+# Install the Debian 12 packages microimpact builds and runs with, if any is missing
+# (fonts-dejavu-core: the font the figures name, so their text renders on a bare machine).
 set -euo pipefail
 packages=(cmake make g++ gfortran pkg-config
           libgsl-dev libboost-test-dev libtomlplusplus-dev libcli11-dev libfmt-dev
-          libbenchmark-dev gnuplot-nox)
+          libbenchmark-dev gnuplot-nox fonts-dejavu-core)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
