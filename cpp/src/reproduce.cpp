@@ -307,6 +307,20 @@ const Data* find_case(const std::map<std::string, Data>& computed, const FigureS
     return &it->second;
 }
 
+// The data of every curve of a figure, or nothing when one of its cases is missing (skipped
+// with a warning by find_case).
+template <class Data, class Computed, class Make>
+std::optional<std::vector<Data>> figure_data(const std::map<std::string, Computed>& computed, const FigureSpec& fig,
+                                             const fs::path& cases_dir, const Make& make) {
+    std::vector<Data> data;
+    for (const FigureCurve& fc : fig.curves) {
+        const Computed* c = find_case(computed, fig, fc, cases_dir);
+        if (!c) return std::nullopt;
+        data.push_back(make(fc, *c));
+    }
+    return data;
+}
+
 }  // namespace
 
 void reproduce(const ReproduceOptions& options) {
@@ -356,27 +370,17 @@ void reproduce(const ReproduceOptions& options) {
         std::vector<FigureFile> files;
         bool complete = true;
         if (fig.kind == FigureKind::cor) {
-            std::vector<CorCurveData> data;
-            for (const FigureCurve& fc : fig.curves) {
-                const Curve* k = find_case(curves, fig, fc, cases_dir);
-                if (!k) {
-                    complete = false;
-                    break;
-                }
-                data.push_back({fc, k->grid, k->thresholds});
-            }
-            if (complete) files = cor_figure_files(fig, data);
+            const auto data = figure_data<CorCurveData>(curves, fig, cases_dir, [](const FigureCurve& fc, const Curve& k) {
+                return CorCurveData{fc, k.grid, k.thresholds};
+            });
+            complete = data.has_value();
+            if (complete) files = cor_figure_files(fig, *data);
         } else {
-            std::vector<TrajectoryData> data;
-            for (const FigureCurve& fc : fig.curves) {
-                const Trajectory* t = find_case(trajectories, fig, fc, cases_dir);
-                if (!t) {
-                    complete = false;
-                    break;
-                }
-                data.push_back({fc, t->mat, t->report, t->rows});
-            }
-            if (complete) files = trajectory_figure_files(fig, data);
+            const auto data = figure_data<TrajectoryData>(
+                trajectories, fig, cases_dir,
+                [](const FigureCurve& fc, const Trajectory& t) { return TrajectoryData{fc, t.mat, t.report, t.rows}; });
+            complete = data.has_value();
+            if (complete) files = trajectory_figure_files(fig, *data);
         }
         if (!complete) continue;
         for (const FigureFile& f : files)
