@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(microimpact VERSION 0.1.0
+project(microimpact VERSION 0.2.0
         DESCRIPTION "Normal impact of adhesive elastic-plastic micro-particles"
         LANGUAGES C CXX)
 
@@ -23,21 +23,24 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 
-# Bit-close means identical floating-point code on both compilers: -O2, no contraction into
-# FMA, no fast-math, no -march=native. These come after any build-type flags, so they win.
-set(MICROIMPACT_FP_FLAGS -O2 -ffp-contract=off -fno-fast-math)
-add_compile_options(
-  "$<$<COMPILE_LANGUAGE:CXX>:${MICROIMPACT_FP_FLAGS};-Wall;-Wextra;-Wpedantic>"
-  "$<$<COMPILE_LANGUAGE:Fortran>:${MICROIMPACT_FP_FLAGS};-std=f2008;-Wall;-fimplicit-none>")
+include(cmake/numerics.cmake)
+
 if(MICROIMPACT_SANITIZE)
   add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=address,undefined;-fno-omit-frame-pointer;-fno-sanitize-recover=all>")
   add_link_options("$<$<LINK_LANGUAGE:CXX>:-fsanitize=address,undefined>")
 endif()
-
 if(MICROIMPACT_FUZZ)
   # Coverage instrumentation for the library too, so the fuzzer sees the reader's branches.
   add_compile_options("$<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link>")
 endif()
+
+# Third-party libraries, found once for every layer.
+find_package(PkgConfig REQUIRED)
+find_package(GSL REQUIRED)
+find_package(Threads REQUIRED)
+pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(fmt REQUIRED)
 
 enable_testing()
 
@@ -62,3 +65,5 @@ endif()
 if(MICROIMPACT_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+include(cmake/install.cmake)

@@ -5,18 +5,18 @@
 
 #include <string>
 
-#include "microimpact/adaptive_integrator.hpp"
-#include "microimpact/material.hpp"
-#include "microimpact/reference_integrator.hpp"
+#include "microimpact/core/adaptive_integrator.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/kernels/material.hpp"
 
 namespace {
 
 using namespace microimpact;
 
 Material paper_material(bool plastic) {
-    Case c;
-    if (plastic) c.yield_strength = 500e6;
-    return derive_material(c);
+    MaterialParameters p;
+    if (plastic) p.yield_strength = 500e6;
+    return derive_material(p);
 }
 
 template <bool Adaptive>

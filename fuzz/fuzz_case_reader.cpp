@@ -7,15 +7,20 @@
 #include <string>
 #include <string_view>
 
-#include "microimpact/case.hpp"
-#include "microimpact/material.hpp"
+#include "microimpact/io/case_file.hpp"
+#include "microimpact/io/messages.hpp"
+#include "microimpact/kernels/material.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     try {
         const microimpact::Case c = microimpact::parse_case(text, "fuzz.toml");
-        microimpact::validate_case(c, "fuzz.toml");  // accepted cases stay valid
-        (void)microimpact::derive_material(c, "fuzz.toml");
+        microimpact::validate_case(c);  // accepted cases stay valid
+        try {
+            (void)microimpact::derive_material(c.material);
+        } catch (const microimpact::ParameterError& e) {
+            throw microimpact::input_error(e, "fuzz.toml");
+        }
     } catch (const microimpact::InputError& e) {
         const std::string_view message = e.what();
         if (message.empty() || message.find('\n') != std::string_view::npos) std::abort();

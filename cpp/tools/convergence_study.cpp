@@ -17,10 +17,10 @@
 
 #include <fmt/format.h>
 
-#include "microimpact/adaptive_integrator.hpp"
-#include "microimpact/case.hpp"
-#include "microimpact/material.hpp"
-#include "microimpact/reference_integrator.hpp"
+#include "microimpact/core/adaptive_integrator.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/io/case_file.hpp"
+#include "microimpact/kernels/material.hpp"
 
 namespace mi = microimpact;
 
@@ -29,6 +29,7 @@ namespace {
 constexpr double target = 1e-6;           // COR accuracy asked of the adaptive mode
 constexpr double converged_tol = 1e-13;   // rel_tol of the converged value
 constexpr double fixed_tol = 1e-6;        // the one tolerance for every case of table 2
+// A selection of the curves of cases/ (elastic and plastic, undamped and damped, both laws).
 const std::vector<std::string> case_names = {
     "cor_elastic_d000", "cor_elastic_d035", "cor_pf150_d000",
     "cor_pf500_d000",   "cor_pf500_d035",   "cor_pf300_d000_plastic_core"};
@@ -153,15 +154,15 @@ int main(int argc, char** argv) {
         for (const std::string& name : case_names) {
             const std::string path = dir + "/" + name + ".toml";
             const mi::Case c = mi::read_case_file(path);
-            const mi::Material mat = mi::derive_material(c, path);
+            const mi::Material mat = mi::derive_material(c.material);
             for (const double v0 : velocities) {
                 Row row{name, v0, mi::Outcome::unfinished, {}, adaptive(mat, v0, converged_tol)};
                 row.outcome = row.conv.outcome;
                 for (const int k : refinements) {
-                    mi::Case ck = c;
-                    ck.n_hertz *= k;
-                    ck.n_gap *= k;
-                    row.ref.push_back(mi::simulate_impact(mi::derive_material(ck, path), v0));
+                    mi::ReferenceOptions refined = c.reference;
+                    refined.n_hertz *= k;
+                    refined.n_gap *= k;
+                    row.ref.push_back(mi::simulate_impact(mat, v0, refined));
                 }
                 rows.push_back(std::move(row));
                 mats.push_back(mat);

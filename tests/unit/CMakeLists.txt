@@ -10,8 +10,10 @@ foreach(source IN LISTS unit_sources)
   get_filename_component(stem ${source} NAME_WE)
   string(REGEX REPLACE "^test_" "" name ${stem})
   add_executable(unit_${name} ${source})
-  target_link_libraries(unit_${name} PRIVATE microimpact_lib Boost::unit_test_framework)
-  target_compile_definitions(unit_${name} PRIVATE BOOST_TEST_DYN_LINK)
+  target_link_libraries(unit_${name} PRIVATE microimpact_io Boost::unit_test_framework microimpact_numerics microimpact_warnings)
+  target_compile_definitions(unit_${name} PRIVATE BOOST_TEST_DYN_LINK
+                             MICROIMPACT_CASES_DIR="${MICROIMPACT_CASES_DIR}")
+  target_include_directories(unit_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   # --log_level=message: the measured errors (BOOST_TEST_MESSAGE) appear in `ctest -V`.
   add_test(NAME unit.${name} COMMAND unit_${name} --log_level=message --report_level=short)
   set_tests_properties(unit.${name} PROPERTIES LABELS "unit" TIMEOUT 300)

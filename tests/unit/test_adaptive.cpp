@@ -15,11 +15,12 @@
 #include <string>
 #include <vector>
 
-#include "microimpact/adaptive_integrator.hpp"
-#include "microimpact/case.hpp"
-#include "microimpact/material.hpp"
-#include "microimpact/reference_integrator.hpp"
-#include "microimpact/sweep.hpp"
+#include "microimpact/core/adaptive_integrator.hpp"
+#include "microimpact/io/case_file.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/core/sweep.hpp"
+#include "microimpact_test/support.hpp"
 
 namespace bdata = boost::unit_test::data;
 namespace fs = std::filesystem;
@@ -27,23 +28,9 @@ using namespace microimpact;
 
 namespace {
 
-// cases/ of the source tree, found from this file (CMake compiles it by absolute path).
-fs::path cases_dir() { return fs::path(__FILE__).parent_path().parent_path().parent_path() / "cases"; }
+using test::paper_curves;
 
-// The paper's COR curves: cases/cor_*.toml, by file name.
-std::vector<std::string> paper_curves() {
-    std::vector<std::string> names;
-    for (const auto& entry : fs::directory_iterator(cases_dir())) {
-        const std::string name = entry.path().filename().string();
-        if (name.starts_with("cor_") && name.ends_with(".toml")) names.push_back(name);
-    }
-    std::sort(names.begin(), names.end());
-    return names;
-}
-
-Material curve_material(const std::string& name) {
-    return derive_material(read_case_file((cases_dir() / name).string()), name);
-}
+Material curve_material(const std::string& name) { return test::material_of(test::paper_case(name)); }
 
 std::string outcome_name(Outcome o) { return std::string(to_string(o)); }
 
@@ -54,11 +41,11 @@ struct Sample {
     ImpactReport ref, ref_below, ref_above;
 };
 std::vector<Sample> samples(const Case& c, const Material& mat) {
-    const std::vector<double> grid = velocity_grid(c.v_min, c.v_max, c.n_points);
+    const std::vector<double> grid = velocity_grid(c.grid);
     std::vector<Sample> out;
     for (std::size_t i = 7; i + 1 < grid.size(); i += 15)
-        out.push_back({grid[i], simulate_impact(mat, grid[i]), simulate_impact(mat, grid[i - 1]),
-                       simulate_impact(mat, grid[i + 1])});
+        out.push_back({grid[i], simulate_impact(mat, grid[i], c.reference),
+                       simulate_impact(mat, grid[i - 1], c.reference), simulate_impact(mat, grid[i + 1], c.reference)});
     return out;
 }
 
@@ -79,8 +66,8 @@ bool away_from_thresholds(const Sample& s) {
 // compared: at most 3.5e-5 on the damped curves (where the reference's d^0.25 start and end
 // of contact limit it to order 1.25), 1.1e-6 on the undamped ones.
 BOOST_DATA_TEST_CASE(cor_agrees_with_reference_on_paper_curves, bdata::make(paper_curves()), name) {
-    const Case c = read_case_file((cases_dir() / name).string());
-    const Material mat = derive_material(c, name);
+    const Case c = test::paper_case(name);
+    const Material mat = test::material_of(c);
     int compared = 0, rebounds = 0;
     for (const Sample& s : samples(c, mat)) {
         if (!away_from_thresholds(s)) {
@@ -109,13 +96,13 @@ BOOST_DATA_TEST_CASE(cor_agrees_with_reference_on_paper_curves, bdata::make(pape
 // a state component) equals the loop area of branches A, B, C for the reached history.
 // Measured: at most 2e-11 E_in at the default tolerance.
 BOOST_DATA_TEST_CASE(energy_budget_closes, bdata::make(paper_curves()), name) {
-    const Case c = read_case_file((cases_dir() / name).string());
-    const Material mat = derive_material(c, name);
+    const Case c = test::paper_case(name);
+    const Material mat = test::material_of(c);
     int rebounds = 0;
-    for (const double v0 : velocity_grid(c.v_min, c.v_max, 25)) {
+    for (const double v0 : velocity_grid({c.grid.v_min, c.grid.v_max, 25})) {
         const ImpactReport a = simulate_impact_adaptive(mat, v0);
         BOOST_TEST((a.W_damping >= 0.0), name << ", v0 = " << v0 << ": W_damping " << a.W_damping);
-        if (c.damping == 0.0) BOOST_TEST(a.W_damping == 0.0, name << ", v0 = " << v0);
+        if (c.material.damping == 0.0) BOOST_TEST(a.W_damping == 0.0, name << ", v0 = " << v0);
         if (a.outcome != Outcome::rebound) continue;
         ++rebounds;
         const double gap = std::fabs(*a.W_contact - *a.W_contact_closed_form) / a.E_in;
@@ -133,8 +120,8 @@ const std::vector<double> hertz_velocities = {1e-3, 0.01, 0.3, 1.0, 10.0, 50.0, 
 
 BOOST_DATA_TEST_CASE(pure_hertz_is_exact, bdata::make(hertz_velocities), v0) {
     Case c;
-    c.adhesion_force = 0.0;
-    const Material mat = derive_material(c);
+    c.material.adhesion_force = 0.0;
+    const Material mat = test::material_of(c);
     const ImpactReport a = simulate_impact_adaptive(mat, v0);
     BOOST_TEST_REQUIRE((a.outcome == Outcome::rebound), "v0 = " << v0 << ": " << outcome_name(a.outcome));
     const double h_max = std::pow(5.0 * mat.m * v0 * v0 / (4.0 * mat.k_H), 0.4);
@@ -149,12 +136,12 @@ BOOST_DATA_TEST_CASE(pure_hertz_is_exact, bdata::make(hertz_velocities), v0) {
 }
 
 // Without adhesion and yield the COR of a damped Hertz contact is set by alpha_d alone
-// (MODEL.md section 3 D): the equation of motion scales out v0.
+// (docs/model.md section 3 D): the equation of motion scales out v0.
 BOOST_AUTO_TEST_CASE(damped_hertz_cor_is_independent_of_v0) {
     Case c;
-    c.adhesion_force = 0.0;
-    c.damping = 0.35;
-    const Material mat = derive_material(c);
+    c.material.adhesion_force = 0.0;
+    c.material.damping = 0.35;
+    const Material mat = test::material_of(c);
     const double cor_1 = *simulate_impact_adaptive(mat, 1.0).cor;
     for (const double v0 : {1e-3, 0.05, 10.0, 50.0}) {
         const ImpactReport a = simulate_impact_adaptive(mat, v0);
@@ -170,8 +157,8 @@ BOOST_AUTO_TEST_CASE(damped_hertz_cor_is_independent_of_v0) {
 // reference scheme is only first order here, the force jumping by F_H0 at the exit.
 BOOST_AUTO_TEST_CASE(no_tail_no_loss) {
     Case c;
-    c.tail_eps = 1.0;
-    const Material mat = derive_material(c);
+    c.material.tail_eps = 1.0;
+    const Material mat = test::material_of(c);
     for (const double v0 : {0.01, 0.1, 1.0, 50.0}) {
         const ImpactReport a = simulate_impact_adaptive(mat, v0);
         BOOST_TEST_REQUIRE((a.outcome == Outcome::rebound), "v0 = " << v0);
@@ -190,23 +177,23 @@ BOOST_AUTO_TEST_CASE(no_tail_no_loss) {
 // Bounds: [1.8, 3.2] (order 0.85 .. 1.7), and 8x smaller error after four halvings.
 BOOST_AUTO_TEST_CASE(reference_converges_to_adaptive) {
     Case c;
-    c.damping = 0.35;
+    c.material.damping = 0.35;
     std::vector<double> v0s;
     for (int i = 0; i < 12; ++i) v0s.push_back(0.5 * std::pow(10.0, i / 11.0));
     AdaptiveOptions tight;
     tight.rel_tol = 1e-13;
     std::vector<double> converged;
-    for (const double v0 : v0s) converged.push_back(*simulate_impact_adaptive(derive_material(c), v0, tight).cor);
+    for (const double v0 : v0s) converged.push_back(*simulate_impact_adaptive(test::material_of(c), v0, tight).cor);
 
     std::vector<double> mean_error;
     for (const int k : {1, 2, 4, 8, 16}) {
         Case ck = c;
-        ck.n_hertz *= k;
-        ck.n_gap *= k;
-        const Material mat = derive_material(ck);
+        ck.reference.n_hertz *= k;
+        ck.reference.n_gap *= k;
+        const Material mat = test::material_of(ck);
         double sum = 0.0;
         for (std::size_t i = 0; i < v0s.size(); ++i) {
-            const ImpactReport r = simulate_impact(mat, v0s[i]);
+            const ImpactReport r = simulate_impact(mat, v0s[i], ck.reference);
             BOOST_TEST_REQUIRE((r.outcome == Outcome::rebound), "dt / " << k << ", v0 = " << v0s[i]);
             sum += *r.cor - converged[i];
         }
@@ -235,9 +222,9 @@ struct Point {
 };
 std::ostream& operator<<(std::ostream& os, const Point& p) { return os << p.name << " at " << p.v0 << " m/s"; }
 const std::vector<Point> efficiency_points = {
-    {"cor_elastic_d000.toml", 0.05}, {"cor_elastic_d000.toml", 1.0},  {"cor_elastic_d035.toml", 1.0},
-    {"cor_elastic_d035.toml", 50.0}, {"cor_pf500_d000.toml", 1.0},    {"cor_pf500_d000.toml", 50.0},
-    {"cor_pf500_d035.toml", 1.0},    {"cor_pf150_d000.toml", 50.0},   {"cor_pf300_d000_plastic_core.toml", 1.0}};
+    {"cor_elastic_d000", 0.05}, {"cor_elastic_d000", 1.0},  {"cor_elastic_d035", 1.0},
+    {"cor_elastic_d035", 50.0}, {"cor_pf500_d000", 1.0},    {"cor_pf500_d000", 50.0},
+    {"cor_pf500_d035", 1.0},    {"cor_pf150_d000", 50.0},   {"cor_pf300_d000_plastic_core", 1.0}};
 
 BOOST_DATA_TEST_CASE(adaptive_is_cheaper_at_equal_accuracy, bdata::make(efficiency_points), p) {
     const Material mat = curve_material(p.name);
@@ -259,7 +246,7 @@ BOOST_DATA_TEST_CASE(adaptive_is_cheaper_at_equal_accuracy, bdata::make(efficien
 
 // The lower-order GSL pairs give the same COR (measured: within 1.4e-9 at rel_tol 1e-10).
 BOOST_AUTO_TEST_CASE(other_steppers_agree) {
-    const Material mat = curve_material("cor_pf500_d035.toml");
+    const Material mat = curve_material("cor_pf500_d035");
     AdaptiveOptions o;
     o.rel_tol = 1e-13;
     const double converged = *simulate_impact_adaptive(mat, 1.0, o).cor;
@@ -274,11 +261,11 @@ BOOST_AUTO_TEST_CASE(other_steppers_agree) {
     }
 }
 
-// The budget: mat.max_steps accepted steps, then unfinished with a null COR.
+// The budget: options.max_steps accepted steps, then unfinished with a null COR.
 BOOST_AUTO_TEST_CASE(step_budget_gives_unfinished) {
-    Case c;
-    c.max_steps = 8;
-    const ImpactReport a = simulate_impact_adaptive(derive_material(c), 1.0);
+    AdaptiveOptions o;
+    o.max_steps = 8;
+    const ImpactReport a = simulate_impact_adaptive(test::material_of(Case{}), 1.0, o);
     BOOST_TEST((a.outcome == Outcome::unfinished));
     BOOST_TEST(!a.cor.has_value());
     BOOST_TEST(!a.W_contact.has_value());
@@ -290,7 +277,7 @@ BOOST_AUTO_TEST_CASE(step_budget_gives_unfinished) {
 // Stick: COR exactly 0, no rebound energies; the damped elastic particle at 0.03 m/s sticks
 // (the reference agrees, cases/cor_elastic_d035.toml).
 BOOST_AUTO_TEST_CASE(stick_reports_zero) {
-    const Material mat = curve_material("cor_elastic_d035.toml");
+    const Material mat = curve_material("cor_elastic_d035");
     const ImpactReport r = simulate_impact(mat, 0.03);
     const ImpactReport a = simulate_impact_adaptive(mat, 0.03);
     BOOST_TEST_REQUIRE((r.outcome == Outcome::stick));
@@ -301,7 +288,7 @@ BOOST_AUTO_TEST_CASE(stick_reports_zero) {
 }
 
 BOOST_AUTO_TEST_CASE(bad_arguments_throw) {
-    const Material mat = derive_material(Case{});
+    const Material mat = test::material_of(Case{});
     BOOST_CHECK_THROW(simulate_impact_adaptive(mat, 0.0), std::invalid_argument);
     BOOST_CHECK_THROW(simulate_impact_adaptive(mat, -1.0), std::invalid_argument);
     BOOST_CHECK_THROW(simulate_impact_adaptive(mat, std::nan("")), std::invalid_argument);

@@ -1,4 +1,4 @@
-// The force law of MODEL.md section 3: branch selection, continuity at Y, U and A, the
+// The force law of docs/model.md section 3: branch selection, continuity at Y, U and A, the
 // pull-off jump of the "tomas" law at Y, the tail cut-off and the Tsuji damping term.
 #define BOOST_TEST_MODULE contact_law
 #include <boost/test/unit_test.hpp>
@@ -13,8 +13,9 @@
 #include <ostream>
 #include <vector>
 
-#include "microimpact/contact_law.hpp"
-#include "microimpact/material.hpp"
+#include "microimpact/kernels/contact_law.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "microimpact_test/support.hpp"
 
 namespace bdata = boost::unit_test::data;
 using namespace microimpact;
@@ -31,10 +32,10 @@ constexpr double inf = std::numeric_limits<double>::infinity();
 
 Material material(std::optional<double> p_f, AdhesionLaw law = AdhesionLaw::tomas, double alpha_d = 0.0) {
     Case c;
-    c.yield_strength = p_f;
-    c.adhesion_law = law;
-    c.damping = alpha_d;
-    return derive_material(c);
+    c.material.yield_strength = p_f;
+    c.material.adhesion_law = law;
+    c.material.damping = alpha_d;
+    return test::material_of(c);
 }
 
 // The history after loading from rest straight to h_U (one branch-A evaluation).

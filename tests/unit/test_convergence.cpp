@@ -1,4 +1,4 @@
-// Convergence of the reference scheme (velocity Verlet, MODEL.md section 5) when dt is halved:
+// Convergence of the reference scheme (velocity Verlet, docs/model.md section 5) when dt is halved:
 // n_hertz and n_gap scaled by 2, 4, 8 (and more). Halving n_hertz halves dt exactly (division
 // by a power of two), so step n at scale k and step 2n at scale 2k are the same time.
 //
@@ -16,8 +16,9 @@
 #include <ostream>
 #include <vector>
 
-#include "microimpact/material.hpp"
-#include "microimpact/reference_integrator.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact_test/support.hpp"
 
 namespace bdata = boost::unit_test::data;
 using namespace microimpact;
@@ -45,13 +46,13 @@ struct Run {
 // No adhesion, elastic, damping alpha_d; dt scaled down by k; state at step n1 * k.
 Run run(double alpha_d, int k, std::int64_t n1, double v0 = 1.0) {
     Case c;
-    c.adhesion_force = 0.0;
-    c.damping = alpha_d;
-    c.n_hertz *= k;
-    c.n_gap *= k;
-    const Material mat = derive_material(c);
+    c.material.adhesion_force = 0.0;
+    c.material.damping = alpha_d;
+    c.reference.n_hertz *= k;
+    c.reference.n_gap *= k;
+    const Material mat = test::material_of(c);
     StepProbe probe(n1 * k);
-    const ImpactReport rep = simulate_impact(mat, v0, &probe);
+    const ImpactReport rep = simulate_impact(mat, v0, c.reference, &probe);
     BOOST_TEST_REQUIRE(probe.seen);
     return {probe.h, probe.v, rep.cor};
 }
@@ -114,7 +115,7 @@ BOOST_DATA_TEST_CASE(tsuji_damping_limits_the_order, bdata::make(damped_probes),
 // exit-phase term makes successive differences irregular (5.8e-6, 1.0e-5, 2.2e-6), so no
 // order is asserted per halving; over three halvings the error must shrink at least 8x
 // (measured 14.6x, order 1.29) and at the default dt stay within 3e-5 (measured 2.0e-5
-// relative), the accuracy behind MODEL.md's 1e-4 statement on the COR.
+// relative), the accuracy behind docs/model.md's 1e-4 statement on the COR.
 BOOST_AUTO_TEST_CASE(damped_cor_converges) {
     const double reference = *run(0.35, 128, 1).cor;
     std::vector<double> err;

@@ -1,4 +1,4 @@
-// The energy budget of MODEL.md section 4: the simulated contact work against its closed
+// The energy budget of docs/model.md section 4: the simulated contact work against its closed
 // form on every rebound of every paper curve, the damping work, the closed form against an
 // independent quadrature of the force loop, and the speed lost in the detachment tail.
 #define BOOST_TEST_MODULE energy
@@ -16,49 +16,25 @@
 #include <ostream>
 #include <vector>
 
-#include "microimpact/contact_law.hpp"
-#include "microimpact/impact.hpp"
-#include "microimpact/material.hpp"
-#include "microimpact/reference_integrator.hpp"
-#include "microimpact/sweep.hpp"
+#include "microimpact/kernels/contact_law.hpp"
+#include "microimpact/core/impact_report.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/core/sweep.hpp"
+#include "microimpact_test/support.hpp"
 
 namespace bdata = boost::unit_test::data;
 using namespace microimpact;
 
 namespace {
 
-constexpr double eps = std::numeric_limits<double>::epsilon();
+using test::eps;
 
-// The paper's curves, as in cases/cor_*.toml (absent keys take the MODEL.md defaults).
-struct Curve {
-    const char* name;
-    std::optional<double> p_f;
-    double alpha_d;
-    AdhesionLaw law;
-};
-std::ostream& operator<<(std::ostream& os, const Curve& c) { return os << c.name; }
-
-const std::vector<Curve> paper_curves = {
-    {"cor_elastic_d000", std::nullopt, 0.0, AdhesionLaw::tomas},
-    {"cor_elastic_d015", std::nullopt, 0.15, AdhesionLaw::tomas},
-    {"cor_elastic_d035", std::nullopt, 0.35, AdhesionLaw::tomas},
-    {"cor_pf500_d000", 500e6, 0.0, AdhesionLaw::tomas},
-    {"cor_pf500_d015", 500e6, 0.15, AdhesionLaw::tomas},
-    {"cor_pf500_d035", 500e6, 0.35, AdhesionLaw::tomas},
-    {"cor_pf300_d000", 300e6, 0.0, AdhesionLaw::tomas},
-    {"cor_pf150_d000", 150e6, 0.0, AdhesionLaw::tomas},
-    {"cor_pf500_d000_plastic_core", 500e6, 0.0, AdhesionLaw::plastic_core},
-    {"cor_pf300_d000_plastic_core", 300e6, 0.0, AdhesionLaw::plastic_core},
-    {"cor_pf150_d000_plastic_core", 150e6, 0.0, AdhesionLaw::plastic_core},
-};
-
-Case curve_case(const Curve& curve) {
-    Case c;
-    c.yield_strength = curve.p_f;
-    c.damping = curve.alpha_d;
-    c.adhesion_law = curve.law;
-    return c;
-}
+// The paper's curves: cases/cor_*.toml, by name.
+using Curve = std::string;
+const std::vector<Curve> paper_curves = test::paper_curves();
+Case curve_case(const Curve& curve) { return test::paper_case(curve); }
+bool undamped(const Curve& curve) { return curve_case(curve).material.damping == 0.0; }
 
 // Composite 5-point Gauss-Legendre in long double over [a, b] with n panels.
 long double integrate(const std::function<long double(long double)>& f, long double a, long double b, int n) {
@@ -81,17 +57,17 @@ long double integrate(const std::function<long double(long double)>& f, long dou
 }  // namespace
 
 // Every rebound of the default 120-point sweep: |W_contact - W_contact_closed_form| <= 1e-5 E_in
-// (MODEL.md, with the default dt rule); the damping work is never negative, and exactly zero
+// (docs/model.md section 4.2, with the default dt rule); the damping work is never negative, and exactly zero
 // without damping. Measured worst case over all 11 curves: 1.5e-6 E_in (cor_pf500_d000).
 BOOST_DATA_TEST_CASE(energy_budget_closes, bdata::make(paper_curves), curve) {
     const Case c = curve_case(curve);
-    const Material mat = derive_material(c);
-    const std::vector<ImpactReport> reports = run_sweep(mat, velocity_grid(c.v_min, c.v_max, c.n_points), 2);
+    const Material mat = test::material_of(c);
+    const std::vector<ImpactReport> reports = run_sweep(mat, velocity_grid(c.grid), c.reference, 2);
     double worst = 0.0, worst_v0 = 0.0;
     int rebounds = 0;
     for (const ImpactReport& rep : reports) {
         BOOST_TEST(rep.W_damping >= 0.0, curve << ", v0 = " << rep.v0 << ": W_damping = " << rep.W_damping);
-        if (curve.alpha_d == 0.0) BOOST_TEST(rep.W_damping == 0.0, curve << ", v0 = " << rep.v0);
+        if (c.material.damping == 0.0) BOOST_TEST(rep.W_damping == 0.0, curve << ", v0 = " << rep.v0);
         BOOST_TEST(rep.E_in == 0.5 * mat.m * rep.v0 * rep.v0);
         if (rep.outcome != Outcome::rebound) {
             BOOST_TEST((!rep.E_out && !rep.W_contact && !rep.W_contact_closed_form && !rep.W_plastic &&
@@ -139,14 +115,14 @@ std::ostream& operator<<(std::ostream& os, const LoopCase& c) {
 const std::vector<LoopCase> loop_cases = [] {
     std::vector<LoopCase> v;
     for (const Curve& curve : paper_curves)
-        if (curve.alpha_d == 0.0)
+        if (undamped(curve))
             for (double r : {0.3, 1.001, 3.0, 30.0}) v.push_back({curve, r});
     return v;
 }();
 
 BOOST_DATA_TEST_CASE(closed_form_matches_loop_quadrature, bdata::make(loop_cases), lc) {
-    const Material mat = derive_material(curve_case(lc.curve));
-    const double h_scale = mat.elastic ? derive_material(curve_case(paper_curves[3])).h_Y : mat.h_Y;
+    const Material mat = test::material_of(curve_case(lc.curve));
+    const double h_scale = mat.elastic ? test::material_of(curve_case("cor_pf500_d000")).h_Y : mat.h_Y;
     const ContactHistory hist = advance_history(mat, lc.h_U_over_h_Y * h_scale, initial_history(mat));
     const long double k_H = mat.k_H, h_Y = mat.h_Y, k_P = std::numbers::pi_v<long double> * mat.R * mat.p_f;
     const long double h_U = hist.h_U, h_A = hist.h_A, F_HA = hist.F_HA, F_H0 = mat.F_H0, a0 = mat.a0;
@@ -195,9 +171,10 @@ struct TailCase {
 std::ostream& operator<<(std::ostream& os, const TailCase& c) { return os << c.curve << ", v0 = " << c.v0; }
 
 const std::vector<TailCase> tail_cases = {
-    {paper_curves[0], 0.1}, {paper_curves[0], 1.0}, {paper_curves[0], 10.0}, {paper_curves[0], 50.0},
-    {paper_curves[2], 1.0}, {paper_curves[3], 1.0}, {paper_curves[5], 1.0}, {paper_curves[5], 20.0},
-    {paper_curves[7], 5.0}, {paper_curves[9], 1.0},
+    {"cor_elastic_d000", 0.1}, {"cor_elastic_d000", 1.0}, {"cor_elastic_d000", 10.0},
+    {"cor_elastic_d000", 50.0}, {"cor_elastic_d035", 1.0}, {"cor_pf500_d000", 1.0},
+    {"cor_pf500_d035", 1.0}, {"cor_pf500_d035", 20.0}, {"cor_pf150_d000", 5.0},
+    {"cor_pf300_d000_plastic_core", 1.0},
 };
 
 // Remembers the first step at or beyond A after the first outward move, and the last step.
@@ -217,13 +194,14 @@ private:
 };
 
 BOOST_DATA_TEST_CASE(tail_exit_speed, bdata::make(tail_cases), tc) {
-    const Material mat = derive_material(curve_case(tc.curve));
-    const ImpactReport rep = simulate_impact(mat, tc.v0);
+    const Case c = curve_case(tc.curve);
+    const Material mat = test::material_of(c);
+    const ImpactReport rep = simulate_impact(mat, tc.v0, c.reference);
     BOOST_TEST_REQUIRE((rep.outcome == Outcome::rebound), tc << ": outcome " << to_string(rep.outcome));
     // After the particle has moved out the history no longer changes, so the final h_A is
     // the one of the tail; a second, identical run records the trajectory against it.
     TailProbe probe(rep.hist.h_A);
-    const ImpactReport again = simulate_impact(mat, tc.v0, &probe);
+    const ImpactReport again = simulate_impact(mat, tc.v0, c.reference, &probe);
     BOOST_TEST_REQUIRE(again.steps == rep.steps);
     BOOST_TEST_REQUIRE(probe.at_A.has_value());
     BOOST_TEST(probe.at_A->t == *rep.contact_time);

@@ -9,20 +9,16 @@
 #include <numbers>
 #include <vector>
 
-#include "microimpact/material.hpp"
-#include "microimpact/reference_integrator.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact_test/support.hpp"
 
 namespace bdata = boost::unit_test::data;
 using namespace microimpact;
 
 namespace {
 
-Material hertz_material() {
-    Case c;
-    c.adhesion_force = 0.0;
-    c.damping = 0.0;
-    return derive_material(c);
-}
+Material hertz_material() { return test::material_of(test::hertz_case()); }
 
 // Closed forms, in long double. Energy conservation (1/2) m v^2 + (2/5) k_H h^2.5 = (1/2) m v0^2
 // gives the largest overlap h_U = (5 m v0^2 / (4 k_H))^(2/5) and the speed
@@ -31,7 +27,7 @@ Material hertz_material() {
 //       = 2 (h_U / v0) (2/5) B(2/5, 1/2)          (u = x^2.5)
 //       = 2 sqrt(pi) Gamma(7/5) / Gamma(9/10) (h_U / v0) = 2.94328 h_U / v0.
 // With k_H = (4/3) E_j sqrt(R) this is 2.94328 (15/16)^(2/5) (m^2 / (R E_j^2 v0))^(1/5)
-// = 2.86827 (...)^(1/5): the 2.868 of MODEL.md section 5, rounded by 9e-5.
+// = 2.86827 (...)^(1/5): the 2.868 of docs/model.md section 5, rounded by 9e-5.
 struct HertzClosedForm {
     long double h_U, F_U, t_c;
 };

@@ -1,4 +1,4 @@
-// Derived constants of MODEL.md section 1, recomputed independently: in long double from
+// Derived constants of docs/model.md section 1, recomputed independently: in long double from
 // algebraically different forms, and against literal values worked out by hand.
 #define BOOST_TEST_MODULE material
 #include <boost/test/unit_test.hpp>
@@ -12,8 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "microimpact/case.hpp"
-#include "microimpact/material.hpp"
+#include "microimpact/io/case_file.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "microimpact/io/messages.hpp"
+#include "microimpact_test/support.hpp"
 
 namespace bdata = boost::unit_test::data;
 using namespace microimpact;
@@ -34,8 +36,8 @@ double rel_eps(long double got, long double want) {
 
 Case plastic(double p_f, AdhesionLaw law = AdhesionLaw::tomas) {
     Case c;
-    c.yield_strength = p_f;
-    c.adhesion_law = law;
+    c.material.yield_strength = p_f;
+    c.material.adhesion_law = law;
     return c;
 }
 
@@ -45,9 +47,9 @@ Case plastic(double p_f, AdhesionLaw law = AdhesionLaw::tomas) {
 // = 75e9 / 0.9711 = 77.232004942848316...e9 Pa (long division: 0.9711 * 77.232 = 74.99999...).
 BOOST_AUTO_TEST_CASE(effective_modulus_identical_silica) {
     const Case c;
-    const Material mat = derive_material(c);
-    const long double nu = c.poisson;
-    const long double expected = static_cast<long double>(c.young) / (1.0L - nu * nu);
+    const Material mat = test::material_of(c);
+    const long double nu = c.material.poisson;
+    const long double expected = static_cast<long double>(c.material.young) / (1.0L - nu * nu);
     BOOST_TEST_MESSAGE("E* = " << mat.E_star << " Pa, error " << rel_eps(mat.E_star, expected) << " eps");
     BOOST_TEST(rel_eps(mat.E_star, expected) <= 4.0);
     BOOST_TEST(rel_eps(mat.E_star, 77.232004942848316e9L) <= 4.0);
@@ -59,45 +61,45 @@ BOOST_AUTO_TEST_CASE(effective_modulus_identical_silica) {
 // 2 E1 E2 / (E2 (1 - nu1^2) + E1 (1 - nu2^2)).
 BOOST_AUTO_TEST_CASE(effective_modulus_other_substrate) {
     Case c;
-    c.substrate_young = 400e9;
-    c.substrate_poisson = 0.3;
-    const Material mat = derive_material(c);
-    const long double E1 = c.young, E2 = c.substrate_young, n1 = c.poisson, n2 = c.substrate_poisson;
+    c.material.substrate_young = 400e9;
+    c.material.substrate_poisson = 0.3;
+    const Material mat = test::material_of(c);
+    const long double E1 = c.material.young, E2 = c.material.substrate_young, n1 = c.material.poisson, n2 = c.material.substrate_poisson;
     const long double expected = 2.0L * E1 * E2 / (E2 * (1.0L - n1 * n1) + E1 * (1.0L - n2 * n2));
     BOOST_TEST_MESSAGE("E* (E2 = 400 GPa, nu2 = 0.3) error " << rel_eps(mat.E_star, expected) << " eps");
     BOOST_TEST(rel_eps(mat.E_star, expected) <= 4.0);
 }
 
-// MODEL.md: the substrate takes the particle's elastic constants unless given, also when
+// docs/model.md section 1.1: the substrate takes the particle's elastic constants unless given, also when
 // the particle's are overridden (the case reader applies that rule).
 BOOST_AUTO_TEST_CASE(substrate_defaults_to_particle) {
     const Case defaults;
-    BOOST_TEST(defaults.substrate_young == defaults.young);
-    BOOST_TEST(defaults.substrate_poisson == defaults.poisson);
-    BOOST_TEST(defaults.young == 75e9);
-    BOOST_TEST(defaults.poisson == 0.17);
+    BOOST_TEST(defaults.material.substrate_young == defaults.material.young);
+    BOOST_TEST(defaults.material.substrate_poisson == defaults.material.poisson);
+    BOOST_TEST(defaults.material.young == 75e9);
+    BOOST_TEST(defaults.material.poisson == 0.17);
 
     // young = 100 GPa, poisson = 0.25 for both: E* = E / (1 - nu^2) = 100e9 / 0.9375
     // = 106.66666666666667e9 Pa.
     const Case c = parse_case("young = 100e9\npoisson = 0.25\n", "substrate.toml");
-    BOOST_TEST(c.substrate_young == 100e9);
-    BOOST_TEST(c.substrate_poisson == 0.25);
-    BOOST_TEST(rel_eps(derive_material(c).E_star, 106.66666666666667e9L) <= 4.0);
+    BOOST_TEST(c.material.substrate_young == 100e9);
+    BOOST_TEST(c.material.substrate_poisson == 0.25);
+    BOOST_TEST(rel_eps(test::material_of(c).E_star, 106.66666666666667e9L) <= 4.0);
 
     // Given explicitly, the substrate keeps its own value.
     const Case d = parse_case("young = 100e9\nsubstrate_young = 75e9\n", "substrate.toml");
-    BOOST_TEST(d.substrate_young == 75e9);
-    BOOST_TEST(d.substrate_poisson == 0.17);
+    BOOST_TEST(d.material.substrate_young == 75e9);
+    BOOST_TEST(d.material.substrate_poisson == 0.17);
 }
 
 // k_H = (2/3) E* sqrt(R): 2/3 * 77.232004942848316e9 * sqrt(0.6e-6)
 // = 51.488003295232211e9 * 7.7459666924148338e-4 = 3.9882435858381391e7 N/m^1.5.
 BOOST_AUTO_TEST_CASE(hertz_coefficient) {
     const Case c;
-    const Material mat = derive_material(c);
-    const long double E_star = static_cast<long double>(c.young) /
-                               (1.0L - static_cast<long double>(c.poisson) * c.poisson);
-    const long double expected = 2.0L * E_star * std::sqrt(static_cast<long double>(c.radius)) / 3.0L;
+    const Material mat = test::material_of(c);
+    const long double E_star = static_cast<long double>(c.material.young) /
+                               (1.0L - static_cast<long double>(c.material.poisson) * c.material.poisson);
+    const long double expected = 2.0L * E_star * std::sqrt(static_cast<long double>(c.material.radius)) / 3.0L;
     BOOST_TEST_MESSAGE("k_H = " << mat.k_H << ", error " << rel_eps(mat.k_H, expected) << " eps");
     BOOST_TEST(rel_eps(mat.k_H, expected) <= 6.0);
     BOOST_TEST(rel_eps(mat.k_H, 3.9882435858381391e7L) <= 4.0);
@@ -121,11 +123,11 @@ const std::vector<YieldCase> yield_cases = {
 
 BOOST_DATA_TEST_CASE(yield_point, bdata::make(yield_cases), y) {
     const Case c = plastic(y.p_f);
-    const Material mat = derive_material(c);
+    const Material mat = test::material_of(c);
     BOOST_TEST(!mat.elastic);
-    const long double E_star = static_cast<long double>(c.young) /
-                               (1.0L - static_cast<long double>(c.poisson) * c.poisson);
-    const long double R = c.radius;
+    const long double E_star = static_cast<long double>(c.material.young) /
+                               (1.0L - static_cast<long double>(c.material.poisson) * c.material.poisson);
+    const long double R = c.material.radius;
     const long double k_H = 2.0L * E_star * std::sqrt(R) / 3.0L;
     const long double h_Y = R * pi_l * pi_l * y.p_f * y.p_f / (E_star * E_star);
     const long double F_Y = k_H * std::pow(h_Y, 1.5L);
@@ -149,8 +151,8 @@ BOOST_DATA_TEST_CASE(yield_point, bdata::make(yield_cases), y) {
 // gamma = C_H / (24 pi a0^2) = 3.216e-20 / (24 pi 1.12896e-19) = 3.7781254206196809e-3 J/m^2.
 BOOST_AUTO_TEST_CASE(van_der_waals_constants) {
     const Case c = plastic(500e6);
-    const Material mat = derive_material(c);
-    const long double a0 = c.a0, C_H = c.hamaker;
+    const Material mat = test::material_of(c);
+    const long double a0 = c.material.a0, C_H = c.material.hamaker;
     const long double p_vdW = C_H / (6.0L * pi_l * a0 * a0 * a0);
     const long double gamma = C_H / (24.0L * pi_l * a0 * a0);
     BOOST_TEST_MESSAGE("p_vdW error " << rel_eps(mat.p_vdW, p_vdW) << " eps, kappa_p error "
@@ -174,32 +176,33 @@ const std::vector<TailCase> tail_cases = {{0.01, 9.0}, {1.0, 0.0}, {0.0625, 3.0}
 
 BOOST_DATA_TEST_CASE(tail_cut_off, bdata::make(tail_cases), tail) {
     Case c;
-    c.tail_eps = tail.tail_eps;
-    const Material mat = derive_material(c);
-    const double expected = tail.s_c_over_a0 * c.a0;
-    BOOST_TEST(std::fabs(mat.s_c - expected) <= 2.0 * eps * c.a0 * tail.s_c_over_a0,
+    c.material.tail_eps = tail.tail_eps;
+    const Material mat = test::material_of(c);
+    const double expected = tail.s_c_over_a0 * c.material.a0;
+    BOOST_TEST(std::fabs(mat.s_c - expected) <= 2.0 * eps * c.material.a0 * tail.s_c_over_a0,
                tail << ": s_c = " << mat.s_c << " vs " << expected);
 }
 
 // Tsuji coefficient alpha_d sqrt(m k_H).
 BOOST_AUTO_TEST_CASE(damping_coefficient) {
     Case c;
-    c.damping = 0.35;
-    const Material mat = derive_material(c);
-    const long double expected = 0.35L * std::sqrt(static_cast<long double>(c.mass) * mat.k_H);
+    c.material.damping = 0.35;
+    const Material mat = test::material_of(c);
+    const long double expected = 0.35L * std::sqrt(static_cast<long double>(c.material.mass) * mat.k_H);
     BOOST_TEST(rel_eps(mat.damp_coef, expected) <= 4.0);
 }
 
 // Without p_f the sphere never yields: h_Y = F_Y = +inf, no plastic stiffness.
 BOOST_AUTO_TEST_CASE(elastic_case_never_yields) {
-    const Material mat = derive_material(Case{});
+    const Material mat = test::material_of(Case{});
     BOOST_TEST(mat.elastic);
     BOOST_TEST((std::isinf(mat.h_Y) && mat.h_Y > 0.0));
     BOOST_TEST((std::isinf(mat.F_Y) && mat.F_Y > 0.0));
     BOOST_TEST(mat.k_P == 0.0);
 }
 
-// kappa_p < 2/3 for tomas and < 1 for plastic-core, else InputError naming the key.
+// kappa_p < 2/3 for tomas and < 1 for plastic-core, else a ParameterError naming the key and
+// the rule, which the I/O layer turns into one line naming the file.
 // p_vdW = 44.98 MPa, so tomas needs p_f > 67.47 MPa and plastic-core p_f > 44.98 MPa.
 struct KappaCase {
     double p_f;
@@ -223,14 +226,16 @@ const std::vector<KappaCase> kappa_cases = {
 BOOST_DATA_TEST_CASE(kappa_limits, bdata::make(kappa_cases), k) {
     const Case c = plastic(k.p_f, k.law);
     if (k.valid) {
-        BOOST_CHECK_NO_THROW(derive_material(c, "limits.toml"));
+        BOOST_CHECK_NO_THROW(test::material_of(c));
         return;
     }
     try {
-        derive_material(c, "limits.toml");
-        BOOST_ERROR(k << ": no InputError");
-    } catch (const InputError& e) {
-        const std::string what = e.what();
+        test::material_of(c);
+        BOOST_ERROR(k << ": no ParameterError");
+    } catch (const ParameterError& e) {
+        BOOST_TEST(e.key == "yield_strength");
+        BOOST_TEST((e.rule == (k.law == AdhesionLaw::tomas ? Rule::kappa_tomas : Rule::kappa_plastic_core)));
+        const std::string what = message(e, "limits.toml");
         BOOST_TEST_MESSAGE(k << ": " << what);
         BOOST_TEST(what.find("limits.toml") != std::string::npos, k << ": " << what);
         BOOST_TEST(what.find("yield_strength") != std::string::npos, k << ": " << what);
@@ -242,8 +247,8 @@ BOOST_DATA_TEST_CASE(kappa_limits, bdata::make(kappa_cases), k) {
 const std::vector<AdhesionLaw> both_laws = {AdhesionLaw::tomas, AdhesionLaw::plastic_core};
 
 BOOST_DATA_TEST_CASE(kappa_limits_sharp, bdata::make(both_laws), law) {
-    const double p_vdW = derive_material(Case{}).p_vdW;
+    const double p_vdW = test::material_of(Case{}).p_vdW;
     const double limit = law == AdhesionLaw::tomas ? 2.0 / 3.0 : 1.0;
-    BOOST_CHECK_NO_THROW(derive_material(plastic(p_vdW / limit * (1.0 + 1e-9), law)));
-    BOOST_CHECK_THROW(derive_material(plastic(p_vdW / limit * (1.0 - 1e-9), law)), InputError);
+    BOOST_CHECK_NO_THROW(test::material_of(plastic(p_vdW / limit * (1.0 + 1e-9), law)));
+    BOOST_CHECK_THROW(test::material_of(plastic(p_vdW / limit * (1.0 - 1e-9), law)), ParameterError);
 }

@@ -1,4 +1,4 @@
-// Outcomes of one impact (MODEL.md section 4): stick, rebound, unfinished, and the sweep grid.
+// Outcomes of one impact (docs/model.md section 4): stick, rebound, unfinished, and the sweep grid.
 #define BOOST_TEST_MODULE outcomes
 #include <boost/test/unit_test.hpp>
 #include <boost/test/data/test_case.hpp>
@@ -11,21 +11,22 @@
 #include <ostream>
 #include <vector>
 
-#include "microimpact/material.hpp"
-#include "microimpact/reference_integrator.hpp"
-#include "microimpact/sweep.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/core/sweep.hpp"
+#include "microimpact_test/support.hpp"
 
 namespace bdata = boost::unit_test::data;
 using namespace microimpact;
 
 namespace {
 
-constexpr double eps = std::numeric_limits<double>::epsilon();
+using test::eps;
 
 Material elastic(double alpha_d) {
     Case c;
-    c.damping = alpha_d;
-    return derive_material(c);
+    c.material.damping = alpha_d;
+    return test::material_of(c);
 }
 
 // W_tail = F_HA a0^2 (1/a0 - 1/(a0 + s_c)) = F_H0 a0 (1 - 1/10) for s_c = 9 a0 and an
@@ -50,7 +51,7 @@ BOOST_AUTO_TEST_CASE(damped_slow_impact_sticks) {
     BOOST_TEST_REQUIRE(rep.cor.has_value());
     BOOST_TEST(*rep.cor == 0.0);
     BOOST_TEST(rep.W_damping > 0.0);
-    BOOST_TEST(rep.steps < mat.max_steps);
+    BOOST_TEST(rep.steps < ReferenceOptions{}.max_steps);
     check_no_rebound_fields(rep);
 }
 
@@ -86,14 +87,14 @@ BOOST_DATA_TEST_CASE(fast_impact_rebounds, bdata::make(fast), v0) {
     BOOST_TEST(std::fabs(*rep.cor - expected) <= 1e-7);
     BOOST_TEST((rep.E_out.has_value() && rep.W_contact.has_value()));
     BOOST_TEST(rep.contact_time.has_value());
-    BOOST_TEST(rep.steps < mat.max_steps);
+    BOOST_TEST(rep.steps < ReferenceOptions{}.max_steps);
 }
 
 // A yielding particle rebounds fast too, with a COR well below 1.
 BOOST_AUTO_TEST_CASE(fast_plastic_impact_rebounds) {
     Case c;
-    c.yield_strength = 500e6;
-    const ImpactReport rep = simulate_impact(derive_material(c), 50.0);
+    c.material.yield_strength = 500e6;
+    const ImpactReport rep = simulate_impact(test::material_of(c), 50.0);
     BOOST_TEST_REQUIRE((rep.outcome == Outcome::rebound));
     BOOST_TEST(rep.hist.yielded);
     BOOST_TEST((*rep.cor > 0.0 && *rep.cor < 0.9));
@@ -102,9 +103,9 @@ BOOST_AUTO_TEST_CASE(fast_plastic_impact_rebounds) {
 // Out of steps: unfinished, COR and every rebound-only field null, steps == max_steps.
 BOOST_AUTO_TEST_CASE(unfinished_when_out_of_steps) {
     Case c;
-    c.max_steps = 100;
-    const Material mat = derive_material(c);
-    const ImpactReport rep = simulate_impact(mat, 1.0);
+    c.reference.max_steps = 100;
+    const Material mat = test::material_of(c);
+    const ImpactReport rep = simulate_impact(mat, 1.0, c.reference);
     BOOST_TEST((rep.outcome == Outcome::unfinished));
     BOOST_TEST(!rep.cor.has_value());
     BOOST_TEST(rep.steps == 100);
@@ -126,7 +127,7 @@ std::ostream& operator<<(std::ostream& os, const Grid& g) {
 const std::vector<Grid> grids = {{0.01, 50.0, 120}, {0.01, 50.0, 30}, {0.005, 50.0, 9}, {0.3, 7.0, 2}, {1e-3, 1e3, 7}};
 
 BOOST_DATA_TEST_CASE(velocity_grid_log_spaced, bdata::make(grids), g) {
-    const std::vector<double> v = velocity_grid(g.v_min, g.v_max, g.n);
+    const std::vector<double> v = velocity_grid({g.v_min, g.v_max, g.n});
     BOOST_TEST_REQUIRE(v.size() == static_cast<std::size_t>(g.n));
     BOOST_TEST(v.front() == g.v_min);
     BOOST_TEST(v.back() == g.v_max);

@@ -9,8 +9,9 @@
 #include <optional>
 #include <vector>
 
-#include "microimpact/material.hpp"
-#include "microimpact/sweep.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "microimpact/core/sweep.hpp"
+#include "microimpact_test/support.hpp"
 
 namespace bdata = boost::unit_test::data;
 using namespace microimpact;
@@ -19,12 +20,11 @@ namespace {
 
 // cor_pf500_d035: yielding, damped, with sticks and rebounds on the default grid. A small
 // max_steps turns the slowest impacts into unfinished ones, so all three outcomes appear.
-Material curve(std::int64_t max_steps) {
-    Case c;
-    c.yield_strength = 500e6;
-    c.damping = 0.35;
-    c.max_steps = max_steps;
-    return derive_material(c);
+const Material mat = test::material_of(test::paper_case("cor_pf500_d035"));
+ReferenceOptions budget(std::int64_t max_steps) {
+    ReferenceOptions o;
+    o.max_steps = max_steps;
+    return o;
 }
 
 // Equal to the bit: every field compared with ==, optionals both empty or both equal.
@@ -62,10 +62,9 @@ const std::vector<unsigned> job_counts = {4, 2, 0, 200};
 
 BOOST_DATA_TEST_CASE(parallel_sweep_is_bit_identical, bdata::make(job_counts), jobs) {
     const Case defaults;
-    const std::vector<double> v0s = velocity_grid(defaults.v_min, defaults.v_max, defaults.n_points);
-    const Material mat = curve(20000);
-    const std::vector<ImpactReport> serial = run_sweep(mat, v0s, 1);
-    const std::vector<ImpactReport> parallel = run_sweep(mat, v0s, jobs);
+    const std::vector<double> v0s = velocity_grid(defaults.grid);
+    const std::vector<ImpactReport> serial = run_sweep(mat, v0s, budget(20000), 1);
+    const std::vector<ImpactReport> parallel = run_sweep(mat, v0s, budget(20000), jobs);
     BOOST_TEST_REQUIRE(serial.size() == v0s.size());
     BOOST_TEST_REQUIRE(parallel.size() == v0s.size());
     int counts[3] = {0, 0, 0};
@@ -83,10 +82,10 @@ BOOST_DATA_TEST_CASE(parallel_sweep_is_bit_identical, bdata::make(job_counts), j
 
 // Progress: called once per impact with done = 1, 2, ..., n and total = n.
 BOOST_DATA_TEST_CASE(progress_counts_every_impact, bdata::make(job_counts), jobs) {
-    const std::vector<double> v0s = velocity_grid(0.1, 10.0, 17);
+    const std::vector<double> v0s = velocity_grid({0.1, 10.0, 17});
     std::vector<std::size_t> done_seen;
     bool totals_ok = true;
-    run_sweep(curve(100000000), v0s, jobs, [&](std::size_t done, std::size_t total) {
+    run_sweep(mat, v0s, {}, jobs, [&](std::size_t done, std::size_t total) {
         done_seen.push_back(done);
         totals_ok = totals_ok && total == v0s.size();
     });

@@ -1,4 +1,4 @@
-// Thresholds of a COR curve (MODEL.md section 6): the critical sticking velocity and the
+// Thresholds of a COR curve (docs/model.md section 6): the critical sticking velocity and the
 // yield velocity, located by bisection to 1e-6 relative, re-checked by simulating either
 // side and against energy estimates worked out here.
 #define BOOST_TEST_MODULE thresholds
@@ -8,10 +8,11 @@
 #include <optional>
 #include <vector>
 
-#include "microimpact/material.hpp"
-#include "microimpact/reference_integrator.hpp"
-#include "microimpact/sweep.hpp"
-#include "microimpact/thresholds.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/core/sweep.hpp"
+#include "microimpact/core/thresholds.hpp"
+#include "microimpact_test/support.hpp"
 
 using namespace microimpact;
 
@@ -20,15 +21,15 @@ namespace {
 // A 30-point grid keeps the suite quick; the bisection does not depend on the grid density.
 Case coarse_case(std::optional<double> p_f) {
     Case c;
-    c.yield_strength = p_f;
-    c.n_points = 30;
+    c.material.yield_strength = p_f;
+    c.grid.n_points = 30;
     return c;
 }
 
 Thresholds thresholds_of(const Case& c) {
-    const Material mat = derive_material(c);
-    const std::vector<ImpactReport> grid = run_sweep(mat, velocity_grid(c.v_min, c.v_max, c.n_points), 2);
-    return find_thresholds(mat, grid);
+    const Material mat = test::material_of(c);
+    const std::vector<ImpactReport> grid = run_sweep(mat, velocity_grid(c.grid), c.reference, 2);
+    return find_thresholds(mat, c.reference, grid);
 }
 
 // Either side of a located threshold, outside the 1e-6 bracket.
@@ -44,7 +45,7 @@ constexpr double off = 2e-6;
 // relative; measured 1.2e-7.
 BOOST_AUTO_TEST_CASE(elastic_undamped_sticking_velocity) {
     const Case c = coarse_case(std::nullopt);
-    const Material mat = derive_material(c);
+    const Material mat = test::material_of(c);
     const Thresholds th = thresholds_of(c);
     BOOST_TEST(!th.yield_velocity.has_value());
     BOOST_TEST_REQUIRE(th.sticking.size() == 1u);
@@ -70,12 +71,12 @@ BOOST_AUTO_TEST_CASE(elastic_undamped_sticking_velocity) {
 // > (2/5) k_H h_Y^2.5 = (2/5) F_Y h_Y = 0.4 * 4.211e-9 * 2.234e-11 = 3.76e-20 J. v_Y = 0.
 BOOST_AUTO_TEST_CASE(yields_at_any_velocity_at_150MPa) {
     const Case c = coarse_case(150e6);
-    const Material mat = derive_material(c);
+    const Material mat = test::material_of(c);
     BOOST_TEST(mat.F_H0 * mat.h_Y > 0.4 * mat.F_Y * mat.h_Y);
     const Thresholds th = thresholds_of(c);
     BOOST_TEST_REQUIRE(th.yield_velocity.has_value());
     BOOST_TEST(*th.yield_velocity == 0.0);
-    BOOST_TEST(simulate_impact(mat, yield_probe_factor * c.v_min).hist.yielded);
+    BOOST_TEST(simulate_impact(mat, yield_probe_factor * c.grid.v_min).hist.yielded);
 }
 
 // p_f = 500 MPa: without damping, reaching h_Y takes m v_Y^2 / 2 = (2/5) k_H h_Y^2.5 - F_H0 h_Y
@@ -86,7 +87,7 @@ BOOST_AUTO_TEST_CASE(yields_at_any_velocity_at_150MPa) {
 // (2.5 / 2) 1e-7: allowed 2e-6 relative; measured 2.3e-7.
 BOOST_AUTO_TEST_CASE(yield_velocity_at_500MPa) {
     const Case c = coarse_case(500e6);
-    const Material mat = derive_material(c);
+    const Material mat = test::material_of(c);
     const Thresholds th = thresholds_of(c);
     BOOST_TEST_REQUIRE(th.yield_velocity.has_value());
     const double v_Y = *th.yield_velocity;

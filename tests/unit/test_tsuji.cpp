@@ -1,5 +1,5 @@
 // Hertz + Tsuji damping without adhesion, elastic: the COR is independent of the impact
-// velocity and set by alpha_d alone (MODEL.md section 3 D). Its value comes from an
+// velocity and set by alpha_d alone (docs/model.md section 3 D). Its value comes from an
 // independent integration of the dimensionless equation of motion.
 #define BOOST_TEST_MODULE tsuji
 #include <boost/test/unit_test.hpp>
@@ -10,9 +10,10 @@
 #include <cmath>
 #include <vector>
 
-#include "microimpact/material.hpp"
-#include "microimpact/reference_integrator.hpp"
-#include "microimpact/sweep.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/core/sweep.hpp"
+#include "microimpact_test/support.hpp"
 
 namespace bdata = boost::unit_test::data;
 using namespace microimpact;
@@ -20,10 +21,9 @@ using namespace microimpact;
 namespace {
 
 Material tsuji_material(double alpha_d) {
-    Case c;
-    c.adhesion_force = 0.0;
-    c.damping = alpha_d;
-    return derive_material(c);
+    Case c = test::hertz_case();
+    c.material.damping = alpha_d;
+    return test::material_of(c);
 }
 
 // Without adhesion h_A = 0 and branches A and B coincide (d = h), so in contact
@@ -61,7 +61,7 @@ long double dimensionless_cor(long double alpha_d, long double H) {
 }
 
 // Four decades of impact velocity, two points per decade.
-const std::vector<double> velocities = velocity_grid(0.005, 50.0, 9);
+const std::vector<double> velocities = velocity_grid({0.005, 50.0, 9});
 const std::vector<double> alphas = {0.15, 0.35};
 
 }  // namespace
@@ -78,7 +78,7 @@ BOOST_DATA_TEST_CASE(reference_cor_converged, bdata::make(alphas), alpha_d) {
     BOOST_TEST((fine > 0.0L && fine < 1.0L));
 }
 
-// The simulated COR: independent of v0 to 1e-4 relative (MODEL.md) and equal to the
+// The simulated COR: independent of v0 to 1e-4 relative (docs/model.md section 3.4) and equal to the
 // reference to 1e-4. Up to about 15 m/s dt = t_H / 2000 and the discrete problem is
 // self-similar: the same COR to 12 digits (0.809612, 0.607834; 2.0e-5 above the reference).
 // Above, a0 / (n_gap v0) sets dt, the exit from contact falls at another phase of the step,

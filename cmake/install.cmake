@@ -1,0 +1,37 @@
+# `cmake --install`: the programs, the kernels and core libraries with their headers, a CMake
+# package (find_package(microimpact CONFIG) gives microimpact::core and microimpact::kernels)
+# and a pkg-config file (microimpact.pc).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+set(_programs microimpact microimpact-compare)
+if(MICROIMPACT_WITH_FORTRAN)
+  list(APPEND _programs microimpact_f90)
+endif()
+install(TARGETS ${_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+set(MICROIMPACT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/microimpact)
+install(TARGETS microimpact_kernels microimpact_core EXPORT microimpactTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        FILE_SET HEADERS DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT microimpactTargets NAMESPACE microimpact:: DESTINATION ${MICROIMPACT_CMAKE_DIR})
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/microimpactConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/microimpactConfig.cmake
+                              INSTALL_DESTINATION ${MICROIMPACT_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/microimpactConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/microimpactConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/microimpactConfigVersion.cmake
+        DESTINATION ${MICROIMPACT_CMAKE_DIR})
+
+# Static libraries need GSL at the consumer's link; shared ones do not.
+if(BUILD_SHARED_LIBS)
+  set(MICROIMPACT_PC_REQUIRES "Requires.private: gsl")
+else()
+  set(MICROIMPACT_PC_REQUIRES "Requires: gsl")
+endif()
+# The prefix relative to the .pc file, so that `cmake --install --prefix DIR` anywhere works.
+file(RELATIVE_PATH MICROIMPACT_PC_TO_PREFIX /_prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /_prefix)
+configure_file(${CMAKE_CURRENT_LIST_DIR}/microimpact.pc.in ${CMAKE_CURRENT_BINARY_DIR}/microimpact.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/microimpact.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

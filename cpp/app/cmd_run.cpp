@@ -1,0 +1,157 @@
+// microimpact run: one impact, its report on stdout (readable or JSON), optionally the
+// one-row impact table and the trace of every step.
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "microimpact/core/adaptive_integrator.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/io/atomic_file.hpp"
+#include "microimpact/io/case_file.hpp"
+#include "microimpact/io/number_text.hpp"
+#include "microimpact/io/tables.hpp"
+
+namespace microimpact {
+namespace {
+
+struct RunOptions {
+    std::string case_path;
+    std::string v0_text;
+    CLI::Option* v0_option = nullptr;  // given or not
+    std::string trace_path;
+    std::string out_path;
+    bool json = false;
+    std::string integrator = "reference";
+};
+
+std::string value_or_na(const std::optional<double>& x, std::string_view unit) {
+    return x ? fmt::format("{:.10g} {}", *x, unit) : std::string("n/a");
+}
+
+std::string human_report(const ImpactReport& r, const std::string& case_path, std::string_view integrator) {
+    std::string s;
+    const auto line = [&](std::string_view name, const std::string& value, std::string_view note = {}) {
+        std::string text = fmt::format("  {:<24}{:<28}{}", name, value, note);
+        while (text.back() == ' ') text.pop_back();
+        s += text + '\n';
+    };
+    const auto real = [](double x, std::string_view unit) { return fmt::format("{:.10g} {}", x, unit); };
+    s += fmt::format("microimpact run: {} at v0 = {} m/s ({} integrator)\n", case_path, r.v0, integrator);
+    line("outcome", std::string(to_string(r.outcome)));
+    line("COR", r.cor ? fmt::format("{:.10g}", *r.cor) : "n/a", "|v_out| / v0");
+    line("yielded", r.hist.yielded ? "yes" : "no", "h_U > h_Y was reached");
+    line("h_U", real(r.hist.h_U, "m"), "largest overlap");
+    line("F_U", real(r.hist.F_U, "N"), "repulsion at h_U");
+    line("F_HA", real(r.hist.F_HA, "N"), "pull-off force at the stop");
+    line("h_A", real(r.hist.h_A, "m"), "overlap where unloading reaches -F_HA");
+    line("contact time", value_or_na(r.contact_time, "s"));
+    line("steps", fmt::format("{}", r.steps));
+    line("force evaluations", fmt::format("{}", r.force_evaluations));
+    line("dt", r.dt > 0.0 ? real(r.dt, "s") : std::string("n/a"), r.dt > 0.0 ? "" : "adaptive step");
+    s += "energy budget:\n";
+    line("E_in", real(r.E_in, "J"), "m v0^2 / 2");
+    line("E_out", value_or_na(r.E_out, "J"), "m v_out^2 / 2");
+    line("W_damping", real(r.W_damping, "J"), "removed by the Tsuji damping");
+    line("W_contact", value_or_na(r.W_contact, "J"), "E_in - E_out - W_damping");
+    line("W_contact_closed_form", value_or_na(r.W_contact_closed_form, "J"), "W_plastic + W_adhesion");
+    line("W_plastic", value_or_na(r.W_plastic, "J"), "repulsion hysteresis");
+    line("W_adhesion", value_or_na(r.W_adhesion, "J"), "grown pull-off and tail");
+    return s;
+}
+
+// The impact velocity: --v0, else the case's v0, checked against the physical range.
+double impact_velocity(const RunOptions& o, const LoadedCase& lc) {
+    double v0 = 0.0;
+    const bool given = o.v0_option->count() > 0;
+    if (given)
+        v0 = parse_v0(o.v0_text);
+    else if (lc.c.v0)
+        v0 = *lc.c.v0;
+    else
+        throw InputError(fmt::format("--v0: not given, and {} has no v0 key", o.case_path));
+    check_velocity_of(lc, v0, given ? "--v0" : "v0");
+    return v0;
+}
+
+ImpactReport simulate(const RunOptions& o, const LoadedCase& lc, double v0) {
+    if (o.integrator == "adaptive") {
+        AdaptiveOptions options;
+        options.max_steps = lc.c.reference.max_steps;
+        return simulate_impact_adaptive(lc.mat, v0, options);
+    }
+    if (o.trace_path.empty()) return simulate_impact(lc.mat, v0, lc.c.reference);
+    ImpactReport rep;
+    write_file_atomically(o.trace_path, [&](std::ostream& out) {
+        write_provenance(out, "run (trace)", o.case_path, lc.mat);
+        out << "# v0[m/s] = " << format_real(v0) << '\n';
+        CsvTraceWriter writer(out);
+        rep = simulate_impact(lc.mat, v0, lc.c.reference, &writer);
+    });
+    return rep;
+}
+
+void write_report_table(const RunOptions& o, const LoadedCase& lc, const ImpactReport& rep) {
+    try {
+        write_file_atomically(o.out_path, [&](std::ostream& out) {
+            write_provenance(out, "run", o.case_path, lc.mat);
+            out << "# integrator: " << o.integrator << '\n';
+            write_impact_csv(out, {rep});
+        });
+    } catch (const OutputError&) {
+        // As the Fortran does: no trace without its report. Only a plain file that this run
+        // wrote is removed, never a device or a link.
+        std::error_code ec;
+        if (!o.trace_path.empty() &&
+            std::filesystem::is_regular_file(std::filesystem::symlink_status(o.trace_path, ec)))
+            std::filesystem::remove(o.trace_path, ec);
+        throw;
+    }
+}
+
+int run_command(const RunOptions& o) {
+    const LoadedCase lc = load_case(o.case_path);
+    const double v0 = impact_velocity(o, lc);
+    if (o.integrator == "adaptive" && !o.trace_path.empty())
+        throw InputError("--trace: only available with --integrator reference");
+    const ImpactReport rep = simulate(o, lc, v0);
+    if (!o.out_path.empty()) write_report_table(o, lc, rep);
+    write_stdout(o.json ? report_json(rep) + "\n" : human_report(rep, o.case_path, o.integrator));
+    return 0;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& parent) {
+    auto o = std::make_shared<RunOptions>();
+    CLI::App* cmd = parent.add_subcommand("run", "one impact: outcome, COR, contact history, energy budget");
+    cmd->footer(help_footer(
+        "The particle starts at overlap h = 0 moving inward at v0 [m/s] and is followed until it\n"
+        "rebounds (free again, moving out), sticks, or runs out of max_steps (unfinished).\n"
+        "Output: a readable report on stdout, n/a where a value is undefined; with --json one JSON\n"
+        "object with the keys v0, cor, outcome, yielded, h_U, F_U, F_HA, h_A, contact_time, steps,\n"
+        "E_in, E_out, W_damping, W_contact, W_contact_closed_form, W_plastic, W_adhesion (SI units,\n"
+        "null where undefined). --out writes the same as a one-row impact table (CSV), --trace every\n"
+        "step as step,t[s],h[m],v[m/s],F[N],F_d[N],branch (reference integrator only)."));
+    cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
+    o->v0_option =
+        cmd->add_option("--v0", o->v0_text, "impact velocity [m/s], finite and > 0 (default: the case's v0)")
+            ->type_name("V");
+    cmd->add_option("--trace", o->trace_path, "write the trajectory, one CSV row per step")->type_name("FILE");
+    cmd->add_option("--out", o->out_path, "also write the one-row impact table (CSV)")->type_name("FILE");
+    cmd->add_flag("--json", o->json, "print one JSON object instead of the readable report");
+    cmd->add_option("--integrator", o->integrator,
+                    "reference: fixed-step velocity Verlet, the same as the\n"
+                    "Fortran to the bit (docs/model.md section 5); adaptive: GSL\n"
+                    "Runge-Kutta with located branch switches (section 8)")
+        ->check(CLI::IsMember({"reference", "adaptive"}))
+        ->type_name("NAME")
+        ->capture_default_str();
+    return {cmd, [o] { return run_command(*o); }};
+}
+
+}  // namespace microimpact

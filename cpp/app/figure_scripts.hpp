@@ -1,0 +1,58 @@
+// The paper's figures as gnuplot scripts and the CSV tables they plot: pure text generation
+// from computed curves and trajectories (cor_figure.cpp, trajectory_figure.cpp); gnuplot.hpp
+// runs the scripts. Every script reads only the CSV beside it, so `cd OUT/figures && gnuplot
+// fig3b.gp` redraws a figure by hand (it writes fig3b.png and fig3b.svg into the current
+// directory).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "microimpact/core/impact_report.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/core/thresholds.hpp"
+#include "microimpact/kernels/material.hpp"
+#include "paper_figures.hpp"
+
+namespace microimpact {
+
+// One COR curve as drawn: the sweep over its grid and its thresholds.
+struct CorCurveData {
+    FigureCurve curve;
+    std::vector<ImpactReport> grid;
+    Thresholds thresholds;
+};
+
+// One trajectory as drawn: every step of the trace, the report and the constants (h_Y).
+struct TrajectoryData {
+    FigureCurve curve;
+    Material mat;
+    ImpactReport report;
+    std::vector<TraceRow> rows;
+};
+
+// A file of a figure: its name inside OUT/figures and its whole content.
+struct FigureFile {
+    std::string name;
+    std::string text;
+};
+
+// The CSV tables and the gnuplot script of one figure. The script is the last file; it
+// writes <figure>.png (pngcairo) and <figure>.svg into its variable `outdir` (default ".")
+// and reads its tables from `datadir` (default ".").
+std::vector<FigureFile> cor_figure_files(const FigureSpec& fig, const std::vector<CorCurveData>& curves);
+std::vector<FigureFile> trajectory_figure_files(const FigureSpec& fig,
+                                                const std::vector<TrajectoryData>& trajectories);
+
+// The marked points of a trajectory (fig1, fig2), as steps of its trace.
+struct TrajectoryPoints {
+    std::optional<std::size_t> O;   // the start, h = 0
+    std::optional<std::size_t> Y;   // first step with h > h_Y (none if it never yields)
+    std::optional<std::size_t> U;   // maximum overlap
+    std::optional<std::size_t> A;   // first step after U with h <= h_A (the stop's h_A)
+    std::optional<std::size_t> end; // the last step: rebound (free) or stick
+};
+TrajectoryPoints trajectory_points(const TrajectoryData& traj);
+
+}  // namespace microimpact

@@ -1,0 +1,160 @@
+// Running gnuplot on the figure scripts: found in PATH, spawned with its outputs in a
+// temporary folder that is renamed into place only when it succeeded.
+#include "gnuplot.hpp"
+
+#include <cerrno>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string_view>
+#include <system_error>
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "gnuplot_text.hpp"
+#include "microimpact/core/parallel.hpp"
+#include "microimpact/io/atomic_file.hpp"
+
+extern char** environ;
+
+namespace microimpact {
+
+namespace fs = std::filesystem;
+
+fs::path find_gnuplot() {
+    const char* path = std::getenv("PATH");
+    std::string_view dirs = path ? path : "/usr/bin:/bin";
+    while (true) {
+        const std::size_t colon = dirs.find(':');
+        const fs::path dir(std::string(dirs.substr(0, colon)));
+        const fs::path candidate = (dir.empty() ? fs::path(".") : dir) / "gnuplot";
+        if (::access(candidate.c_str(), X_OK) == 0 && !fs::is_directory(candidate)) return candidate;
+        if (colon == std::string_view::npos) break;
+        dirs.remove_prefix(colon + 1);
+    }
+    return {};
+}
+
+namespace {
+
+// A temporary directory removed with everything in it when it goes out of scope.
+class TempDir {
+public:
+    explicit TempDir(const fs::path& parent, const std::string& stem) {
+        std::string templ = (parent / ("." + stem + ".tmp-XXXXXX")).string();
+        if (!::mkdtemp(templ.data()))
+            throw OutputError(fmt::format("{}: cannot create a temporary directory: {}", parent.string(),
+                                          std::strerror(errno)));
+        path_ = templ;
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+    const fs::path& path() const { return path_; }
+private:
+    fs::path path_;
+};
+
+// gnuplot's warnings (it draws anyway), for the user to see.
+std::vector<std::string> gnuplot_warnings(const fs::path& log) {
+    std::ifstream in(log);
+    std::vector<std::string> warnings;
+    for (std::string line; std::getline(in, line);)
+        if (line.find("warning:") != std::string::npos) warnings.push_back(line);
+    return warnings;
+}
+
+// The line of gnuplot's stderr that says what went wrong: its `"file" line N: ...` message,
+// else the last non-empty line.
+std::string gnuplot_error_line(const fs::path& log) {
+    std::ifstream in(log);
+    std::string line, located, last;
+    while (std::getline(in, line)) {
+        if (line.find_first_not_of(" \t^") == std::string::npos) continue;
+        last = line;
+        if (located.empty() && line.starts_with('"') && line.find(" line ") != std::string::npos) located = line;
+    }
+    return located.empty() ? last : located;
+}
+
+}  // namespace
+
+std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const fs::path& figures_dir,
+                                     const std::string& figure_name) {
+    const TempDir tmp(figures_dir, figure_name);
+    const fs::path script = figures_dir / (figure_name + ".gp");
+    const fs::path log = tmp.path() / "gnuplot.log";
+    const std::string assignments = fmt::format("outdir = {}; datadir = {}", gnuplot_text::single_quote(tmp.path().string()),
+                                                gnuplot_text::single_quote(figures_dir.string()));
+    std::string arg0 = gnuplot.string(), arg1 = "-e", arg2 = assignments, arg3 = script.string();
+    char* argv[] = {arg0.data(), arg1.data(), arg2.data(), arg3.data(), nullptr};
+
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = 0;
+    const int rc = ::posix_spawn(&pid, gnuplot.c_str(), &actions, nullptr, argv, environ);
+    posix_spawn_file_actions_destroy(&actions);
+    const std::string hint = "install gnuplot (Debian: gnuplot-nox) or pass --no-figures";
+    if (rc != 0)
+        throw std::runtime_error(fmt::format("{}: cannot run gnuplot ({}): {}: {}", figure_name, gnuplot.string(),
+                                             std::strerror(rc), hint));
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR)
+            throw std::runtime_error(fmt::format("{}: waiting for gnuplot: {}", figure_name, std::strerror(errno)));
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+        const std::string what = WIFEXITED(status) ? fmt::format("exit status {}", WEXITSTATUS(status))
+                                                   : fmt::format("signal {}", WTERMSIG(status));
+        throw std::runtime_error(fmt::format("{}: gnuplot failed on {} ({}): {}; {}", figure_name, script.string(),
+                                             what, gnuplot_error_line(log), "pass --no-figures to skip the figures"));
+    }
+    for (const std::string_view ext : {".png", ".svg"}) {
+        const fs::path made = tmp.path() / (figure_name + std::string(ext));
+        std::error_code ec;
+        if (fs::file_size(made, ec) == 0 || ec)
+            throw std::runtime_error(fmt::format("{}: gnuplot wrote no {} ({}); pass --no-figures to skip the figures",
+                                                 figure_name, made.filename().string(), gnuplot_error_line(log)));
+    }
+    for (const std::string_view ext : {".png", ".svg"}) {
+        const std::string name = figure_name + std::string(ext);
+        std::error_code ec;
+        fs::rename(tmp.path() / name, figures_dir / name, ec);
+        if (ec)
+            throw OutputError(fmt::format("{}: cannot write: {}", (figures_dir / name).string(), ec.message()));
+    }
+    return gnuplot_warnings(log);
+}
+
+
+fs::path require_gnuplot() {
+    fs::path gnuplot = find_gnuplot();
+    if (gnuplot.empty())
+        throw std::runtime_error("gnuplot not found in PATH: install gnuplot (Debian: gnuplot-nox) or pass --no-figures");
+    return gnuplot;
+}
+
+void draw_figures(const fs::path& gnuplot, const fs::path& figures_dir, const std::vector<std::string>& names,
+                  unsigned jobs, bool progress) {
+    // One gnuplot process per figure, side by side; each draws into a folder of its own.
+    std::vector<std::vector<std::string>> warnings(names.size());
+    parallel_for(names.size(), jobs, [&](std::size_t i) { warnings[i] = run_gnuplot(gnuplot, figures_dir, names[i]); });
+    for (std::size_t i = 0; i < names.size(); ++i) {
+        if (progress) std::cerr << fmt::format("figure {}: drawn by gnuplot\n", names[i]);
+        for (const std::string& w : warnings[i]) std::cerr << fmt::format("microimpact: {}: gnuplot {}\n", names[i], w);
+    }
+    std::cerr << std::flush;
+}
+
+}  // namespace microimpact

@@ -1,0 +1,45 @@
+// Pieces of text every figure script and table uses: colours, gnuplot string literals,
+// the script head, the PNG + SVG terminal loop and the tables' comment lines.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "paper_figures.hpp"
+
+namespace microimpact::gnuplot_text {
+
+inline constexpr int width_px = 1000, height_px = 700;
+
+// Colours of the curves in table order (the first of matplotlib's "tab10").
+std::string_view colour(std::size_t i);
+
+// A gnuplot double-quoted string literal (a newline becomes \n: a line break in a title).
+std::string quote(std::string_view s);
+
+// A gnuplot single-quoted string literal (no escapes; a quote is doubled).
+std::string single_quote(std::string_view s);
+
+// Numbers in scripts: shortest text that reads back to the same double.
+std::string num(double x);
+
+// Our enhanced-text titles without the markup, for the comment lines of the tables.
+std::string plain(std::string_view s);
+
+// Head of every script: where it reads and writes, the CSV settings.
+std::string script_head(const FigureSpec& fig, std::string_view what);
+
+// The terminal loop that draws the same plot as PNG and SVG; the plot goes between them.
+std::string terminal_loop_open(const FigureSpec& fig, int font_size);
+inline constexpr std::string_view terminal_loop_close = "  unset output\n}\n";
+
+// Comment lines of a figure's table: the figure, and one per curve with its case file.
+std::string table_comment(const FigureSpec& fig);
+std::string curve_comment(const FigureCurve& c);
+
+// A table's real, empty for null.
+std::string optional_real(const std::optional<double>& x);
+
+}  // namespace microimpact::gnuplot_text

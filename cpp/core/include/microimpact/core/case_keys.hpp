@@ -1,0 +1,37 @@
+// The keys of a case by name (docs/model.md section 1.1): the one list that the case-file
+// reader, the Python module and the fitting tools go through to find a key's value.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <variant>
+
+#include "microimpact/core/case.hpp"
+
+namespace microimpact {
+
+// Where a key lives in a Case; the slot's type says what a file may give for it.
+using RealSlot = double& (*)(Case&);
+using OptionalRealSlot = std::optional<double>& (*)(Case&);
+using IntegerSlot = std::int64_t& (*)(Case&);
+using AdhesionLawSlot = AdhesionLaw& (*)(Case&);
+using KeySlot = std::variant<RealSlot, OptionalRealSlot, IntegerSlot, AdhesionLawSlot>;
+
+struct CaseKey {
+    std::string_view name;
+    std::string_view unit;   // SI unit, "-" for a number without one, "" for a word
+    KeySlot slot;
+};
+
+// In the order of docs/model.md section 1.1 (the order of the validation rules).
+std::span<const CaseKey> case_keys();
+
+// The key of that name, or nullptr.
+const CaseKey* find_case_key(std::string_view name);
+
+// A real or integer key's value as a double (nothing for an absent optional key or a word).
+std::optional<double> numeric_value(const Case& c, const CaseKey& key);
+
+}  // namespace microimpact

@@ -1,0 +1,44 @@
+// The reference scheme of docs/model.md section 5: fixed-step velocity Verlet, operation for
+// operation the same as legacy_fortran/core/impact.f90, so that both agree to the bit.
+#pragma once
+
+#include <cstdint>
+
+#include "microimpact/core/impact_report.hpp"
+
+namespace microimpact {
+
+// The step-size rule and the step budget (case keys n_hertz, n_gap, max_steps).
+struct ReferenceOptions {
+    std::int64_t n_hertz = 2000;          // steps per Hertz contact time, at least
+    std::int64_t n_gap = 20;              // steps per a0 of travel at v0, at least
+    std::int64_t max_steps = 100000000;   // budget of one impact: beyond it, unfinished
+};
+
+// The rules of docs/model.md section 1.4 for the options; throws ParameterError.
+void validate_reference_options(const ReferenceOptions& o);
+
+// t_H = 2.868 (m^2 / (R Ej^2 v0))^(1/5).
+double hertz_contact_time(const Material& mat, double v0);
+
+// dt = min(t_H / n_hertz, a0 / (n_gap v0)), t_H the Hertz contact duration (Johnson modulus).
+double time_step(const Material& mat, double v0, const ReferenceOptions& options);
+
+// One step of a trajectory dump: n = 0 is the initial state.
+struct TraceRow {
+    std::int64_t step;
+    double t, h, v, F, F_d;
+    Branch branch;
+};
+
+// Receives every step; a plain interface so that the hot loop pays one null test without it.
+class TraceSink {
+public:
+    virtual ~TraceSink() = default;
+    virtual void record(const TraceRow& row) = 0;
+};
+
+ImpactReport simulate_impact(const Material& mat, double v0, const ReferenceOptions& options = {},
+                             TraceSink* trace = nullptr);
+
+}  // namespace microimpact

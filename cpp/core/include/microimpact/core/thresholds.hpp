@@ -1,0 +1,33 @@
+// Thresholds of a COR curve (docs/model.md section 6.2): the critical sticking velocities and the
+// yield velocity, bracketed from the grid and located with GSL's bisection solver to
+// 1e-6 relative, step for step as legacy_fortran/core/sweep.f90 does.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "microimpact/core/reference_integrator.hpp"
+
+namespace microimpact {
+
+inline constexpr double threshold_epsrel = 1e-6;
+// Yielding even at v_min / 1000 counts as "yields at any velocity" (v_Y = 0).
+inline constexpr double yield_probe_factor = 1e-3;
+
+struct StickingVelocity {
+    double v0;
+    Outcome below, above;             // outcome on either side
+    bool coincides_with_yield;        // the outcome jumps with the yield: reported at v_Y
+};
+
+struct Thresholds {
+    std::optional<double> yield_velocity;   // null: never yields on the grid; 0: at any velocity
+    std::vector<StickingVelocity> sticking; // ascending
+};
+
+// `grid` holds the reports of the sweep, in grid order. Throws std::runtime_error when an
+// impact of the search ends unfinished.
+Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
+                           const std::vector<ImpactReport>& grid);
+
+}  // namespace microimpact

@@ -1,0 +1,296 @@
+#include "phase_integrator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <gsl/gsl_errno.h>
+
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/kernels/detachment_tail.hpp"
+
+namespace microimpact::adaptive {
+
+ContactForce phase_force(PhaseSystem& sys, double h, double v) {
+    ++sys.evaluations;
+    const Material& mat = sys.mat;
+    switch (sys.phase) {
+        case Phase::loading:
+            // Branch A: h_U = h, so the force is that of the loading curve at h.
+            return contact_force(mat, h, v, advance_history(mat, h, initial_history(mat)));
+        case Phase::unloading: break;
+        case Phase::tail:
+            if (sys.hist.h_A - h >= mat.s_c) {
+                // Past the cut-off: the tail formula continued (no damping, as in the tail).
+                const double F_c = tail_force(mat, sys.hist.F_HA, sys.hist.h_A - h);
+                return {F_c, F_c, 0.0, Branch::C};
+            }
+            break;
+    }
+    return contact_force(mat, h, v, sys.hist);
+}
+
+int rhs(double x, const double Y[], double dY[], void* params) {
+    PhaseSystem& sys = *static_cast<PhaseSystem*>(params);
+    const double x4 = (x * x) * (x * x);
+    const double h = sys.clock == Clock::quartic_gap ? sys.hist.h_A + x4 : Y[ih];
+    const double v = Y[iv];
+    const ContactForce f = phase_force(sys, h, v);
+    const double a = -f.F / sys.mat.m;
+    const double w = 4.0 * x * x * x;  // dt/dx (quartic_time) or dh/dx (quartic_gap)
+    switch (sys.clock) {
+        case Clock::time:
+            dY[it] = 1.0;
+            dY[ih] = v;
+            dY[iv] = a;
+            dY[iw] = f.F_d * v;
+            break;
+        case Clock::quartic_time:
+            dY[it] = w;
+            dY[ih] = w * v;
+            dY[iv] = w * a;
+            dY[iw] = w * (f.F_d * v);
+            break;
+        case Clock::quartic_gap:  // dt/dx = (dh/dx) / v
+            dY[it] = w / v;
+            dY[ih] = w;
+            dY[iv] = w * a / v;
+            dY[iw] = w * f.F_d;
+            break;
+    }
+    for (std::size_t i = 0; i < dim; ++i)
+        if (!std::isfinite(dY[i])) return GSL_EBADFUNC;
+    return GSL_SUCCESS;
+}
+
+const gsl_odeiv2_step_type* step_type(AdaptiveStepper stepper) {
+    switch (stepper) {
+        case AdaptiveStepper::rkck: return gsl_odeiv2_step_rkck;
+        case AdaptiveStepper::rkf45: return gsl_odeiv2_step_rkf45;
+        case AdaptiveStepper::rk8pd: break;
+    }
+    return gsl_odeiv2_step_rk8pd;
+}
+
+// Root s in (0, 1) of the cubic Hermite interpolant with p(0) = g0 < 0 <= p(1) = g1 and
+// slopes D0, D1 per unit s: the first guess of an event inside a step, no evaluations.
+double hermite_root(double g0, double D0, double g1, double D1) {
+    const auto p = [&](double s) {
+        const double s2 = s * s, s3 = s2 * s;
+        return (2.0 * s3 - 3.0 * s2 + 1.0) * g0 + (s3 - 2.0 * s2 + s) * D0 +
+               (3.0 * s2 - 2.0 * s3) * g1 + (s3 - s2) * D1;
+    };
+    const auto dp = [&](double s) {
+        const double s2 = s * s;
+        return (6.0 * s2 - 6.0 * s) * (g0 - g1) + (3.0 * s2 - 4.0 * s + 1.0) * D0 +
+               (3.0 * s2 - 2.0 * s) * D1;
+    };
+    double lo = 0.0, hi = 1.0;
+    double s = g0 / (g0 - g1);  // secant
+    for (int i = 0; i < 100; ++i) {
+        const double ps = p(s);
+        (ps >= 0.0 ? hi : lo) = s;
+        double next = s - ps / dp(s);
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (std::abs(next - s) <= 4.0 * eps) return next;
+        s = next;
+    }
+    return s;
+}
+
+PhaseIntegrator::PhaseIntegrator(const Material& mat, double v0, const AdaptiveOptions& options)
+    : mat_(mat), sys_{mat, Phase::loading, Clock::quartic_time, initial_history(mat), 0},
+      max_steps_(options.max_steps) {
+    // Scales of t, h, v, W; the tolerances are relative to them (see AdaptiveOptions).
+    const double t_H = hertz_contact_time(mat, v0);
+    const double h_hertz = std::pow(5.0 * mat.m * v0 * v0 / (4.0 * mat.k_H), 0.4);
+    scale_ = {t_H, std::min(mat.a0, h_hertz), v0, 0.5 * mat.m * v0 * v0};
+    rel_tol_ = options.rel_tol;
+    const double abs_tol = options.abs_tol > 0.0 ? options.abs_tol : options.rel_tol;
+    step_.reset(gsl_odeiv2_step_alloc(step_type(options.stepper), dim));
+    control_.reset(gsl_odeiv2_control_scaled_new(abs_tol, options.rel_tol, 1.0, 0.0,
+                                                 scale_.data(), dim));
+    if (!step_ || !control_) throw std::bad_alloc();
+    gsys_ = {&rhs, nullptr, dim, &sys_};
+    now_.Y = {0.0, 0.0, v0, 0.0};
+}
+
+// Go on from the current state with a new phase and clock; H is the first trial step in
+// the new x. False if the force law fails there.
+bool PhaseIntegrator::enter(Phase phase, const ContactHistory& hist, Clock clock, double H) {
+    sys_.phase = phase;
+    sys_.hist = hist;
+    sys_.clock = clock;
+    switch (clock) {
+        case Clock::time: now_.x = now_.Y[it]; break;
+        case Clock::quartic_time: now_.x = std::sqrt(std::sqrt(now_.Y[it])); break;
+        case Clock::quartic_gap:
+            now_.x = std::sqrt(std::sqrt(std::max(now_.Y[ih] - hist.h_A, 0.0)));
+            break;
+    }
+    H_ = H;
+    grow_ = true;
+    gsl_odeiv2_step_reset(step_.get());
+    return rhs(now_.x, now_.Y.data(), now_.G.data(), &sys_) == GSL_SUCCESS;
+}
+
+// Back to a saved point (and its step) of the same phase, in time.
+void PhaseIntegrator::restore(const Point& p, double H) {
+    sys_.clock = Clock::time;
+    now_ = p;
+    H_ = H;
+    grow_ = false;
+}
+
+// One accepted step, not beyond x_end if given (landing on it exactly), then the
+// earliest of `events` inside it: the current point is then the event.
+PhaseIntegrator::Result PhaseIntegrator::advance(std::span<const Event> events, std::optional<double> x_end, Event& fired) {
+    if (steps_ >= max_steps_) return Result::failed;
+    const Point start = now_;
+    double H = 0.0;
+    if (!accepted_step(x_end, H)) return Result::failed;
+    std::optional<Event> first;
+    Point first_point{};
+    for (const Event e : events) {
+        if (!(g(e, start.Y) < 0.0 && g(e, now_.Y) >= 0.0)) continue;
+        const Point p = locate(e, start, H);
+        if (!first || p.Y[it] < first_point.Y[it]) {
+            first = e;
+            first_point = p;
+        }
+    }
+    if (!first) return Result::stepped;
+    now_ = first_point;
+    fired = *first;
+    return Result::event;
+}
+
+// In the unloading phase: is the particle about to reach h_A fast enough that the last
+// part is best integrated in x = (h - h_A)^(1/4)? It must arrive within about two trial
+// steps and, by a constant-deceleration estimate, keep at least half its speed.
+bool PhaseIntegrator::about_to_enter_tail() const {
+    const double d = now_.Y[ih] - sys_.hist.h_A;
+    const double v = now_.Y[iv];
+    if (!(sys_.clock == Clock::time && v < 0.0 && d > 0.0)) return false;
+    if (d / -v > 2.0 * H_) return false;
+    const double v_A2 = v * v - 2.0 * std::max(now_.G[iv], 0.0) * d;
+    return v_A2 >= 0.25 * (v * v);
+}
+
+// g of each event and its derivative dg/dx from the state's derivative.
+double PhaseIntegrator::g(Event e, const Vec& Y) const {
+    switch (e) {
+        case Event::yield: return Y[ih] - mat_.h_Y;
+        case Event::turning_point: return -Y[iv];
+        case Event::tail_entry: return sys_.hist.h_A - Y[ih];
+        case Event::free: return (sys_.hist.h_A - Y[ih]) - mat_.s_c;
+        case Event::stick: break;
+    }
+    return Y[iv];
+}
+
+double PhaseIntegrator::dg(Event e, const Vec& G) {
+    switch (e) {
+        case Event::yield: return G[ih];
+        case Event::turning_point: return -G[iv];
+        case Event::tail_entry:
+        case Event::free: return -G[ih];
+        case Event::stick: break;
+    }
+    return G[iv];
+}
+
+// |g| below which the event counts as located: the integration's own absolute error
+// level in the component that g measures, or its rounding level if that is larger.
+double PhaseIntegrator::g_tolerance(Event e, const Vec& Y) const {
+    const bool on_h = e == Event::yield || e == Event::tail_entry || e == Event::free;
+    const std::size_t i = on_h ? ih : iv;
+    return std::max(rel_tol_ * scale_[i], 8.0 * eps * std::abs(Y[i]));
+}
+
+// One Runge-Kutta step of length H from `from`; false if the force law failed.
+bool PhaseIntegrator::trial(const Point& from, double H, Point& to, Vec& err) {
+    to.x = from.x + H;
+    to.Y = from.Y;
+    const int status = gsl_odeiv2_step_apply(step_.get(), from.x, H, to.Y.data(), err.data(),
+                                             from.G.data(), to.G.data(), &gsys_);
+    if (status != GSL_SUCCESS) return false;
+    for (std::size_t i = 0; i < dim; ++i)
+        if (!std::isfinite(to.Y[i]) || !std::isfinite(err[i])) return false;
+    return true;
+}
+
+// Advance now_ by one accepted step, whose length goes to H.
+bool PhaseIntegrator::accepted_step(std::optional<double> x_end, double& H) {
+    for (int rejections = 0; rejections < max_rejections; ++rejections) {
+        bool landing = false;
+        if (x_end && std::abs(*x_end - now_.x) <= std::abs(H_)) {
+            H_ = *x_end - now_.x;
+            landing = true;
+        }
+        if (!(now_.x + H_ != now_.x)) return false;  // step below the resolution of x
+        Point next;
+        Vec err;
+        if (!trial(now_, H_, next, err)) {
+            // The gap clock breaks down where v reaches 0: no point in shrinking.
+            if (sys_.clock == Clock::quartic_gap) return false;
+            H_ *= 0.25;
+            grow_ = false;
+            continue;
+        }
+        double H_new = H_;
+        const int adjust = gsl_odeiv2_control_hadjust(control_.get(), step_.get(),
+                                                      next.Y.data(), err.data(),
+                                                      next.G.data(), &H_new);
+        if (adjust == GSL_ODEIV_HADJ_DEC) {
+            H_ = H_new;
+            grow_ = false;
+            continue;
+        }
+        H = H_;
+        if (adjust == GSL_ODEIV_HADJ_INC && grow_) H_ = H_new;
+        if (landing) {
+            next.x = *x_end;
+            if (sys_.clock == Clock::quartic_gap) next.Y[ih] = sys_.hist.h_A;  // x = 0
+        }
+        grow_ = true;
+        now_ = next;
+        ++steps_;
+        return true;
+    }
+    return false;
+}
+
+// The point of event e inside the accepted step of length H from `start`, whose end
+// (now_) is past the event: Newton on the fraction s of the step, kept inside the
+// bracket [lo, hi] by bisection. Ends at the first iterate with |g| within tolerance, or
+// at the closest one when the step fraction cannot be resolved further.
+Point PhaseIntegrator::locate(Event e, const Point& start, double H) {
+    double lo = 0.0, hi = 1.0;
+    Point closest = now_;
+    double g_closest = g(e, now_.Y);
+    double s = hermite_root(g(e, start.Y), H * dg(e, start.G), g_closest, H * dg(e, now_.G));
+    for (int i = 0; i < max_location_iterations; ++i) {
+        Point p;
+        Vec err;
+        if (!trial(start, s * H, p, err)) {
+            hi = s;  // cannot happen inside an accepted step; shrink and go on
+            s = 0.5 * (lo + hi);
+            continue;
+        }
+        const double gp = g(e, p.Y);
+        (gp >= 0.0 ? hi : lo) = s;
+        if (std::abs(gp) <= std::abs(g_closest)) {
+            closest = p;
+            g_closest = gp;
+        }
+        if (std::abs(gp) <= g_tolerance(e, p.Y)) break;
+        double next = s - gp / (H * dg(e, p.G));
+        if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+        if (std::abs((next - s) * H) <= 4.0 * eps * std::abs(p.x)) break;
+        s = next;
+    }
+    return closest;
+}
+
+}  // namespace microimpact::adaptive

@@ -1,0 +1,138 @@
+// The machinery of the adaptive mode (adaptive_integrator.cpp says how it works): the state
+// Y = (t, h, v, W_damping), the phases and clocks, the events, and PhaseIntegrator, which
+// takes accepted GSL Runge-Kutta steps in one phase and locates the events inside them.
+// Internal to the core library.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <span>
+
+#include <gsl/gsl_odeiv2.h>
+
+#include "microimpact/core/adaptive_integrator.hpp"
+
+namespace microimpact::adaptive {
+
+constexpr std::size_t dim = 4;
+constexpr std::size_t it = 0, ih = 1, iv = 2, iw = 3;  // Y = (t, h, v, W_damping)
+using Vec = std::array<double, dim>;
+
+constexpr double eps = std::numeric_limits<double>::epsilon();
+constexpr int max_rejections = 100;          // in a row, before giving up (unfinished)
+constexpr int max_location_iterations = 60;  // Newton + bisection on one event
+// Loading leaves t = x^4 for t itself at this fraction of the Hertz contact time: past the
+// start the solution is smooth in t, where the step size need not shrink as x grows.
+constexpr double quartic_time_span = 0.03;
+
+enum class Phase { loading, unloading, tail };
+enum class Clock { time, quartic_time, quartic_gap };  // x = t, t = x^4, h - h_A = x^4
+
+// What the right-hand side needs: one phase's force law, the clock, the evaluation counter.
+struct PhaseSystem {
+    const Material& mat;
+    Phase phase;
+    Clock clock;
+    ContactHistory hist;  // frozen on unloading and tail; unused on loading
+    std::int64_t evaluations;
+};
+
+ContactForce phase_force(PhaseSystem& sys, double h, double v);
+
+int rhs(double x, const double Y[], double dY[], void* params);
+
+const gsl_odeiv2_step_type* step_type(AdaptiveStepper stepper);
+
+struct StepDeleter {
+    void operator()(gsl_odeiv2_step* s) const { gsl_odeiv2_step_free(s); }
+};
+struct ControlDeleter {
+    void operator()(gsl_odeiv2_control* c) const { gsl_odeiv2_control_free(c); }
+};
+
+// The events; each g fires when it goes from < 0 to >= 0.
+enum class Event { yield, turning_point, tail_entry, free, stick };
+
+// A point of the trajectory: the independent variable, the state and its derivative dY/dx.
+struct Point {
+    double x;
+    Vec Y;
+    Vec G;
+};
+
+// Root s in (0, 1) of the cubic Hermite interpolant with p(0) = g0 < 0 <= p(1) = g1 and
+// slopes D0, D1 per unit s: the first guess of an event inside a step, no evaluations.
+double hermite_root(double g0, double D0, double g1, double D1);
+
+class PhaseIntegrator {
+public:
+    PhaseIntegrator(const Material& mat, double v0, const AdaptiveOptions& options);
+
+    PhaseIntegrator(const PhaseIntegrator&) = delete;
+    PhaseIntegrator& operator=(const PhaseIntegrator&) = delete;
+
+    // Go on from the current state with a new phase and clock; H is the first trial step in
+    // the new x. False if the force law fails there.
+    bool enter(Phase phase, const ContactHistory& hist, Clock clock, double H);
+
+    // Back to a saved point (and its step) of the same phase, in time.
+    void restore(const Point& p, double H);
+
+    enum class Result { stepped, event, failed };
+
+    // One accepted step, not beyond x_end if given (landing on it exactly), then the
+    // earliest of `events` inside it: the current point is then the event.
+    Result advance(std::span<const Event> events, std::optional<double> x_end, Event& fired);
+
+    // In the unloading phase: is the particle about to reach h_A fast enough that the last
+    // part is best integrated in x = (h - h_A)^(1/4)? It must arrive within about two trial
+    // steps and, by a constant-deceleration estimate, keep at least half its speed.
+    bool about_to_enter_tail() const;
+
+    const Point& now() const { return now_; }
+    double next_step() const { return H_; }
+    Clock clock() const { return sys_.clock; }
+    // The next trial step as a step in t: dt = (dt/dx) dx.
+    double next_step_in_time() const { return now_.G[it] * H_; }
+    std::int64_t steps() const { return steps_; }
+    std::int64_t evaluations() const { return sys_.evaluations; }
+
+private:
+    // g of each event and its derivative dg/dx from the state's derivative.
+    double g(Event e, const Vec& Y) const;
+    static double dg(Event e, const Vec& G);
+    // |g| below which the event counts as located: the integration's own absolute error
+    // level in the component that g measures, or its rounding level if that is larger.
+    double g_tolerance(Event e, const Vec& Y) const;
+
+    // One Runge-Kutta step of length H from `from`; false if the force law failed.
+    bool trial(const Point& from, double H, Point& to, Vec& err);
+
+    // Advance now_ by one accepted step, whose length goes to H.
+    bool accepted_step(std::optional<double> x_end, double& H);
+
+    // The point of event e inside the accepted step of length H from `start`, whose end
+    // (now_) is past the event: Newton on the fraction s of the step, kept inside the
+    // bracket [lo, hi] by bisection. Ends at the first iterate with |g| within tolerance, or
+    // at the closest one when the step fraction cannot be resolved further.
+    Point locate(Event e, const Point& start, double H);
+
+    const Material& mat_;
+    PhaseSystem sys_;
+    gsl_odeiv2_system gsys_{};
+    std::unique_ptr<gsl_odeiv2_step, StepDeleter> step_;
+    std::unique_ptr<gsl_odeiv2_control, ControlDeleter> control_;
+    std::int64_t max_steps_;
+    Vec scale_{};
+    double rel_tol_ = 0.0;
+    Point now_{};
+    double H_ = 0.0;     // next trial step in x
+    bool grow_ = true;   // false right after a rejection: the next step may not grow
+    std::int64_t steps_ = 0;
+};
+
+}  // namespace microimpact::adaptive

@@ -1,0 +1,56 @@
+#include "microimpact/core/case_keys.hpp"
+
+#include <array>
+#include <type_traits>
+
+namespace microimpact {
+namespace {
+
+// Captureless lambdas: each returns the member that the key names.
+const std::array<CaseKey, 20> keys{{
+    {"radius", "m", +[](Case& c) -> double& { return c.material.radius; }},
+    {"mass", "kg", +[](Case& c) -> double& { return c.material.mass; }},
+    {"young", "Pa", +[](Case& c) -> double& { return c.material.young; }},
+    {"poisson", "-", +[](Case& c) -> double& { return c.material.poisson; }},
+    {"substrate_young", "Pa", +[](Case& c) -> double& { return c.material.substrate_young; }},
+    {"substrate_poisson", "-", +[](Case& c) -> double& { return c.material.substrate_poisson; }},
+    {"a0", "m", +[](Case& c) -> double& { return c.material.a0; }},
+    {"adhesion_force", "N", +[](Case& c) -> double& { return c.material.adhesion_force; }},
+    {"hamaker", "J", +[](Case& c) -> double& { return c.material.hamaker; }},
+    {"yield_strength", "Pa", +[](Case& c) -> std::optional<double>& { return c.material.yield_strength; }},
+    {"damping", "-", +[](Case& c) -> double& { return c.material.damping; }},
+    {"adhesion_law", "", +[](Case& c) -> AdhesionLaw& { return c.material.adhesion_law; }},
+    {"tail_eps", "-", +[](Case& c) -> double& { return c.material.tail_eps; }},
+    {"n_hertz", "-", +[](Case& c) -> std::int64_t& { return c.reference.n_hertz; }},
+    {"n_gap", "-", +[](Case& c) -> std::int64_t& { return c.reference.n_gap; }},
+    {"max_steps", "-", +[](Case& c) -> std::int64_t& { return c.reference.max_steps; }},
+    {"v_min", "m/s", +[](Case& c) -> double& { return c.grid.v_min; }},
+    {"v_max", "m/s", +[](Case& c) -> double& { return c.grid.v_max; }},
+    {"n_points", "-", +[](Case& c) -> std::int64_t& { return c.grid.n_points; }},
+    {"v0", "m/s", +[](Case& c) -> std::optional<double>& { return c.v0; }},
+}};
+
+}  // namespace
+
+std::span<const CaseKey> case_keys() { return keys; }
+
+const CaseKey* find_case_key(std::string_view name) {
+    for (const CaseKey& k : keys)
+        if (k.name == name) return &k;
+    return nullptr;
+}
+
+std::optional<double> numeric_value(const Case& c, const CaseKey& key) {
+    Case& slots = const_cast<Case&>(c);  // the slots only read here
+    return std::visit(
+        [&](auto get) -> std::optional<double> {
+            using T = std::remove_cvref_t<decltype(get(slots))>;
+            if constexpr (std::is_same_v<T, double>) return get(slots);
+            else if constexpr (std::is_same_v<T, std::optional<double>>) return get(slots);
+            else if constexpr (std::is_same_v<T, std::int64_t>) return static_cast<double>(get(slots));
+            else return std::nullopt;
+        },
+        key.slot);
+}
+
+}  // namespace microimpact

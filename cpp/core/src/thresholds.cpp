@@ -1,0 +1,125 @@
+#include "microimpact/core/thresholds.hpp"
+
+#include <array>
+#include <charconv>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_roots.h>
+
+
+namespace microimpact {
+namespace {
+
+enum class Indicator { sticking, yield };
+
+// Numbers in messages: 17 significant digits, or the shortest text that reads back.
+std::string scientific(double x) {
+    std::array<char, 40> buf{};
+    return {buf.data(), std::to_chars(buf.data(), buf.data() + buf.size(), x, std::chars_format::scientific, 16).ptr};
+}
+std::string shortest(double x) {
+    std::array<char, 40> buf{};
+    return {buf.data(), std::to_chars(buf.data(), buf.data() + buf.size(), x).ptr};
+}
+
+// The function GSL bisects: +1 rebound / -1 stick, or +1 yielded / -1 not. It remembers
+// whether each evaluated impact yielded, for the coincidence test at the final bracket.
+struct Search {
+    const Material& mat;
+    const ReferenceOptions& options;
+    Indicator what;
+    std::vector<std::pair<double, bool>> yielded_at;
+    std::optional<double> unfinished_at;
+
+    double operator()(double v0) {
+        const ImpactReport rep = simulate_impact(mat, v0, options);
+        if (rep.outcome == Outcome::unfinished && !unfinished_at) unfinished_at = v0;
+        yielded_at.emplace_back(v0, rep.hist.yielded);
+        const bool up = what == Indicator::yield ? rep.hist.yielded : rep.outcome == Outcome::rebound;
+        return up ? 1.0 : -1.0;
+    }
+    bool yielded(double v0) const {
+        for (auto it = yielded_at.rbegin(); it != yielded_at.rend(); ++it)
+            if (it->first == v0) return it->second;
+        return false;
+    }
+};
+
+struct Bracket {
+    double lo, hi;
+    bool yielded_lo, yielded_hi;
+};
+
+double call_search(double v0, void* params) { return (*static_cast<Search*>(params))(v0); }
+
+// GSL's bisection on [a, b] until the bracket is below threshold_epsrel relative; the same
+// iteration as bisect() in legacy_fortran/core/sweep.f90.
+Bracket bisect(const Material& mat, const ReferenceOptions& options, Indicator what, double a, double b) {
+    Search search{mat, options, what, {}, {}};
+    gsl_function F{&call_search, &search};
+    struct SolverDeleter {
+        void operator()(gsl_root_fsolver* s) const { gsl_root_fsolver_free(s); }
+    };
+    std::unique_ptr<gsl_root_fsolver, SolverDeleter> solver(
+        gsl_root_fsolver_alloc(gsl_root_fsolver_bisection));
+    if (!solver) throw std::bad_alloc();
+    gsl_error_handler_t* previous = gsl_set_error_handler_off();
+    int status = gsl_root_fsolver_set(solver.get(), &F, a, b);
+    double lo = a, hi = b;
+    constexpr int max_iterations = 200;
+    for (int iter = 1; status == GSL_SUCCESS && iter <= max_iterations; ++iter) {
+        status = gsl_root_fsolver_iterate(solver.get());
+        lo = gsl_root_fsolver_x_lower(solver.get());
+        hi = gsl_root_fsolver_x_upper(solver.get());
+        if (search.unfinished_at || gsl_root_test_interval(lo, hi, 0.0, threshold_epsrel) == GSL_SUCCESS)
+            break;
+    }
+    gsl_set_error_handler(previous);
+    if (search.unfinished_at)
+        throw std::runtime_error("threshold search: the impact at v0 = " + scientific(*search.unfinished_at) +
+                                 " m/s is unfinished within max_steps");
+    if (status != GSL_SUCCESS)
+        throw std::runtime_error("threshold search: GSL bisection failed on [" + shortest(a) + ", " + shortest(b) +
+                                 "]: " + gsl_strerror(status));
+    return {lo, hi, search.yielded(lo), search.yielded(hi)};
+}
+
+}  // namespace
+
+// Same decisions, in the same order, as find_thresholds in legacy_fortran/core/sweep.f90.
+Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
+                           const std::vector<ImpactReport>& grid) {
+    Thresholds th;
+    if (!mat.elastic && !grid.empty()) {
+        std::size_t first = 0;
+        while (first < grid.size() && !grid[first].hist.yielded) ++first;
+        if (first == 0) {
+            const double probe_v0 = yield_probe_factor * grid[0].v0;
+            if (simulate_impact(mat, probe_v0, options).hist.yielded) {
+                th.yield_velocity = 0.0;
+            } else {
+                const Bracket b = bisect(mat, options, Indicator::yield, probe_v0, grid[0].v0);
+                th.yield_velocity = 0.5 * (b.lo + b.hi);
+            }
+        } else if (first < grid.size()) {
+            const Bracket b = bisect(mat, options, Indicator::yield, grid[first - 1].v0, grid[first].v0);
+            th.yield_velocity = 0.5 * (b.lo + b.hi);
+        }
+    }
+    for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
+        const Outcome below = grid[i].outcome, above = grid[i + 1].outcome;
+        if (below == Outcome::unfinished || above == Outcome::unfinished || below == above) continue;
+        const Bracket b = bisect(mat, options, Indicator::sticking, grid[i].v0, grid[i + 1].v0);
+        // The yield point lies inside the final bracket: the outcome jumps with the yield
+        // (the "tomas" pull-off jump), so report the yield velocity itself.
+        const bool coincides = b.yielded_lo != b.yielded_hi && th.yield_velocity.has_value();
+        th.sticking.push_back({coincides ? *th.yield_velocity : 0.5 * (b.lo + b.hi), below, above, coincides});
+    }
+    return th;
+}
+
+}  // namespace microimpact

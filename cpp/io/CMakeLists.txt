@@ -1,0 +1,23 @@
+# Input and output: case files (toml++), numbers as text (the Fortran's forms in messages),
+# CSV and JSON tables, all-or-nothing output files.
+add_library(microimpact_io
+  src/case_file.cpp
+  src/messages.cpp
+  src/number_text.cpp
+  src/tables.cpp
+  src/atomic_file.cpp)
+target_include_directories(microimpact_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(microimpact_io
+  PUBLIC microimpact_core
+  PRIVATE fmt::fmt microimpact_numerics microimpact_warnings)
+set_target_properties(microimpact_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+if(MICROIMPACT_FUZZ)
+  # The fuzzer needs toml++ compiled into the instrumented reader (header-only mode) to see
+  # its coverage; Debian's shared library is not instrumented. NDEBUG as in Debian's build:
+  # toml++ 3.3 has debug assertions that fire on inputs its parser then rejects properly
+  # (e.g. `[=0`, found by the fuzzer; tests/cli checks the release behaviour).
+  target_compile_definitions(microimpact_io PRIVATE TOML_HEADER_ONLY=1 NDEBUG)
+  target_include_directories(microimpact_io PRIVATE ${TOMLPLUSPLUS_INCLUDE_DIRS})
+else()
+  target_link_libraries(microimpact_io PRIVATE PkgConfig::TOMLPLUSPLUS)
+endif()

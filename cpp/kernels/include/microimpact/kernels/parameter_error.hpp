@@ -1,0 +1,59 @@
+// Invalid parameters as structured errors: which key, which rule, which value. The kernels
+// and the core throw them; the I/O layer turns them into the one-line messages of
+// docs/model.md section 1.4, with numbers written as the Fortran reference writes them.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+namespace microimpact {
+
+enum class Rule {
+    positive,            // finite and > 0
+    non_negative,        // finite and >= 0
+    poisson_ratio,       // in (-1, 0.5)
+    micro_radius,        // <= 1e-3 m: the model is for micro-particles
+    tail_eps_range,      // in (0, 1]
+    integer_at_least,    // an integer >= count_limit
+    steps_per_contact,   // n_hertz >= count_limit: the contact must be resolved
+    greater_than_v_min,  // v_max > v_min (limit = v_min)
+    kappa_tomas,         // kappa_p = p_vdW/p_f < 2/3 (value = kappa_p)
+    kappa_plastic_core,  // kappa_p < 1
+    overlap_too_large,   // an impact at v0 = value would overlap by `estimate` > R/2 = limit
+};
+
+class ParameterError : public std::invalid_argument {
+public:
+    // A real-valued rule; `limit` and `estimate` as the rule says.
+    ParameterError(std::string key, Rule rule, double value, double limit = 0.0, double estimate = 0.0);
+    // An integer rule.
+    ParameterError(std::string key, Rule rule, std::int64_t count, std::int64_t count_limit);
+
+    // "KEY: " and the description in plain numbers.
+    const char* what() const noexcept override { return what_.c_str(); }
+
+    std::string key;  // the key (or command-line flag) that holds the bad value
+    Rule rule;
+    double value = 0.0, limit = 0.0, estimate = 0.0;
+    std::int64_t count = 0, count_limit = 0;
+
+private:
+    std::string what_;
+};
+
+// How numbers are written into a description: `real` for values (a key's value, kappa_p),
+// `short_real` for estimates (an overlap, R/2).
+struct NumberStyle {
+    std::string (*real)(double);
+    std::string (*short_real)(double);
+};
+
+// Shortest text that reads back as the same double; what() uses it.
+NumberStyle plain_numbers();
+
+// The rule broken and the value, e.g. "must be a finite number > 0 (got -1e-06)": the text
+// after "KEY: " of a message.
+std::string describe(const ParameterError& e, const NumberStyle& style);
+
+}  // namespace microimpact

@@ -1,0 +1,234 @@
+! Velocity sweeps and thresholds (docs/model.md section 6): the log-spaced grid, the COR
+! curve, the critical sticking velocities and the yield velocity, located by bisection on the
+! outcome of the reference scheme. The bisection is GSL's (midpoint (lo + hi) / 2, keep
+! the half whose ends differ, stop when hi - lo < epsrel * min(lo, hi)) step for step, so
+! the C++ port, which calls GSL, finds the same doubles.
+module sweep
+  use mi_kinds, only: dp, i8
+  use material, only: material_t
+  use impact, only: reference_options_t, report_t, simulate_impact, OUTCOME_REBOUND, &
+                    OUTCOME_STICK, OUTCOME_UNFINISHED
+  use parameter_error, only: param_error_t, fail_real, fail_count, RULE_POSITIVE, &
+                             RULE_INTEGER_AT_LEAST, RULE_GREATER_THAN_V_MIN
+  implicit none
+  private
+  public :: velocity_grid_t, validate_grid, velocity_grid, run_sweep, threshold_t, &
+            find_thresholds, THRESHOLD_EPSREL
+
+  real(dp), parameter :: THRESHOLD_EPSREL = 1.0e-6_dp
+  ! Yield probe below the grid: yielding even at v_min / 1000 counts as "at any velocity".
+  real(dp), parameter :: YIELD_PROBE_FACTOR = 1.0e-3_dp
+
+  ! The case keys v_min, v_max [m/s] and n_points.
+  type velocity_grid_t
+    real(dp) :: v_min = 0.01_dp
+    real(dp) :: v_max = 50.0_dp
+    integer(i8) :: n_points = 120_i8
+  end type velocity_grid_t
+
+  type threshold_t
+    logical :: is_yield          ! else a critical sticking velocity
+    logical :: found             ! yield only: false = never yields on the grid
+    real(dp) :: v0               ! 0 for a yield "at any velocity"
+    logical :: coincides_with_yield
+    integer :: outcome_below, outcome_above   ! sticking only
+  end type threshold_t
+
+  integer, parameter :: KIND_STICKING = 1, KIND_YIELD = 2
+
+contains
+
+  ! The rules of docs/model.md section 1.4 for the grid, in their order.
+  subroutine validate_grid(g, err)
+    type(velocity_grid_t), intent(in) :: g
+    type(param_error_t), intent(inout) :: err
+    if (err%failed) return
+    if (.not. (g%n_points >= 2_i8)) then
+      call fail_count(err, 'n_points', RULE_INTEGER_AT_LEAST, g%n_points, 2_i8)
+    else if (.not. (g%v_min > 0.0_dp .and. g%v_min <= huge(g%v_min))) then
+      call fail_real(err, 'v_min', RULE_POSITIVE, g%v_min)
+    else if (.not. (g%v_max > 0.0_dp .and. g%v_max <= huge(g%v_max))) then
+      call fail_real(err, 'v_max', RULE_POSITIVE, g%v_max)
+    else if (.not. (g%v_max > g%v_min)) then
+      call fail_real(err, 'v_max', RULE_GREATER_THAN_V_MIN, g%v_max, g%v_min)
+    end if
+  end subroutine validate_grid
+
+  ! v_i = v_min (v_max/v_min)^(i/(n-1)), i = 0 .. n-1, both ends exact.
+  subroutine velocity_grid(g, v)
+    type(velocity_grid_t), intent(in) :: g
+    real(dp), intent(out) :: v(:)
+    integer(i8) :: i
+    do i = 0_i8, g%n_points - 1_i8
+      v(i + 1) = g%v_min*(g%v_max/g%v_min)**(real(i, dp)/real(g%n_points - 1_i8, dp))
+    end do
+    v(g%n_points) = g%v_max
+  end subroutine velocity_grid
+
+  subroutine run_sweep(mat, opts, v, reps)
+    type(material_t), intent(in) :: mat
+    type(reference_options_t), intent(in) :: opts
+    real(dp), intent(in) :: v(:)
+    type(report_t), intent(out) :: reps(:)
+    integer :: i
+    do i = 1, size(v)
+      call simulate_impact(mat, v(i), opts, reps(i))
+    end do
+  end subroutine run_sweep
+
+  ! Thresholds of the curve whose grid reports are REPS: the yield entry first, then the
+  ! sticking velocities in ascending order. OK is false (MSG set) when an impact of the
+  ! search ends unfinished, so the outcome is unknown.
+  subroutine find_thresholds(mat, opts, reps, th, n_th, ok, msg)
+    type(material_t), intent(in) :: mat
+    type(reference_options_t), intent(in) :: opts
+    type(report_t), intent(in) :: reps(:)
+    type(threshold_t), intent(out) :: th(:)
+    integer, intent(out) :: n_th
+    logical, intent(out) :: ok
+    character(len=*), intent(out) :: msg
+    real(dp) :: v_lo, v_hi
+    logical :: y_lo, y_hi
+    integer :: i
+
+    n_th = 1
+    call find_yield_velocity(mat, opts, reps, th(1), ok, msg)
+    if (.not. ok) return
+    do i = 1, size(reps) - 1
+      if (reps(i)%outcome == OUTCOME_UNFINISHED .or. reps(i + 1)%outcome == OUTCOME_UNFINISHED) cycle
+      if (reps(i)%outcome == reps(i + 1)%outcome) cycle
+      call bisect(mat, opts, KIND_STICKING, reps(i)%v0, reps(i + 1)%v0, v_lo, v_hi, y_lo, y_hi, &
+                  ok, msg)
+      if (.not. ok) return
+      n_th = n_th + 1
+      th(n_th)%is_yield = .false.
+      th(n_th)%found = .true.
+      th(n_th)%outcome_below = reps(i)%outcome
+      th(n_th)%outcome_above = reps(i + 1)%outcome
+      ! The yield point lies inside the final bracket: the outcome jumps with the yield
+      ! (the "tomas" pull-off jump), so report the yield velocity itself.
+      th(n_th)%coincides_with_yield = (y_lo .neqv. y_hi) .and. th(1)%found
+      if (th(n_th)%coincides_with_yield) then
+        th(n_th)%v0 = th(1)%v0
+      else
+        th(n_th)%v0 = 0.5_dp*(v_lo + v_hi)
+      end if
+    end do
+  end subroutine find_thresholds
+
+  ! The yield velocity: the first grid point that yields and its predecessor are bisected; if
+  ! the first point yields, a probe at v_min / 1000 decides between 0 ("at any velocity") and
+  ! a bisection between the probe and the first point. Not found for an elastic case or a
+  ! curve that never yields on the grid.
+  subroutine find_yield_velocity(mat, opts, reps, yield, ok, msg)
+    type(material_t), intent(in) :: mat
+    type(reference_options_t), intent(in) :: opts
+    type(report_t), intent(in) :: reps(:)
+    type(threshold_t), intent(out) :: yield
+    logical, intent(out) :: ok
+    character(len=*), intent(out) :: msg
+    type(report_t) :: probe
+    real(dp) :: v_lo, v_hi
+    logical :: y_lo, y_hi
+    integer :: i, first
+
+    ok = .true.
+    msg = ''
+    yield = threshold_t(.true., .false., 0.0_dp, .false., 0, 0)
+    if (mat%elastic) return
+    first = 0
+    do i = 1, size(reps)
+      if (reps(i)%hist%yielded) then
+        first = i
+        exit
+      end if
+    end do
+    if (first == 0) return
+    if (first == 1) then
+      call simulate_impact(mat, YIELD_PROBE_FACTOR*reps(1)%v0, opts, probe)
+      yield%found = .true.
+      if (probe%hist%yielded) return
+      call bisect(mat, opts, KIND_YIELD, probe%v0, reps(1)%v0, v_lo, v_hi, y_lo, y_hi, ok, msg)
+    else
+      call bisect(mat, opts, KIND_YIELD, reps(first - 1)%v0, reps(first)%v0, v_lo, v_hi, &
+                  y_lo, y_hi, ok, msg)
+    end if
+    if (.not. ok) return
+    yield%found = .true.
+    yield%v0 = 0.5_dp*(v_lo + v_hi)
+  end subroutine find_yield_velocity
+
+  ! Signed indicator whose sign change is sought: +1 rebound / -1 stick, or +1 yielded / -1 not.
+  real(dp) function indicator(what, rep)
+    integer, intent(in) :: what
+    type(report_t), intent(in) :: rep
+    logical :: up
+    if (what == KIND_YIELD) then
+      up = rep%hist%yielded
+    else
+      up = (rep%outcome == OUTCOME_REBOUND)
+    end if
+    if (up) then
+      indicator = 1.0_dp
+    else
+      indicator = -1.0_dp
+    end if
+  end function indicator
+
+  ! Bisect [A, B] on the indicator WHAT until the bracket [LO, HI] is below THRESHOLD_EPSREL
+  ! relative; Y_LO and Y_HI tell whether the impacts at its ends yielded.
+  subroutine bisect(mat, opts, what, a, b, lo, hi, y_lo, y_hi, ok, msg)
+    type(material_t), intent(in) :: mat
+    type(reference_options_t), intent(in) :: opts
+    integer, intent(in) :: what
+    real(dp), intent(in) :: a, b
+    real(dp), intent(out) :: lo, hi
+    logical, intent(out) :: y_lo, y_hi, ok
+    character(len=*), intent(out) :: msg
+    integer, parameter :: MAX_ITERATIONS = 200
+    real(dp) :: f_lo, f_hi, f_mid, mid
+    logical :: y_mid
+    integer :: iter
+
+    ok = .true.
+    msg = ''
+    lo = a
+    hi = b
+    call evaluate(lo, f_lo, y_lo)
+    if (ok) call evaluate(hi, f_hi, y_hi)
+    if (.not. ok) return
+    do iter = 1, MAX_ITERATIONS
+      mid = (lo + hi)/2.0_dp
+      call evaluate(mid, f_mid, y_mid)
+      if (.not. ok) return
+      if ((f_lo > 0.0_dp .and. f_mid < 0.0_dp) .or. (f_lo < 0.0_dp .and. f_mid > 0.0_dp)) then
+        hi = mid
+        f_hi = f_mid
+        y_hi = y_mid
+      else
+        lo = mid
+        f_lo = f_mid
+        y_lo = y_mid
+      end if
+      if (abs(hi - lo) < THRESHOLD_EPSREL*min(abs(lo), abs(hi))) exit
+    end do
+  contains
+    subroutine evaluate(v0, f, yielded)
+      real(dp), intent(in) :: v0
+      real(dp), intent(out) :: f
+      logical, intent(out) :: yielded
+      type(report_t) :: rep
+      character(len=32) :: buf
+      call simulate_impact(mat, v0, opts, rep)
+      if (rep%outcome == OUTCOME_UNFINISHED) then
+        write(buf, '(es24.16e3)') v0
+        ok = .false.
+        msg = 'threshold search: the impact at v0 = '//trim(adjustl(buf))// &
+              ' m/s is unfinished within max_steps'
+      end if
+      f = indicator(what, rep)
+      yielded = rep%hist%yielded
+    end subroutine evaluate
+  end subroutine bisect
+
+end module sweep
