@@ -110,20 +110,18 @@ bool parse_integer(std::string_view token, long long& value)
     return ec == std::errc() && ptr == last;
 }
 
-Table read_table(const std::string& path)
-{
-    Table table;
-    table.path = path;
+namespace {
 
+// The whole file, refused if it is not a text table (control bytes other than tab/CR/LF:
+// binary, wrong file).
+std::string read_text(const std::string& path)
+{
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) throw TableError(path + ": is a directory");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw TableError(path + ": cannot open file");
-    table.text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    std::string text(std::istreambuf_iterator<char>(in), {});
     if (in.bad()) throw TableError(path + ": read error");
-    const std::string_view text = table.text;
-
-    // Control bytes other than tab/CR/LF mean this is not a text table (binary, wrong file).
     std::size_t line = 1;
     for (std::size_t i = 0; i < text.size(); ++i) {
         unsigned char c = static_cast<unsigned char>(text[i]);
@@ -135,80 +133,113 @@ Table read_table(const std::string& path)
                              " at offset " + std::to_string(i) + ")");
         }
     }
+    return text;
+}
 
-    bool have_header = false;
-    std::optional<std::string_view> column_list;  // from the last `# columns:` comment
-    std::size_t column_line = 0;
-    auto set_fortran_columns = [&] {
-        table.format = Format::fortran;
-        table.header_line = column_line;
-        // column_list is a view into text, so the row splitter can split it in place.
-        std::size_t list_begin = static_cast<std::size_t>(column_list->data() - text.data());
-        for (const Cell& cell :
-             split_fields(text, list_begin, list_begin + column_list->size(), Format::fortran))
-            table.columns.emplace_back(table.token(cell));
-    };
-    line = 0;
-    for (std::size_t begin = 0; begin < text.size();) {
-        std::size_t newline = text.find('\n', begin);
-        std::size_t end = newline == std::string_view::npos ? text.size() : newline;
-        std::size_t next = newline == std::string_view::npos ? text.size() : newline + 1;
-        ++line;
-        if (end > begin && text[end - 1] == '\r') --end;  // CRLF files
-        auto [b, e] = trim(text, begin, end);
-        begin = next;
-        if (b == e) continue;  // blank line
-        std::string_view content = text.substr(b, e - b);
+// Splits the lines of a table's text into its header and rows, one line at a time.
+class TableParser {
+public:
+    explicit TableParser(Table& table) : table_(table), text_(table.text) {}
 
+    void line(std::size_t number, std::size_t b, std::size_t e)
+    {
+        const std::string_view content = text_.substr(b, e - b);
         if (content.front() == '#') {
-            if (!have_header) {
+            if (!have_header_)
                 if (auto list = fortran_column_list(content)) {
-                    column_list = list;
-                    column_line = line;
+                    column_list_ = list;
+                    column_line_ = number;
                 }
-            }
-            continue;
+            return;
         }
-
-        if (!have_header) {
-            have_header = true;
-            if (column_list) {
+        if (!have_header_) {
+            have_header_ = true;
+            if (column_list_) {
                 set_fortran_columns();
             } else {
-                table.format = Format::csv;
-                table.header_line = line;
-                for (const Cell& cell : split_fields(text, b, e, Format::csv)) {
-                    if (cell.null)
-                        throw TableError(where(path, line) + "empty column name in the CSV header");
-                    table.columns.emplace_back(table.token(cell));
-                }
-                continue;  // the header is not a data row
+                set_csv_columns(number, b, e);
+                return;  // the header is not a data row
             }
         }
+        add_row(number, b, e);
+    }
 
-        Row row{line, split_fields(text, b, e, table.format)};
-        if (row.cells.size() != table.columns.size())
-            throw TableError(where(path, line) + "ragged row: " + std::to_string(row.cells.size()) +
-                             " fields, but " + std::to_string(table.columns.size()) +
-                             " columns (line " + std::to_string(table.header_line) + ")" +
-                             (table.format == Format::fortran && row.cells.size() < table.columns.size()
+    void finish()
+    {
+        if (!have_header_) {
+            if (!column_list_)
+                throw TableError(table_.path + ": no table: the file is empty or has only comments");
+            set_fortran_columns();  // a column line and no rows: a valid, empty table
+        }
+        if (table_.columns.empty()) throw TableError(where(table_.path, table_.header_line) + "no column names");
+        std::set<std::string_view> seen;
+        for (const std::string& name : table_.columns)
+            if (!seen.insert(name).second)
+                throw TableError(where(table_.path, table_.header_line) + "duplicate column '" + name + "'");
+    }
+
+private:
+    void set_fortran_columns()
+    {
+        table_.format = Format::fortran;
+        table_.header_line = column_line_;
+        // column_list_ is a view into the text, so the row splitter can split it in place.
+        const auto list_begin = static_cast<std::size_t>(column_list_->data() - text_.data());
+        for (const Cell& cell : split_fields(text_, list_begin, list_begin + column_list_->size(), Format::fortran))
+            table_.columns.emplace_back(table_.token(cell));
+    }
+
+    void set_csv_columns(std::size_t number, std::size_t b, std::size_t e)
+    {
+        table_.format = Format::csv;
+        table_.header_line = number;
+        for (const Cell& cell : split_fields(text_, b, e, Format::csv)) {
+            if (cell.null) throw TableError(where(table_.path, number) + "empty column name in the CSV header");
+            table_.columns.emplace_back(table_.token(cell));
+        }
+    }
+
+    void add_row(std::size_t number, std::size_t b, std::size_t e)
+    {
+        Row row{number, split_fields(text_, b, e, table_.format)};
+        if (row.cells.size() != table_.columns.size())
+            throw TableError(where(table_.path, number) + "ragged row: " + std::to_string(row.cells.size()) +
+                             " fields, but " + std::to_string(table_.columns.size()) + " columns (line " +
+                             std::to_string(table_.header_line) + ")" +
+                             (table_.format == Format::fortran && row.cells.size() < table_.columns.size()
                                   ? "; fields run together? they need a blank between them"
                                   : ""));
-        table.rows.push_back(std::move(row));
+        table_.rows.push_back(std::move(row));
     }
 
-    if (!have_header) {
-        if (!column_list)
-            throw TableError(path + ": no table: the file is empty or has only comments");
-        set_fortran_columns();  // a column line and no rows: a valid, empty table
-    }
+    Table& table_;
+    std::string_view text_;
+    bool have_header_ = false;
+    std::optional<std::string_view> column_list_;  // from the last `# columns:` comment
+    std::size_t column_line_ = 0;
+};
 
-    if (table.columns.empty())
-        throw TableError(where(path, table.header_line) + "no column names");
-    std::set<std::string_view> seen;
-    for (const std::string& name : table.columns)
-        if (!seen.insert(name).second)
-            throw TableError(where(path, table.header_line) + "duplicate column '" + name + "'");
+}  // namespace
+
+Table read_table(const std::string& path)
+{
+    Table table;
+    table.path = path;
+    table.text = read_text(path);
+    const std::string_view text = table.text;
+    TableParser parser(table);
+    std::size_t line = 0;
+    for (std::size_t begin = 0; begin < text.size();) {
+        const std::size_t newline = text.find('\n', begin);
+        std::size_t end = newline == std::string_view::npos ? text.size() : newline;
+        const std::size_t next = newline == std::string_view::npos ? text.size() : newline + 1;
+        ++line;
+        if (end > begin && text[end - 1] == '\r') --end;  // CRLF files
+        const auto [b, e] = trim(text, begin, end);
+        begin = next;
+        if (b != e) parser.line(line, b, e);  // blank lines are skipped
+    }
+    parser.finish();
     return table;
 }
 

@@ -12,6 +12,7 @@ add_executable(microimpact_f90
   io/messages.f90
   io/case_input.f90
   io/report_io.f90
+  io/output_files.f90
   app/microimpact_f90.f90)
 target_link_libraries(microimpact_f90 PRIVATE microimpact_numerics microimpact_warnings)
 set_target_properties(microimpact_f90 PROPERTIES

@@ -21,6 +21,7 @@ program microimpact_f90
   use sweep, only: velocity_grid, run_sweep, threshold_t, find_thresholds
   use report_io, only: write_header, write_impact_table, write_thresholds, &
                        write_trace_columns, trace_to_file, trace_unit, trace_status
+  use output_files, only: open_output, close_output, delete_file
   implicit none
 
   interface
@@ -36,7 +37,6 @@ program microimpact_f90
   type(material_t) :: mat
   logical :: ok
   character(len=512) :: msg
-  character(len=256) :: iom
 
   call parse_arguments()
   call read_case(deck, c, ok, msg)
@@ -103,17 +103,23 @@ contains
     type(report_t), allocatable :: reps(:)
     type(threshold_t), allocatable :: th(:)
     real(dp), allocatable :: v(:)
+    real(dp) :: v_fail
     integer :: u, ios, n_th
+    character(len=32) :: buf
     call check_velocity_checked('v_max', c%grid%v_max)
     allocate(v(c%grid%n_points), reps(c%grid%n_points))
     call velocity_grid(c%grid, v)
     call run_sweep(mat, c%reference, v, reps)
     if (mode == 'thresholds') then
       allocate(th(size(v) + 1))
-      call find_thresholds(mat, c%reference, reps, th, n_th, ok, msg)
-      if (.not. ok) call fail(trim(msg))
+      call find_thresholds(mat, c%reference, reps, th, n_th, ok, v_fail)
+      if (.not. ok) then
+        write(buf, '(es24.16e3)') v_fail
+        call fail('threshold search: the impact at v0 = '//trim(adjustl(buf))// &
+                  ' m/s is unfinished within max_steps')
+      end if
     end if
-    call open_output(out_path, u)
+    call open_checked(out_path, u)
     call write_header(u, mode, deck, mat, ios)
     if (ios == 0) then
       if (mode == 'sweep') then
@@ -122,7 +128,7 @@ contains
         call write_thresholds(u, th, n_th, ios)
       end if
     end if
-    call close_output(u, out_path, ios)
+    call close_checked(u, out_path, ios)
   end subroutine sweep_mode
 
   ! run: one impact at V0 (- takes the deck's v0), its report and optionally its trace.
@@ -132,19 +138,19 @@ contains
     integer :: u, ios
     v0 = impact_velocity()
     if (len(trace_path) > 0) then
-      call open_output(trace_path, trace_unit)
+      call open_checked(trace_path, trace_unit)
       call write_header(trace_unit, 'trace', deck, mat, trace_status)
       if (trace_status == 0) call write_trace_columns(trace_unit, trace_status)
       call simulate_impact(mat, v0, c%reference, reps(1), trace_to_file)
-      call close_output(trace_unit, trace_path, trace_status)
+      call close_checked(trace_unit, trace_path, trace_status)
     else
       call simulate_impact(mat, v0, c%reference, reps(1))
     end if
-    call open_output(out_path, u)
+    call open_checked(out_path, u)
     call write_header(u, mode, deck, mat, ios)
     if (ios == 0) call write_impact_table(u, reps, ios)
     if (ios /= 0 .and. len(trace_path) > 0) call delete_file(trace_path)
-    call close_output(u, out_path, ios)
+    call close_checked(u, out_path, ios)
   end subroutine run_mode
 
   ! V0 from the command line as a finite number > 0, or the deck's v0 for "-"; checked.
@@ -172,52 +178,19 @@ contains
     if (n > 0) call get_command_argument(i, s)
   end function argument
 
-  subroutine open_output(path, unit)
+  subroutine open_checked(path, unit)
     character(len=*), intent(in) :: path
     integer, intent(out) :: unit
-    integer :: ios_open
-    iom = ''
-    open(newunit=unit, file=path, status='replace', action='write', iostat=ios_open, iomsg=iom)
-    if (ios_open /= 0) call fail(path//': cannot write: '//trim(iom))
-  end subroutine open_output
+    call open_output(path, unit, ok, msg)
+    if (.not. ok) call fail(trim(msg))
+  end subroutine open_checked
 
-  ! Close after writing; a failed write (disk full, ...) deletes the file rather than
-  ! leaving half of it.
-  subroutine close_output(unit, path, ios_write)
-    integer, intent(in) :: unit
+  subroutine close_checked(unit, path, ios_write)
+    integer, intent(in) :: unit, ios_write
     character(len=*), intent(in) :: path
-    integer, intent(in) :: ios_write
-    integer :: ios_close
-    if (ios_write /= 0) then
-      if (is_device(path)) then
-        close(unit, iostat=ios_close)
-      else
-        close(unit, status='delete', iostat=ios_close)
-      end if
-      call fail(path//': write failed')
-    end if
-    flush(unit, iostat=ios_close)
-    if (ios_close == 0) close(unit, iostat=ios_close)
-    if (ios_close /= 0) then
-      call delete_file(path)
-      call fail(path//': write failed')
-    end if
-  end subroutine close_output
-
-  ! Standard Fortran cannot tell a device from a file; never delete one (as root, deleting
-  ! /dev/full would remove the device node).
-  logical function is_device(path)
-    character(len=*), intent(in) :: path
-    is_device = (index(path, '/dev/') == 1)
-  end function is_device
-
-  subroutine delete_file(path)
-    character(len=*), intent(in) :: path
-    integer :: du, ios_del
-    if (is_device(path)) return
-    open(newunit=du, file=path, status='old', iostat=ios_del)
-    if (ios_del == 0) close(du, status='delete', iostat=ios_del)
-  end subroutine delete_file
+    call close_output(unit, path, ios_write, ok, msg)
+    if (.not. ok) call fail(trim(msg))
+  end subroutine close_checked
 
   subroutine fail(text)
     character(len=*), intent(in) :: text

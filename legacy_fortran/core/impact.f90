@@ -76,6 +76,8 @@ contains
 
   ! Velocity Verlet step for step as simulate_impact in cpp/core/src/reference_integrator.cpp
   ! (docs/model.md section 5); the outcome tests of section 4.1 after every step.
+  ! Long function: the scheme is kept in one piece, as in the C++, so that the two can be read
+  ! side by side line for line; Fortran's declarations make it the longer of the two.
   subroutine simulate_impact(mat, v0, opts, rep, sink)
     type(material_t), intent(in) :: mat
     real(dp), intent(in) :: v0

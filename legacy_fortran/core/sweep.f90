@@ -77,28 +77,28 @@ contains
   end subroutine run_sweep
 
   ! Thresholds of the curve whose grid reports are REPS: the yield entry first, then the
-  ! sticking velocities in ascending order. OK is false (MSG set) when an impact of the
-  ! search ends unfinished, so the outcome is unknown.
-  subroutine find_thresholds(mat, opts, reps, th, n_th, ok, msg)
+  ! sticking velocities in ascending order. OK is false (V_FAIL set to its velocity) when an
+  ! impact of the search ends unfinished, so the outcome is unknown.
+  subroutine find_thresholds(mat, opts, reps, th, n_th, ok, v_fail)
     type(material_t), intent(in) :: mat
     type(reference_options_t), intent(in) :: opts
     type(report_t), intent(in) :: reps(:)
     type(threshold_t), intent(out) :: th(:)
     integer, intent(out) :: n_th
     logical, intent(out) :: ok
-    character(len=*), intent(out) :: msg
+    real(dp), intent(out) :: v_fail
     real(dp) :: v_lo, v_hi
     logical :: y_lo, y_hi
     integer :: i
 
     n_th = 1
-    call find_yield_velocity(mat, opts, reps, th(1), ok, msg)
+    call find_yield_velocity(mat, opts, reps, th(1), ok, v_fail)
     if (.not. ok) return
     do i = 1, size(reps) - 1
       if (reps(i)%outcome == OUTCOME_UNFINISHED .or. reps(i + 1)%outcome == OUTCOME_UNFINISHED) cycle
       if (reps(i)%outcome == reps(i + 1)%outcome) cycle
       call bisect(mat, opts, KIND_STICKING, reps(i)%v0, reps(i + 1)%v0, v_lo, v_hi, y_lo, y_hi, &
-                  ok, msg)
+                  ok, v_fail)
       if (.not. ok) return
       n_th = n_th + 1
       th(n_th)%is_yield = .false.
@@ -120,20 +120,20 @@ contains
   ! the first point yields, a probe at v_min / 1000 decides between 0 ("at any velocity") and
   ! a bisection between the probe and the first point. Not found for an elastic case or a
   ! curve that never yields on the grid.
-  subroutine find_yield_velocity(mat, opts, reps, yield, ok, msg)
+  subroutine find_yield_velocity(mat, opts, reps, yield, ok, v_fail)
     type(material_t), intent(in) :: mat
     type(reference_options_t), intent(in) :: opts
     type(report_t), intent(in) :: reps(:)
     type(threshold_t), intent(out) :: yield
     logical, intent(out) :: ok
-    character(len=*), intent(out) :: msg
+    real(dp), intent(out) :: v_fail
     type(report_t) :: probe
     real(dp) :: v_lo, v_hi
     logical :: y_lo, y_hi
     integer :: i, first
 
     ok = .true.
-    msg = ''
+    v_fail = 0.0_dp
     yield = threshold_t(.true., .false., 0.0_dp, .false., 0, 0)
     if (mat%elastic) return
     first = 0
@@ -148,10 +148,10 @@ contains
       call simulate_impact(mat, YIELD_PROBE_FACTOR*reps(1)%v0, opts, probe)
       yield%found = .true.
       if (probe%hist%yielded) return
-      call bisect(mat, opts, KIND_YIELD, probe%v0, reps(1)%v0, v_lo, v_hi, y_lo, y_hi, ok, msg)
+      call bisect(mat, opts, KIND_YIELD, probe%v0, reps(1)%v0, v_lo, v_hi, y_lo, y_hi, ok, v_fail)
     else
       call bisect(mat, opts, KIND_YIELD, reps(first - 1)%v0, reps(first)%v0, v_lo, v_hi, &
-                  y_lo, y_hi, ok, msg)
+                  y_lo, y_hi, ok, v_fail)
     end if
     if (.not. ok) return
     yield%found = .true.
@@ -177,21 +177,21 @@ contains
 
   ! Bisect [A, B] on the indicator WHAT until the bracket [LO, HI] is below THRESHOLD_EPSREL
   ! relative; Y_LO and Y_HI tell whether the impacts at its ends yielded.
-  subroutine bisect(mat, opts, what, a, b, lo, hi, y_lo, y_hi, ok, msg)
+  subroutine bisect(mat, opts, what, a, b, lo, hi, y_lo, y_hi, ok, v_fail)
     type(material_t), intent(in) :: mat
     type(reference_options_t), intent(in) :: opts
     integer, intent(in) :: what
     real(dp), intent(in) :: a, b
     real(dp), intent(out) :: lo, hi
     logical, intent(out) :: y_lo, y_hi, ok
-    character(len=*), intent(out) :: msg
+    real(dp), intent(out) :: v_fail
     integer, parameter :: MAX_ITERATIONS = 200
     real(dp) :: f_lo, f_hi, f_mid, mid
     logical :: y_mid
     integer :: iter
 
     ok = .true.
-    msg = ''
+    v_fail = 0.0_dp
     lo = a
     hi = b
     call evaluate(lo, f_lo, y_lo)
@@ -218,13 +218,10 @@ contains
       real(dp), intent(out) :: f
       logical, intent(out) :: yielded
       type(report_t) :: rep
-      character(len=32) :: buf
       call simulate_impact(mat, v0, opts, rep)
       if (rep%outcome == OUTCOME_UNFINISHED) then
-        write(buf, '(es24.16e3)') v0
         ok = .false.
-        msg = 'threshold search: the impact at v0 = '//trim(adjustl(buf))// &
-              ' m/s is unfinished within max_steps'
+        v_fail = v0
       end if
       f = indicator(what, rep)
       yielded = rep%hist%yielded

@@ -60,27 +60,31 @@ std::optional<std::filesystem::path> resolve_link(std::filesystem::path path) {
     return std::nullopt;
 }
 
+// The regular file that `path` names (itself, or what a symbolic link points to, created if
+// absent), or nothing when it must be written in place (a device, a FIFO, a broken link).
+std::optional<std::filesystem::path> regular_target(const std::filesystem::path& path) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const bool is_link = fs::is_symlink(fs::symlink_status(path, ec));
+    const fs::file_status st = fs::status(path, ec);  // follows symbolic links
+    if (fs::exists(st)) {
+        if (fs::is_directory(st)) throw OutputError(fmt::format("{}: cannot write: is a directory", path.string()));
+        if (!fs::is_regular_file(st)) return std::nullopt;
+    }
+    // A link: replace the file it names (created if absent) and keep the link.
+    return is_link ? resolve_link(path) : std::optional<fs::path>(path);
+}
+
 }  // namespace
 
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& fill) {
     namespace fs = std::filesystem;
     if (path.empty()) throw OutputError("(empty path): cannot write: no file name");
+    const std::optional<fs::path> regular = regular_target(path);
+    if (!regular) return write_in_place(path, fill);
+    const fs::path target = *regular;
     std::error_code ec;
-    fs::path target = path;
-    const bool is_link = fs::is_symlink(fs::symlink_status(path, ec));
-    const fs::file_status st = fs::status(path, ec);  // follows symbolic links
-    if (fs::exists(st)) {
-        if (fs::is_directory(st))
-            throw OutputError(fmt::format("{}: cannot write: is a directory", path.string()));
-        if (!fs::is_regular_file(st)) return write_in_place(path, fill);
-    }
-    // A link: replace the file it names (created if absent) and keep the link.
-    if (is_link) {
-        const std::optional<fs::path> resolved = resolve_link(path);
-        if (!resolved) return write_in_place(path, fill);
-        target = *resolved;
-    }
 
     // A name no other writer uses at the same time: this process's id and a counter.
     static std::atomic<unsigned long> counter{0};
