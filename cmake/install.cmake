@@ -9,6 +9,10 @@ if(MICROIMPACT_WITH_FORTRAN)
   list(APPEND _programs microimpact_f90)
 endif()
 install(TARGETS ${_programs} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(BUILD_SHARED_LIBS)
+  # The installed program finds the installed shared libraries beside it.
+  set_target_properties(microimpact PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+endif()
 
 set(MICROIMPACT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/microimpact)
 install(TARGETS microimpact_kernels microimpact_core EXPORT microimpactTargets

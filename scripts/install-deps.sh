@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(cmake make g++ gfortran pkg-config
           libgsl-dev libboost-test-dev libtomlplusplus-dev libcli11-dev libfmt-dev
-          libbenchmark-dev gnuplot-nox fonts-dejavu-core)
+          libbenchmark-dev gnuplot-nox fonts-dejavu-core python3)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -5,7 +5,9 @@
 #   cli      the microimpact command line: outputs, errors, exit statuses
 #   xval     cross-validation C++ against Fortran on every paper curve (strict tier)
 #   figures  the committed figure numbers are current
-foreach(dir fortran compare unit cli xval figures)
+#   install    cmake --install, then an external project builds and runs against it
+#   structure  the layers point down only; functions and files fit on a screen
+foreach(dir fortran compare unit cli xval figures install structure)
   if(dir STREQUAL "fortran" AND NOT MICROIMPACT_WITH_FORTRAN)
     continue()
   endif()

@@ -1,6 +1,6 @@
 # Input and output: case files (toml++), numbers as text (the Fortran's forms in messages),
-# CSV and JSON tables, all-or-nothing output files.
-add_library(microimpact_io
+# CSV and JSON tables, all-or-nothing output files. Static, inside the programs: not installed.
+add_library(microimpact_io STATIC
   src/case_file.cpp
   src/messages.cpp
   src/number_text.cpp

@@ -1,0 +1,77 @@
+# The install test (label install): `cmake --install` into a temporary prefix, then a small
+# external project built against it twice, with find_package(microimpact CONFIG) and with
+# pkg-config, and both programs must print what `microimpact run` says of the same impact.
+#   cmake -DBUILD=<build dir> -DWORK=<scratch dir> -DSOURCE=<tests/install> -DMI=<microimpact>
+#         -DCASE=<a case with p_f = 500 MPa> -P run_install_test.cmake
+file(REMOVE_RECURSE ${WORK})
+set(prefix ${WORK}/prefix)
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc STREQUAL "0")
+    string(REPLACE ";" " " cmd "${ARGN}")
+    message(FATAL_ERROR "failed (${rc}): ${cmd}\n${out}\n${err}")
+  endif()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+run(${CMAKE_COMMAND} --install ${BUILD} --prefix ${prefix})
+foreach(f bin/microimpact bin/microimpact-compare include/microimpact/core/case.hpp
+          include/microimpact/kernels/contact_law.hpp)
+  if(NOT EXISTS ${prefix}/${f})
+    message(FATAL_ERROR "not installed: ${f}")
+  endif()
+endforeach()
+file(GLOB_RECURSE config ${prefix}/*/microimpactConfig.cmake)
+file(GLOB_RECURSE pc ${prefix}/*/microimpact.pc)
+if(NOT config OR NOT pc)
+  message(FATAL_ERROR "no CMake package (${config}) or pkg-config file (${pc}) installed")
+endif()
+
+# microimpact::core's link interface names nothing but the kernels, GSL and the C++ runtime.
+get_filename_component(config_dir ${config} DIRECTORY)
+file(READ ${config_dir}/microimpactTargets.cmake targets)
+string(REGEX MATCHALL "INTERFACE_LINK_LIBRARIES \"[^\"]*\"" interfaces "${targets}")
+foreach(entry IN LISTS interfaces)
+  string(REGEX REPLACE "^INTERFACE_LINK_LIBRARIES \"|\"$" "" libs "${entry}")
+  string(REPLACE "\\$<LINK_ONLY:" "" libs "${libs}")
+  string(REPLACE ">" "" libs "${libs}")
+  foreach(lib IN LISTS libs)
+    if(lib AND NOT lib MATCHES "^(microimpact::kernels|GSL::gsl|Threads::Threads)$")
+      message(FATAL_ERROR "the installed link interface names ${lib}: ${entry}")
+    endif()
+  endforeach()
+endforeach()
+
+# With find_package.
+run(${CMAKE_COMMAND} -S ${SOURCE}/consumer -B ${WORK}/build -DCMAKE_PREFIX_PATH=${prefix})
+run(${CMAKE_COMMAND} --build ${WORK}/build)
+run(${WORK}/build/consumer)
+set(cmake_output "${run_output}")
+
+# With pkg-config, from the installed .pc file alone.
+get_filename_component(pc_dir ${pc} DIRECTORY)
+set(ENV{PKG_CONFIG_PATH} ${pc_dir})
+run(pkg-config --cflags --libs microimpact)
+string(STRIP "${run_output}" flags)
+separate_arguments(flags UNIX_COMMAND "${flags}")
+run(c++ ${SOURCE}/consumer/consumer.cpp -o ${WORK}/consumer_pc ${flags})
+# pkg-config gives no run path: with shared libraries (BUILD_SHARED_LIBS) the loader is told.
+get_filename_component(lib_dir ${pc_dir} DIRECTORY)
+run(${CMAKE_COMMAND} -E env LD_LIBRARY_PATH=${lib_dir} ${WORK}/consumer_pc)
+set(pc_output "${run_output}")
+
+# The same impact through the installed command line.
+run(${prefix}/bin/microimpact run ${CASE} --v0 1 --json)
+string(REGEX MATCH "\"outcome\": \"([a-z]+)\"" _ "${run_output}")
+set(outcome ${CMAKE_MATCH_1})
+string(REGEX MATCH "\"cor\": ([^,\n]+)" _ "${run_output}")
+set(cor ${CMAKE_MATCH_1})
+string(REGEX MATCH "\"steps\": ([0-9]+)" _ "${run_output}")
+set(steps ${CMAKE_MATCH_1})
+foreach(out IN ITEMS "${cmake_output}" "${pc_output}")
+  if(NOT out STREQUAL "outcome ${outcome} cor ${cor} steps ${steps}\n")
+    message(FATAL_ERROR "consumer printed '${out}', microimpact run: ${outcome}, COR ${cor}, ${steps} steps")
+  endif()
+endforeach()
+message(STATUS "installed library and program agree: ${outcome}, COR ${cor}, ${steps} steps")

@@ -1,0 +1,44 @@
+# The layers point down only (docs/port-map.md): fails when a source of a layer includes or
+# uses what that layer must not.
+#   cmake -DROOT=<source dir> -P check_layers.cmake
+set(failures "")
+
+# check(<glob> <regex> <why>): every file matching <glob> under ROOT must not match <regex>.
+function(check glob regex why)
+  file(GLOB_RECURSE files ${ROOT}/${glob})
+  if(NOT files)
+    set(failures "${failures}\n  no files match ${glob}" PARENT_SCOPE)
+    return()
+  endif()
+  foreach(f IN LISTS files)
+    file(STRINGS ${f} hits REGEX "${regex}")
+    if(hits)
+      file(RELATIVE_PATH rel ${ROOT} ${f})
+      list(GET hits 0 first)
+      string(STRIP "${first}" first)
+      set(failures "${failures}\n  ${rel}: ${why}: ${first}" PARENT_SCOPE)
+    endif()
+  endforeach()
+endfunction()
+
+set(io_headers "<(iostream|fstream|sstream|ostream|istream|cstdio|filesystem|unistd\\.h|spawn\\.h|fcntl\\.h|sys/)")
+set(io_libraries "<(fmt/|toml\\+\\+/|CLI/)")
+# C++ kernels: the standard library only, no I/O; C++ core: + GSL, no I/O, no formatting.
+check("cpp/kernels/*" "#include[ \t]*(<gsl/|\"microimpact/(core|io)/)" "kernels use only the standard library")
+check("cpp/kernels/*" "#include[ \t]*${io_headers}" "no I/O in the kernels")
+check("cpp/kernels/*" "#include[ \t]*${io_libraries}" "no formatting or file libraries in the kernels")
+check("cpp/core/*" "#include[ \t]*\"microimpact/io/" "core must not use io")
+check("cpp/core/*" "#include[ \t]*${io_headers}" "no I/O, streams or processes in the core")
+check("cpp/core/*" "#include[ \t]*${io_libraries}" "no fmt, toml++ or CLI11 in the core")
+check("cpp/io/*" "#include[ \t]*(<CLI/|\"(cli_support|commands|progress|gnuplot)\\.hpp\")" "io must not use the app")
+# Fortran: kernels use no other layer; core no io; neither reads or writes anything.
+check("legacy_fortran/kernels/*.f90" "^[ \t]*use[ \t]+(case_data|impact|sweep|case_input|messages|report_io|output_files)"
+      "kernels use no other layer")
+check("legacy_fortran/core/*.f90" "^[ \t]*use[ \t]+(case_input|messages|report_io|output_files)" "core must not use io")
+check("legacy_fortran/kernels/*.f90" "^[ \t]*(write|read|open|close|print)[ \t]*[(*]" "no I/O in the kernels")
+check("legacy_fortran/core/*.f90" "^[ \t]*(write|read|open|close|print)[ \t]*[(*]" "no I/O in the core")
+
+if(failures)
+  message(FATAL_ERROR "layering broken:${failures}")
+endif()
+message(STATUS "layers: kernels use only the standard library, core no I/O, io not the app, in both languages")
