@@ -35,7 +35,7 @@ echo "## 1. One impact"
 "$bin/microimpact-bench" --benchmark_min_time=0.2 --benchmark_counters_tabular=true 2>/dev/null
 
 echo
-echo "## 2. reproduce (all curves, thresholds and trajectories of CURVES.md)"
+echo "## 2. reproduce (all curves, thresholds and trajectories of the paper)"
 echo "numbers only, --jobs $(nproc): $(best_of 3 "$bin/microimpact" reproduce --no-figures --out "$work/r1") s"
 echo "with figures,  --jobs $(nproc): $(best_of 3 "$bin/microimpact" reproduce --out "$work/r2") s"
 echo "numbers only, --jobs 1:      $(best_of 3 "$bin/microimpact" reproduce --no-figures --jobs 1 --out "$work/r3") s"

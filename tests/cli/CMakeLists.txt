@@ -57,7 +57,7 @@ cli_failure(NAME missing_case_file REGEX ".*no_such_case.toml: cannot open: No s
 cli_failure(NAME case_file_is_directory REGEX ".*data: cannot open: is a directory$"
             COMMAND run ${DATA} --v0 1)
 
-# ---- valid TOML, invalid values: the rules and messages of legacy_fortran/src/case_input.f90
+# ---- valid TOML, invalid values: the rules and messages of docs/model.md section 1.4
 # The numbers are gfortran's g0 text of the values in the files. (No "]" or ";" in an entry: CMake
 # would not split the list after it.)
 set(invalid_cases

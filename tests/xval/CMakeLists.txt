@@ -1,6 +1,6 @@
 # Cross-validation of the C++ port against the legacy Fortran reference, strict tier
 # (compare/README.md): identical outcomes, integers and nulls, <= 2 ULP on every real.
-# One comparison per COR curve, per curve's thresholds and per trajectory of CURVES.md.
+# One comparison per COR curve, per curve's thresholds and per trajectory of the paper (cases/).
 # Both programs run from the same case file (the Fortran from its generated deck); CTest
 # fixtures order the runs before the comparisons. Without gfortran the Fortran side is the
 # committed output in tests/reference/ (made by tests/reference/regenerate.sh).
