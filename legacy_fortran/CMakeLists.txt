@@ -1,18 +1,20 @@
 # The legacy Fortran reference, microimpact_f90, in the same layers as the C++
 # (docs/port-map.md): kernels (kinds, parameter errors, material, contact law), core (impact,
-# sweep, case data), io (messages, case input, report output), app (the main program).
+# impact checks, sweep, case data), io (messages, case input, report output), app (the main program).
 add_executable(microimpact_f90
   kernels/mi_kinds.f90
   kernels/parameter_error.f90
   kernels/material.f90
   kernels/contact_law.f90
   core/impact.f90
+  core/impact_checks.f90
   core/sweep.f90
   core/case_data.f90
   io/messages.f90
   io/case_input.f90
   io/report_io.f90
   io/output_files.f90
+  app/cli_support.f90
   app/microimpact_f90.f90)
 target_link_libraries(microimpact_f90 PRIVATE microimpact_numerics microimpact_warnings)
 set_target_properties(microimpact_f90 PROPERTIES

@@ -10,6 +10,7 @@
 
 #include <fmt/format.h>
 
+#include "microimpact/core/impact_checks.hpp"
 #include "microimpact/core/sweep.hpp"
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
@@ -23,6 +24,14 @@ constexpr long long max_jobs = 1024;
 
 }  // namespace
 
+void warn(const std::string& path, const std::string& text) {
+    std::cerr << "microimpact: warning: " << path << ": " << text << '\n' << std::flush;
+}
+
+void note(const std::string& path, const std::string& text) {
+    std::cerr << "microimpact: note: " << path << ": " << text << '\n' << std::flush;
+}
+
 LoadedCase load_case(const std::string& path) {
     LoadedCase lc{path, read_case_file(path), {}};
     try {
@@ -30,26 +39,34 @@ LoadedCase load_case(const std::string& path) {
     } catch (const ParameterError& e) {
         throw input_error(e, path);
     }
+    if (const auto text = default_mass_note(lc.c.material)) note(path, *text);
     return lc;
 }
 
-void check_velocity_of(const LoadedCase& lc, double v0, std::string_view key) {
+void prepare_impact(const LoadedCase& lc, double v0, std::string_view key) {
     try {
         check_velocity(lc.mat, v0, key);
+        check_impact(lc.mat, v0, lc.c.reference);
     } catch (const ParameterError& e) {
         throw input_error(e, lc.path);
     }
+    for (const ImpactWarning& w : impact_warnings(lc.mat, v0, lc.c.reference)) warn(lc.path, warning_text(w));
 }
 
-LoadedCase load_case_for_sweep(const std::string& path) {
-    LoadedCase lc = load_case(path);
-    check_velocity_of(lc, lc.c.grid.v_max, "v_max");
-    return lc;
+std::vector<double> prepare_sweep(const LoadedCase& lc) {
+    std::vector<double> v0s = velocity_grid(lc.c.grid);
+    try {
+        check_velocity(lc.mat, lc.c.grid.v_max, "v_max");
+        check_sweep(lc.mat, v0s, lc.c.reference);
+    } catch (const ParameterError& e) {
+        throw input_error(e, lc.path);
+    }
+    for (const ImpactWarning& w : sweep_warnings(lc.mat, v0s, lc.c.reference)) warn(lc.path, warning_text(w));
+    return v0s;
 }
 
-std::vector<ImpactReport> sweep_with_progress(const LoadedCase& lc, unsigned jobs, ProgressDisplay& progress,
-                                              const std::string& label) {
-    const std::vector<double> v0s = velocity_grid(lc.c.grid);
+std::vector<ImpactReport> sweep_with_progress(const LoadedCase& lc, const std::vector<double>& v0s, unsigned jobs,
+                                              ProgressDisplay& progress, const std::string& label) {
     auto reports = run_sweep(lc.mat, v0s, lc.c.reference, jobs,
                              [&](std::size_t done, std::size_t total) { progress.bar(label, done, total); });
     progress.finish();
@@ -57,9 +74,33 @@ std::vector<ImpactReport> sweep_with_progress(const LoadedCase& lc, unsigned job
     const auto unfinished = std::count_if(reports.begin(), reports.end(),
                                           [](const ImpactReport& r) { return r.outcome == Outcome::unfinished; });
     if (unfinished > 0)
-        std::cerr << fmt::format("microimpact: warning: {} of {} impacts unfinished within max_steps = {}\n",
-                                 unfinished, reports.size(), lc.c.reference.max_steps);
+        warn(lc.path, fmt::format("{} of {} impacts unfinished within max_steps = {}", unfinished, reports.size(),
+                                  lc.c.reference.max_steps));
+    const auto failed = std::find_if(reports.begin(), reports.end(),
+                                     [](const ImpactReport& r) { return r.outcome == Outcome::failed; });
+    if (failed != reports.end())
+        warn(lc.path, fmt::format("{} of {} impacts failed (outcome failed, no COR); the first: {}",
+                                  std::count_if(failed, reports.end(),
+                                                [](const ImpactReport& r) { return r.outcome == Outcome::failed; }),
+                                  reports.size(), failure_text(*failed)));
     return reports;
+}
+
+Thresholds locate_thresholds(const LoadedCase& lc, const std::vector<ImpactReport>& reports) {
+    try {
+        return find_thresholds(lc.mat, lc.c.reference, reports);
+    } catch (const ThresholdSearchError& e) {
+        if (e.impact.outcome == Outcome::failed)
+            throw NumericalFailure(lc.path + ": threshold search: " + failure_text(e.impact));
+        throw std::runtime_error(lc.path + ": threshold search: " +
+                                 unfinished_text(e.impact, lc.c.reference.max_steps));
+    }
+}
+
+void fail_on_numerical_failures(const LoadedCase& lc, const std::vector<ImpactReport>& reports) {
+    for (const ImpactReport& r : reports)
+        if (r.outcome == Outcome::failed)
+            throw NumericalFailure(lc.path + ": " + failure_text(r));
 }
 
 double parse_v0(const std::string& text) {
@@ -103,7 +144,9 @@ std::string help_footer(std::string_view details) {
     return s +
            "Units: SI throughout (m, kg, s, N, Pa, J; velocities in m/s).\n"
            "Exit status: 0 success; 2 bad input or unwritable output (one line on stderr);\n"
-           "1 any other failure.\n"
+           "3 a numerical failure: a result that broke a validity check (docs/model.md\n"
+           "section 4.3), marked `failed` in the outputs and never given as a COR; 1 any other\n"
+           "failure.\n"
            "Documentation: docs/ in the source tree; docs/model.md lists every case key with its\n"
            "unit, default and valid range, docs/formats.md the output tables.";
 }

@@ -2,12 +2,14 @@
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "microimpact/core/case.hpp"
 #include "microimpact/core/impact_report.hpp"
+#include "microimpact/core/thresholds.hpp"
 #include "microimpact/kernels/material.hpp"
 #include "progress.hpp"
 
@@ -23,6 +25,14 @@ namespace microimpact {
 // `microimpact reproduce` writes here unless told otherwise (scripts/reproduce.sh too).
 inline constexpr const char* default_output_dir = "results";
 
+// A result that is a numerical failure (docs/model.md section 4.3): the command wrote what it
+// could, marked, and exits with status 3.
+class NumericalFailure : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+inline constexpr int exit_numerical_failure = 3;
+
 // A case file, validated, with its derived constants.
 struct LoadedCase {
     std::string path;
@@ -30,18 +40,33 @@ struct LoadedCase {
     Material mat;
 };
 
-// Read, validate and derive; every problem is an InputError naming the file.
+// Read, validate and derive; every problem is an InputError naming the file. The note on a
+// default mass with another radius goes to stderr.
 LoadedCase load_case(const std::string& path);
 
-// A sweep or a threshold search: the case, checked up to its fastest impact (v_max).
-LoadedCase load_case_for_sweep(const std::string& path);
+// One impact at v0 (set by `key`): the physical-range guard and the scheme's limits
+// (docs/model.md sections 1.4 and 5.2) as InputErrors naming the file; warnings to stderr.
+void prepare_impact(const LoadedCase& lc, double v0, std::string_view key);
 
-// The physical-range guard of docs/model.md section 1.4 as an InputError naming the file.
-void check_velocity_of(const LoadedCase& lc, double v0, std::string_view key);
+// The velocities of a sweep or threshold search, checked the same way at every one of them
+// (the guard at v_max); each kind of warning once.
+std::vector<double> prepare_sweep(const LoadedCase& lc);
 
-// The sweep over the case's grid with a progress bar named `label`; warns on stderr about unfinished impacts.
-std::vector<ImpactReport> sweep_with_progress(const LoadedCase& lc, unsigned jobs, ProgressDisplay& progress,
-                                              const std::string& label);
+// The sweep over `v0s` with a progress bar named `label`; warns on stderr about unfinished
+// and failed impacts.
+std::vector<ImpactReport> sweep_with_progress(const LoadedCase& lc, const std::vector<double>& v0s, unsigned jobs,
+                                              ProgressDisplay& progress, const std::string& label);
+
+// find_thresholds, with an impact of a bisection that ends unfinished (exit 1) or failed
+// (NumericalFailure, exit 3) named in the message.
+Thresholds locate_thresholds(const LoadedCase& lc, const std::vector<ImpactReport>& reports);
+
+// Throws NumericalFailure when a report of `reports` failed (after the outputs are written).
+void fail_on_numerical_failures(const LoadedCase& lc, const std::vector<ImpactReport>& reports);
+
+// "microimpact: warning: PATH: TEXT" (and note) on stderr.
+void warn(const std::string& path, const std::string& text);
+void note(const std::string& path, const std::string& text);
 
 // --v0 as the Fortran reads V0: a finite number > 0, reported with the text as given.
 double parse_v0(const std::string& text);

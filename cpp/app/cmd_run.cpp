@@ -13,6 +13,7 @@
 #include "microimpact/core/reference_integrator.hpp"
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
+#include "microimpact/io/messages.hpp"
 #include "microimpact/io/number_text.hpp"
 #include "microimpact/io/tables.hpp"
 
@@ -74,7 +75,7 @@ double impact_velocity(const RunOptions& o, const LoadedCase& lc) {
         v0 = *lc.c.v0;
     else
         throw InputError(fmt::format("--v0: not given, and {} has no v0 key", o.case_path));
-    check_velocity_of(lc, v0, given ? "--v0" : "v0");
+    prepare_impact(lc, v0, given ? "--v0" : "v0");
     return v0;
 }
 
@@ -121,6 +122,8 @@ int run_command(const RunOptions& o) {
     const ImpactReport rep = simulate(o, lc, v0);
     if (!o.out_path.empty()) write_report_table(o, lc, rep);
     write_stdout(o.json ? report_json(rep) + "\n" : human_report(rep, o.case_path, o.integrator));
+    if (rep.outcome == Outcome::unfinished) warn(o.case_path, unfinished_text(rep, lc.c.reference.max_steps));
+    fail_on_numerical_failures(lc, {rep});
     return 0;
 }
 

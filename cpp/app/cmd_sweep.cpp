@@ -19,9 +19,11 @@ struct SweepOptions {
 
 int sweep_command(const SweepOptions& o) {
     const unsigned jobs = parse_jobs(o.jobs);
-    const LoadedCase lc = load_case_for_sweep(o.case_path);
+    const LoadedCase lc = load_case(o.case_path);
+    const std::vector<double> v0s = prepare_sweep(lc);
     ProgressDisplay progress;
-    const std::vector<ImpactReport> reports = sweep_with_progress(lc, jobs, progress, "sweep " + case_name(o.case_path));
+    const std::vector<ImpactReport> reports =
+        sweep_with_progress(lc, v0s, jobs, progress, "sweep " + case_name(o.case_path));
     const auto fill = [&](std::ostream& out) {
         write_provenance(out, "sweep", o.case_path, lc.mat);
         write_impact_csv(out, reports);
@@ -33,6 +35,7 @@ int sweep_command(const SweepOptions& o) {
         fill(text);
         write_stdout(text.str());
     }
+    fail_on_numerical_failures(lc, reports);
     return 0;
 }
 

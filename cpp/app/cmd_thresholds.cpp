@@ -45,12 +45,15 @@ std::string human_thresholds(const Thresholds& th, const LoadedCase& lc) {
 
 int thresholds_command(const ThresholdsOptions& o) {
     const unsigned jobs = parse_jobs(o.jobs);
-    const LoadedCase lc = load_case_for_sweep(o.case_path);
+    const LoadedCase lc = load_case(o.case_path);
+    const std::vector<double> v0s = prepare_sweep(lc);
     ProgressDisplay progress;
     const std::string label = "thresholds " + case_name(o.case_path);
-    const std::vector<ImpactReport> reports = sweep_with_progress(lc, jobs, progress, label);
+    const std::vector<ImpactReport> reports = sweep_with_progress(lc, v0s, jobs, progress, label);
+    // A threshold never rests on a failed impact (docs/model.md section 6.2).
+    fail_on_numerical_failures(lc, reports);
     progress.status(label + ": locating the thresholds by bisection ...");
-    const Thresholds th = find_thresholds(lc.mat, lc.c.reference, reports);
+    const Thresholds th = locate_thresholds(lc, reports);
     progress.finish();
 
     if (o.out_path.empty()) {

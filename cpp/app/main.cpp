@@ -1,6 +1,7 @@
 // microimpact: the command line of the C++ port (run, sweep, thresholds, reproduce), one
 // file per subcommand (cmd_*.cpp). Exit status: 0 success; 2 bad input or unwritable output
-// (one line on stderr); 1 any other failure. Never an uncaught exception.
+// (one line on stderr); 3 a numerical failure (docs/model.md section 4.3); 1 any other
+// failure. Never an uncaught exception.
 #include <exception>
 #include <iostream>
 #include <string>
@@ -77,6 +78,9 @@ int main(int argc, char** argv) {
     } catch (const mi::OutputError& e) {
         std::cerr << "microimpact: error: " << mi::one_line(e.what()) << '\n';
         return 2;
+    } catch (const mi::NumericalFailure& e) {
+        std::cerr << "microimpact: error: " << mi::one_line(e.what()) << '\n';
+        return mi::exit_numerical_failure;
     } catch (const std::exception& e) {
         std::cerr << "microimpact: error: " << mi::one_line(e.what()) << '\n';
         return 1;

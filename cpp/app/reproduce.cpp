@@ -13,6 +13,7 @@
 
 #include "figure_scripts.hpp"
 #include "gnuplot.hpp"
+#include "microimpact/core/impact_checks.hpp"
 #include "microimpact/core/parallel.hpp"
 #include "microimpact/core/sweep.hpp"
 #include "microimpact/io/atomic_file.hpp"
@@ -65,17 +66,18 @@ struct Run {
 Curve compute_curve(const CaseFile& file, const Run& run) {
     const auto start = std::chrono::steady_clock::now();
     run.progress.item_status(run.total, file.name + ": started");
-    Curve curve{file, load_case_for_sweep(file.path.string()), {}, {}, {}};
+    Curve curve{file, load_case(file.path.string()), {}, {}, {}};
     const LoadedCase& lc = curve.lc;
-    curve.grid = run_sweep(lc.mat, velocity_grid(lc.c.grid), lc.c.reference, 1, [&](std::size_t done, std::size_t n) {
+    curve.grid = run_sweep(lc.mat, prepare_sweep(lc), lc.c.reference, 1, [&](std::size_t done, std::size_t n) {
         run.progress.item_status(run.total, fmt::format("{}: {}/{} impacts", file.name, done, n));
     });
     write_file_atomically(run.curves_dir / (file.name + ".csv"), [&](std::ostream& out) {
         write_provenance(out, "reproduce", lc.path, lc.mat);
         write_impact_csv(out, curve.grid);
     });
+    fail_on_numerical_failures(lc, curve.grid);  // no threshold rests on a failed impact
     run.progress.item_status(run.total, file.name + ": threshold search");
-    curve.thresholds = find_thresholds(lc.mat, lc.c.reference, curve.grid);
+    curve.thresholds = locate_thresholds(lc, curve.grid);
     write_file_atomically(run.curves_dir / (file.name + ".thresholds.csv"), [&](std::ostream& out) {
         write_provenance(out, "reproduce", lc.path, lc.mat);
         write_thresholds_csv(out, curve.thresholds);
@@ -83,6 +85,7 @@ Curve compute_curve(const CaseFile& file, const Run& run) {
     for (std::size_t i = 0; i < table_velocities.size(); ++i) {
         try {
             check_velocity(lc.mat, table_velocities[i], "v0");
+            check_impact(lc.mat, table_velocities[i], lc.c.reference);
         } catch (const ParameterError&) {
             continue;  // a case of larger particles, say: no COR there rather than a wrong one
         }
@@ -113,7 +116,7 @@ Trajectory compute_trajectory(const CaseFile& file, const Run& run) {
     const LoadedCase& lc = traj.lc;
     if (!lc.c.v0)
         throw InputError(fmt::format("{}: v0: not set (a trajectory case needs its impact velocity)", lc.path));
-    check_velocity_of(lc, *lc.c.v0, "v0");
+    prepare_impact(lc, *lc.c.v0, "v0");
     write_file_atomically(run.traj_dir / (file.name + ".trace.csv"), [&](std::ostream& out) {
         traj.rows.clear();  // a retried fill starts over
         write_provenance(out, "reproduce", lc.path, lc.mat);

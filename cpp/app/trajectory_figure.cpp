@@ -243,7 +243,7 @@ TrajectoryPoints trajectory_points(const TrajectoryData& traj) {
     p.end = rows.size() - 1;
     std::size_t u = 0;
     for (std::size_t i = 0; i < rows.size(); ++i) {
-        if (!p.Y && rows[i].h > traj.mat.h_Y) p.Y = i;
+        if (!p.Y && !traj.mat.elastic && rows[i].h > traj.mat.h_Y) p.Y = i;
         if (rows[i].h > rows[u].h) u = i;
     }
     p.U = u;

@@ -12,25 +12,19 @@ program microimpact_f90
   use, intrinsic :: iso_c_binding, only: c_int
   use, intrinsic :: iso_fortran_env, only: error_unit, output_unit
   use mi_kinds, only: dp, i8
-  use material, only: material_t, derive_material, check_velocity
+  use material, only: material_t, derive_material
   use parameter_error, only: param_error_t
   use case_data, only: case_t
   use case_input, only: read_case
-  use messages, only: error_text
-  use impact, only: report_t, simulate_impact
+  use messages, only: error_text, failure_text, unfinished_text, default_mass_note
+  use impact, only: report_t, simulate_impact, OUTCOME_UNFINISHED, OUTCOME_FAILED
   use sweep, only: velocity_grid, run_sweep, threshold_t, find_thresholds
+  use cli_support, only: c_exit, fail, fail_numerical, warn, note, prepare_impact, prepare_sweep, &
+                         warn_about_sweep
   use report_io, only: write_header, write_impact_table, write_thresholds, &
                        write_trace_columns, trace_to_file, trace_unit, trace_status
   use output_files, only: open_output, close_output, delete_file
   implicit none
-
-  interface
-    ! C's exit(): ends with a status and no "STOP n" banner on stderr.
-    subroutine c_exit(status) bind(c, name='exit')
-      import :: c_int
-      integer(c_int), value :: status
-    end subroutine c_exit
-  end interface
 
   character(len=:), allocatable :: mode, deck, out_path, trace_path, v0_text
   type(case_t) :: c
@@ -85,39 +79,29 @@ contains
   ! The derived constants, or a message naming the deck.
   subroutine derive_checked()
     type(param_error_t) :: err
+    character(len=:), allocatable :: text
     call derive_material(c%material, mat, err)
     if (err%failed) call fail(error_text(deck, err))
+    text = default_mass_note(c%material)
+    if (len(text) > 0) call note(deck, text)
   end subroutine derive_checked
-
-  ! The physical-range guard (docs/model.md section 1.4) for an impact at V0 set by KEY.
-  subroutine check_velocity_checked(key, v0)
-    character(len=*), intent(in) :: key
-    real(dp), intent(in) :: v0
-    type(param_error_t) :: err
-    call check_velocity(mat, key, v0, err)
-    if (err%failed) call fail(error_text(deck, err))
-  end subroutine check_velocity_checked
 
   ! sweep and thresholds: the COR curve over the grid, and its thresholds.
   subroutine sweep_mode()
     type(report_t), allocatable :: reps(:)
     type(threshold_t), allocatable :: th(:)
     real(dp), allocatable :: v(:)
-    real(dp) :: v_fail
-    integer :: u, ios, n_th
-    character(len=32) :: buf
-    call check_velocity_checked('v_max', c%grid%v_max)
+    integer :: u, ios, n_th, first_failed
     allocate(v(c%grid%n_points), reps(c%grid%n_points))
     call velocity_grid(c%grid, v)
+    call prepare_sweep(deck, mat, c%reference, c%grid%v_max, v)
     call run_sweep(mat, c%reference, v, reps)
+    call warn_about_sweep(deck, reps, c%reference%max_steps, first_failed)
     if (mode == 'thresholds') then
+      ! A threshold never rests on a failed impact (docs/model.md section 6.2).
+      if (first_failed > 0) call fail_numerical(deck//': '//failure_text(reps(first_failed)))
       allocate(th(size(v) + 1))
-      call find_thresholds(mat, c%reference, reps, th, n_th, ok, v_fail)
-      if (.not. ok) then
-        write(buf, '(es24.16e3)') v_fail
-        call fail('threshold search: the impact at v0 = '//trim(adjustl(buf))// &
-                  ' m/s is unfinished within max_steps')
-      end if
+      call thresholds_checked(reps, th, n_th)
     end if
     call open_checked(out_path, u)
     call write_header(u, mode, deck, mat, ios)
@@ -129,7 +113,24 @@ contains
       end if
     end if
     call close_checked(u, out_path, ios)
+    if (first_failed > 0) call fail_numerical(deck//': '//failure_text(reps(first_failed)))
   end subroutine sweep_mode
+
+  ! find_thresholds, or the program ends naming the impact of a bisection that ended
+  ! unfinished (exit 1) or failed (exit 3).
+  subroutine thresholds_checked(reps, th, n_th)
+    type(report_t), intent(in) :: reps(:)
+    type(threshold_t), intent(out) :: th(:)
+    integer, intent(out) :: n_th
+    type(report_t) :: failed
+    call find_thresholds(mat, c%reference, reps, th, n_th, ok, failed)
+    if (ok) return
+    if (failed%outcome == OUTCOME_FAILED) &
+      call fail_numerical(deck//': threshold search: '//failure_text(failed))
+    write(error_unit, '(a)') 'microimpact_f90: error: '//deck//': threshold search: '// &
+                             unfinished_text(failed, c%reference%max_steps)
+    call c_exit(1_c_int)
+  end subroutine thresholds_checked
 
   ! run: one impact at V0 (- takes the deck's v0), its report and optionally its trace.
   subroutine run_mode()
@@ -151,6 +152,9 @@ contains
     if (ios == 0) call write_impact_table(u, reps, ios)
     if (ios /= 0 .and. len(trace_path) > 0) call delete_file(trace_path)
     call close_checked(u, out_path, ios)
+    if (reps(1)%outcome == OUTCOME_UNFINISHED) &
+      call warn(deck, unfinished_text(reps(1), c%reference%max_steps))
+    if (reps(1)%outcome == OUTCOME_FAILED) call fail_numerical(deck//': '//failure_text(reps(1)))
   end subroutine run_mode
 
   ! V0 from the command line as a finite number > 0, or the deck's v0 for "-"; checked.
@@ -159,14 +163,14 @@ contains
     if (v0_text == '-') then
       if (.not. c%has_v0) call fail(deck//': v0: not set in the deck (needed for V0 = -)')
       v0 = c%v0
-      call check_velocity_checked('v0', v0)
+      call prepare_impact(deck, mat, c%reference, 'v0', v0)
       return
     end if
     read(v0_text, *, iostat=ios) v0
     if (ios /= 0) call fail('V0: not a number: "'//v0_text//'"')
     if (.not. (v0 > 0.0_dp .and. v0 <= huge(v0))) &
       call fail('V0: must be a finite number > 0 (got "'//v0_text//'")')
-    call check_velocity_checked('V0', v0)
+    call prepare_impact(deck, mat, c%reference, 'V0', v0)
   end function impact_velocity
 
   function argument(i) result(s)
@@ -192,11 +196,6 @@ contains
     if (.not. ok) call fail(trim(msg))
   end subroutine close_checked
 
-  subroutine fail(text)
-    character(len=*), intent(in) :: text
-    write(error_unit, '(a)') 'microimpact_f90: error: '//text
-    call c_exit(2_c_int)
-  end subroutine fail
 
   subroutine usage()
     write(output_unit, '(a)') &

@@ -5,8 +5,8 @@ module case_data
   use mi_kinds, only: dp
   use material, only: material_params_t, validate_material
   use impact, only: reference_options_t, validate_reference_options
-  use sweep, only: velocity_grid_t, validate_grid
-  use parameter_error, only: param_error_t, fail_real, RULE_POSITIVE
+  use sweep, only: velocity_grid_t, validate_grid, validate_speed
+  use parameter_error, only: param_error_t
   implicit none
   private
   public :: case_t, validate_case
@@ -29,9 +29,7 @@ contains
     call validate_material(c%material, err)
     call validate_reference_options(c%reference, err)
     call validate_grid(c%grid, err)
-    if (.not. err%failed .and. c%has_v0) then
-      if (.not. (c%v0 > 0.0_dp .and. c%v0 <= huge(c%v0))) call fail_real(err, 'v0', RULE_POSITIVE, c%v0)
-    end if
+    if (c%has_v0) call validate_speed('v0', c%v0, err)
   end subroutine validate_case
 
 end module case_data

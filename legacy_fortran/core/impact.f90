@@ -5,17 +5,29 @@ module impact
   use material, only: material_t
   use contact_law, only: history_t, initial_history, advance_history, contact_force, &
                          is_free, tail_work
-  use parameter_error, only: param_error_t, fail_count, RULE_INTEGER_AT_LEAST, &
-                             RULE_STEPS_PER_CONTACT
+  use parameter_error, only: param_error_t, fail_count, fail_detail, RULE_INTEGER_AT_LEAST, &
+                             RULE_STEPS_PER_CONTACT, RULE_COUNT_BOUND
   implicit none
   private
-  public :: reference_options_t, validate_reference_options, report_t, time_step, &
-            simulate_impact, trace_sink
-  public :: OUTCOME_REBOUND, OUTCOME_STICK, OUTCOME_UNFINISHED, outcome_name
+  public :: reference_options_t, validate_reference_options, report_t, reference_speed, &
+            hertz_contact_time, time_step, simulate_impact, check_validity, trace_sink
+  public :: OUTCOME_REBOUND, OUTCOME_STICK, OUTCOME_UNFINISHED, OUTCOME_FAILED, outcome_name
+  public :: FAILURE_NONE, FAILURE_NON_FINITE, FAILURE_ENERGY_GAIN, FAILURE_NEGATIVE_DAMPING_WORK, &
+            ENERGY_GAIN_TOLERANCE, DAMPING_WORK_TOLERANCE
 
-  integer, parameter :: OUTCOME_REBOUND = 1, OUTCOME_STICK = 2, OUTCOME_UNFINISHED = 3
-  ! Fewer steps per Hertz contact time cannot resolve the contact (docs/model.md section 1.4).
-  integer(i8), parameter :: MIN_N_HERTZ = 50_i8
+  integer, parameter :: OUTCOME_REBOUND = 1, OUTCOME_STICK = 2, OUTCOME_UNFINISHED = 3, &
+                        OUTCOME_FAILED = 4
+  ! Why a finished impact is not a result (docs/model.md section 4.3).
+  integer, parameter :: FAILURE_NONE = 0, FAILURE_NON_FINITE = 1, FAILURE_ENERGY_GAIN = 2, &
+                        FAILURE_NEGATIVE_DAMPING_WORK = 3
+  real(dp), parameter :: ENERGY_GAIN_TOLERANCE = 1.0e-4_dp, DAMPING_WORK_TOLERANCE = 1.0e-10_dp
+  ! Fewer steps per Hertz contact time cannot resolve the contact; the upper bounds keep an
+  ! impact within days (docs/model.md section 1.4).
+  integer(i8), parameter :: MIN_N_HERTZ = 50_i8, MAX_RESOLUTION = 100000000_i8, &
+                            MAX_BUDGET = 1000000000000_i8
+  character(len=*), parameter :: &
+    TEXT_RESOLUTION = 'must be an integer <= 100000000: finer steps only cost time', &
+    TEXT_BUDGET = 'must be an integer <= 1000000000000: a longer impact runs for days'
 
   ! The step-size rule and the step budget (case keys n_hertz, n_gap, max_steps).
   type reference_options_t
@@ -27,7 +39,7 @@ module impact
   type report_t
     real(dp) :: v0
     integer :: outcome
-    real(dp) :: cor                  ! valid unless unfinished
+    real(dp) :: cor                  ! valid for rebound and stick
     type(history_t) :: hist          ! h_U, F_U, F_HA, h_A, yielded at the stop
     logical :: has_contact_time
     real(dp) :: contact_time
@@ -36,6 +48,10 @@ module impact
     real(dp) :: E_in, W_damping
     ! Valid for rebound only:
     real(dp) :: E_out, W_contact, W_contact_closed_form, W_plastic, W_adhesion
+    ! Failed only: which check, at which step (non-finite), and the offending value.
+    integer :: failure = FAILURE_NONE
+    integer(i8) :: failure_step = 0_i8
+    real(dp) :: failure_value = 0.0_dp
   end type report_t
 
   abstract interface
@@ -57,21 +73,43 @@ contains
     if (err%failed) return
     if (.not. (o%n_hertz >= MIN_N_HERTZ)) then
       call fail_count(err, 'n_hertz', RULE_STEPS_PER_CONTACT, o%n_hertz, MIN_N_HERTZ)
+    else if (.not. (o%n_hertz <= MAX_RESOLUTION)) then
+      call fail_detail(err, 'n_hertz', RULE_COUNT_BOUND, TEXT_RESOLUTION, 0.0_dp, o%n_hertz)
     else if (.not. (o%n_gap >= 1_i8)) then
       call fail_count(err, 'n_gap', RULE_INTEGER_AT_LEAST, o%n_gap, 1_i8)
+    else if (.not. (o%n_gap <= MAX_RESOLUTION)) then
+      call fail_detail(err, 'n_gap', RULE_COUNT_BOUND, TEXT_RESOLUTION, 0.0_dp, o%n_gap)
     else if (.not. (o%max_steps >= 1_i8)) then
       call fail_count(err, 'max_steps', RULE_INTEGER_AT_LEAST, o%max_steps, 1_i8)
+    else if (.not. (o%max_steps <= MAX_BUDGET)) then
+      call fail_detail(err, 'max_steps', RULE_COUNT_BOUND, TEXT_BUDGET, 0.0_dp, o%max_steps)
     end if
   end subroutine validate_reference_options
 
-  ! dt = min(t_H / n_hertz, a0 / (n_gap v0)), t_H the Hertz contact duration (Johnson modulus).
+  ! v_ref = max(v0, v_adh): below the adhesion speed the motion is set by adhesion, not by v0.
+  real(dp) function reference_speed(mat, v0)
+    type(material_t), intent(in) :: mat
+    real(dp), intent(in) :: v0
+    reference_speed = max(v0, mat%v_adh)
+  end function reference_speed
+
+  ! t_H = 2.868 (m^2 / (R Ej^2 v))^(1/5), the Hertz contact duration at the speed V.
+  real(dp) function hertz_contact_time(mat, v)
+    type(material_t), intent(in) :: mat
+    real(dp), intent(in) :: v
+    hertz_contact_time = 2.868_dp * ((mat%m*mat%m)/(mat%R*mat%E_j*mat%E_j*v))**0.2_dp
+  end function hertz_contact_time
+
+  ! dt = min(t_H / n_hertz, a0 / (n_gap v_ref)), t_H the Hertz contact duration at v_ref
+  ! (Johnson modulus); docs/model.md section 5.1.
   real(dp) function time_step(mat, v0, opts)
     type(material_t), intent(in) :: mat
     real(dp), intent(in) :: v0
     type(reference_options_t), intent(in) :: opts
-    real(dp) :: t_H
-    t_H = 2.868_dp * ((mat%m*mat%m)/(mat%R*mat%E_j*mat%E_j*v0))**0.2_dp
-    time_step = min(t_H/real(opts%n_hertz, dp), mat%a0/(real(opts%n_gap, dp)*v0))
+    real(dp) :: t_H, v_ref
+    v_ref = reference_speed(mat, v0)
+    t_H = hertz_contact_time(mat, v_ref)
+    time_step = min(t_H/real(opts%n_hertz, dp), mat%a0/(real(opts%n_gap, dp)*v_ref))
   end function time_step
 
   ! Velocity Verlet step for step as simulate_impact in cpp/core/src/reference_integrator.cpp
@@ -107,6 +145,9 @@ contains
     rep%has_contact_time = .false.
     rep%contact_time = 0.0_dp
     rep%outcome = OUTCOME_UNFINISHED
+    rep%failure = FAILURE_NONE
+    rep%failure_step = 0_i8
+    rep%failure_value = 0.0_dp
     n = 0_i8
     do
       h_new = h + v*dt + 0.5_dp*a*dt*dt
@@ -125,6 +166,13 @@ contains
       F_d = F_d_new
       if (present(sink)) call sink(n, t, h, v, F_new, F_d, branch)
 
+      ! A state that is no longer a number ends the impact (docs/model.md section 4.3).
+      if (.not. (abs(h) <= huge(h) .and. abs(v) <= huge(v))) then
+        rep%outcome = OUTCOME_FAILED
+        rep%failure = FAILURE_NON_FINITE
+        rep%failure_step = n
+        exit
+      end if
       if (v < 0.0_dp) moved_out = .true.
       if (moved_out .and. .not. rep%has_contact_time .and. h <= hist%h_A) then
         rep%has_contact_time = .true.
@@ -169,7 +217,52 @@ contains
       call closed_form_work(mat, rep%hist, rep%W_plastic, rep%W_adhesion)
       rep%W_contact_closed_form = rep%W_plastic + rep%W_adhesion
     end if
+    call check_validity(rep)
   end subroutine finish_report
+
+  ! The validity checks of docs/model.md section 4.3, in their order (the same as check_validity
+  ! in cpp/core/src/impact_report.cpp): every reported number finite, E_out <= E_in (1 + 1e-4),
+  ! W_damping >= -1e-10 E_in. A report that fails one becomes OUTCOME_FAILED.
+  subroutine check_validity(rep)
+    type(report_t), intent(inout) :: rep
+    logical :: rebound
+    rebound = (rep%outcome == OUTCOME_REBOUND)
+    if (rep%outcome == OUTCOME_FAILED) then
+      return
+    else if (.not. all_finite(rep)) then
+      rep%failure = FAILURE_NON_FINITE
+      rep%failure_step = rep%steps
+      rep%failure_value = 0.0_dp
+    else if (rebound .and. rep%E_out - rep%E_in > ENERGY_GAIN_TOLERANCE*rep%E_in) then
+      rep%failure = FAILURE_ENERGY_GAIN
+      rep%failure_value = rep%E_out
+    else if (rep%W_damping < -(DAMPING_WORK_TOLERANCE*rep%E_in)) then
+      rep%failure = FAILURE_NEGATIVE_DAMPING_WORK
+      rep%failure_value = rep%W_damping
+    else
+      return
+    end if
+    rep%outcome = OUTCOME_FAILED
+  end subroutine check_validity
+
+  ! Every number the report would show for its outcome is finite.
+  logical function all_finite(rep)
+    type(report_t), intent(in) :: rep
+    logical :: rebound
+    rebound = (rep%outcome == OUTCOME_REBOUND)
+    all_finite = finite(rep%E_in) .and. finite(rep%W_damping) .and. finite(rep%hist%h_U) &
+                 .and. finite(rep%hist%F_U) .and. finite(rep%hist%F_HA) .and. finite(rep%hist%h_A)
+    if (rep%outcome /= OUTCOME_UNFINISHED) all_finite = all_finite .and. finite(rep%cor)
+    if (rep%has_contact_time) all_finite = all_finite .and. finite(rep%contact_time)
+    if (rebound) all_finite = all_finite .and. finite(rep%E_out) .and. finite(rep%W_contact) &
+                              .and. finite(rep%W_contact_closed_form) .and. finite(rep%W_plastic) &
+                              .and. finite(rep%W_adhesion)
+  end function all_finite
+
+  pure logical function finite(x)
+    real(dp), intent(in) :: x
+    finite = (abs(x) <= huge(x))
+  end function finite
 
   ! Loop area of branches A, B and C for the reached history (docs/model.md section 4.2):
   ! W_plastic, the repulsion hysteresis, and W_adhesion, grown pull-off plus tail.
@@ -200,6 +293,8 @@ contains
       s = 'rebound'
     case (OUTCOME_STICK)
       s = 'stick'
+    case (OUTCOME_FAILED)
+      s = 'failed'
     case default
       s = 'unfinished'
     end select

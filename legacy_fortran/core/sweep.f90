@@ -7,13 +7,14 @@ module sweep
   use mi_kinds, only: dp, i8
   use material, only: material_t
   use impact, only: reference_options_t, report_t, simulate_impact, OUTCOME_REBOUND, &
-                    OUTCOME_STICK, OUTCOME_UNFINISHED
-  use parameter_error, only: param_error_t, fail_real, fail_count, RULE_POSITIVE, &
-                             RULE_INTEGER_AT_LEAST, RULE_GREATER_THAN_V_MIN
+                    OUTCOME_STICK, OUTCOME_UNFINISHED, OUTCOME_FAILED
+  use parameter_error, only: param_error_t, fail_real, fail_count, fail_detail, RULE_POSITIVE, &
+                             RULE_INTEGER_AT_LEAST, RULE_GREATER_THAN_V_MIN, RULE_BOUND, &
+                             RULE_COUNT_BOUND
   implicit none
   private
-  public :: velocity_grid_t, validate_grid, velocity_grid, run_sweep, threshold_t, &
-            find_thresholds, THRESHOLD_EPSREL
+  public :: velocity_grid_t, validate_grid, validate_speed, velocity_grid, run_sweep, &
+            threshold_t, find_thresholds, THRESHOLD_EPSREL, MAX_GRID_POINTS
 
   real(dp), parameter :: THRESHOLD_EPSREL = 1.0e-6_dp
   ! Yield probe below the grid: yielding even at v_min / 1000 counts as "at any velocity".
@@ -35,6 +36,9 @@ module sweep
   end type threshold_t
 
   integer, parameter :: KIND_STICKING = 1, KIND_YIELD = 2
+  ! The grid's and the velocities' ranges (docs/model.md section 1.4).
+  integer(i8), parameter :: MAX_GRID_POINTS = 1000000_i8
+  real(dp), parameter :: MIN_SPEED = 1.0e-100_dp
 
 contains
 
@@ -45,14 +49,31 @@ contains
     if (err%failed) return
     if (.not. (g%n_points >= 2_i8)) then
       call fail_count(err, 'n_points', RULE_INTEGER_AT_LEAST, g%n_points, 2_i8)
-    else if (.not. (g%v_min > 0.0_dp .and. g%v_min <= huge(g%v_min))) then
-      call fail_real(err, 'v_min', RULE_POSITIVE, g%v_min)
-    else if (.not. (g%v_max > 0.0_dp .and. g%v_max <= huge(g%v_max))) then
-      call fail_real(err, 'v_max', RULE_POSITIVE, g%v_max)
-    else if (.not. (g%v_max > g%v_min)) then
-      call fail_real(err, 'v_max', RULE_GREATER_THAN_V_MIN, g%v_max, g%v_min)
+      return
+    else if (.not. (g%n_points <= MAX_GRID_POINTS)) then
+      call fail_detail(err, 'n_points', RULE_COUNT_BOUND, &
+                       'must be an integer <= 1000000: a longer sweep runs for days', 0.0_dp, g%n_points)
+      return
     end if
+    call validate_speed('v_min', g%v_min, err)
+    call validate_speed('v_max', g%v_max, err)
+    if (.not. err%failed .and. .not. (g%v_max > g%v_min)) &
+      call fail_real(err, 'v_max', RULE_GREATER_THAN_V_MIN, g%v_max, g%v_min)
   end subroutine validate_grid
+
+  ! An impact velocity (v_min, v_max, v0): finite, > 0 and >= 1e-100 m/s.
+  subroutine validate_speed(key, v, err)
+    character(len=*), intent(in) :: key
+    real(dp), intent(in) :: v
+    type(param_error_t), intent(inout) :: err
+    if (err%failed) return
+    if (.not. (v > 0.0_dp .and. v <= huge(v))) then
+      call fail_real(err, key, RULE_POSITIVE, v)
+    else if (.not. (v >= MIN_SPEED)) then
+      call fail_detail(err, key, RULE_BOUND, &
+                       'must be >= 1e-100 m/s: below, E_in = m v0^2/2 leaves the range of doubles', v)
+    end if
+  end subroutine validate_speed
 
   ! v_i = v_min (v_max/v_min)^(i/(n-1)), i = 0 .. n-1, both ends exact.
   subroutine velocity_grid(g, v)
@@ -77,28 +98,29 @@ contains
   end subroutine run_sweep
 
   ! Thresholds of the curve whose grid reports are REPS: the yield entry first, then the
-  ! sticking velocities in ascending order. OK is false (V_FAIL set to its velocity) when an
-  ! impact of the search ends unfinished, so the outcome is unknown.
-  subroutine find_thresholds(mat, opts, reps, th, n_th, ok, v_fail)
+  ! sticking velocities in ascending order. OK is false (FAILED set to its report) when an
+  ! impact of the search ends unfinished or failed, so its outcome is unknown; grid pairs with
+  ! such an end are skipped.
+  subroutine find_thresholds(mat, opts, reps, th, n_th, ok, failed)
     type(material_t), intent(in) :: mat
     type(reference_options_t), intent(in) :: opts
     type(report_t), intent(in) :: reps(:)
     type(threshold_t), intent(out) :: th(:)
     integer, intent(out) :: n_th
     logical, intent(out) :: ok
-    real(dp), intent(out) :: v_fail
+    type(report_t), intent(out) :: failed
     real(dp) :: v_lo, v_hi
     logical :: y_lo, y_hi
     integer :: i
 
     n_th = 1
-    call find_yield_velocity(mat, opts, reps, th(1), ok, v_fail)
+    call find_yield_velocity(mat, opts, reps, th(1), ok, failed)
     if (.not. ok) return
     do i = 1, size(reps) - 1
-      if (reps(i)%outcome == OUTCOME_UNFINISHED .or. reps(i + 1)%outcome == OUTCOME_UNFINISHED) cycle
+      if (unknown(reps(i)) .or. unknown(reps(i + 1))) cycle
       if (reps(i)%outcome == reps(i + 1)%outcome) cycle
       call bisect(mat, opts, KIND_STICKING, reps(i)%v0, reps(i + 1)%v0, v_lo, v_hi, y_lo, y_hi, &
-                  ok, v_fail)
+                  ok, failed)
       if (.not. ok) return
       n_th = n_th + 1
       th(n_th)%is_yield = .false.
@@ -120,20 +142,19 @@ contains
   ! the first point yields, a probe at v_min / 1000 decides between 0 ("at any velocity") and
   ! a bisection between the probe and the first point. Not found for an elastic case or a
   ! curve that never yields on the grid.
-  subroutine find_yield_velocity(mat, opts, reps, yield, ok, v_fail)
+  subroutine find_yield_velocity(mat, opts, reps, yield, ok, failed)
     type(material_t), intent(in) :: mat
     type(reference_options_t), intent(in) :: opts
     type(report_t), intent(in) :: reps(:)
     type(threshold_t), intent(out) :: yield
     logical, intent(out) :: ok
-    real(dp), intent(out) :: v_fail
+    type(report_t), intent(out) :: failed
     type(report_t) :: probe
     real(dp) :: v_lo, v_hi
     logical :: y_lo, y_hi
     integer :: i, first
 
     ok = .true.
-    v_fail = 0.0_dp
     yield = threshold_t(.true., .false., 0.0_dp, .false., 0, 0)
     if (mat%elastic) return
     first = 0
@@ -148,15 +169,21 @@ contains
       call simulate_impact(mat, YIELD_PROBE_FACTOR*reps(1)%v0, opts, probe)
       yield%found = .true.
       if (probe%hist%yielded) return
-      call bisect(mat, opts, KIND_YIELD, probe%v0, reps(1)%v0, v_lo, v_hi, y_lo, y_hi, ok, v_fail)
+      call bisect(mat, opts, KIND_YIELD, probe%v0, reps(1)%v0, v_lo, v_hi, y_lo, y_hi, ok, failed)
     else
       call bisect(mat, opts, KIND_YIELD, reps(first - 1)%v0, reps(first)%v0, v_lo, v_hi, &
-                  y_lo, y_hi, ok, v_fail)
+                  y_lo, y_hi, ok, failed)
     end if
     if (.not. ok) return
     yield%found = .true.
     yield%v0 = 0.5_dp*(v_lo + v_hi)
   end subroutine find_yield_velocity
+
+  ! No outcome to bisect on: unfinished, or failed (docs/model.md section 4.3).
+  pure logical function unknown(rep)
+    type(report_t), intent(in) :: rep
+    unknown = (rep%outcome == OUTCOME_UNFINISHED .or. rep%outcome == OUTCOME_FAILED)
+  end function unknown
 
   ! Signed indicator whose sign change is sought: +1 rebound / -1 stick, or +1 yielded / -1 not.
   real(dp) function indicator(what, rep)
@@ -177,21 +204,20 @@ contains
 
   ! Bisect [A, B] on the indicator WHAT until the bracket [LO, HI] is below THRESHOLD_EPSREL
   ! relative; Y_LO and Y_HI tell whether the impacts at its ends yielded.
-  subroutine bisect(mat, opts, what, a, b, lo, hi, y_lo, y_hi, ok, v_fail)
+  subroutine bisect(mat, opts, what, a, b, lo, hi, y_lo, y_hi, ok, failed)
     type(material_t), intent(in) :: mat
     type(reference_options_t), intent(in) :: opts
     integer, intent(in) :: what
     real(dp), intent(in) :: a, b
     real(dp), intent(out) :: lo, hi
     logical, intent(out) :: y_lo, y_hi, ok
-    real(dp), intent(out) :: v_fail
+    type(report_t), intent(out) :: failed
     integer, parameter :: MAX_ITERATIONS = 200
     real(dp) :: f_lo, f_hi, f_mid, mid
     logical :: y_mid
     integer :: iter
 
     ok = .true.
-    v_fail = 0.0_dp
     lo = a
     hi = b
     call evaluate(lo, f_lo, y_lo)
@@ -219,9 +245,9 @@ contains
       logical, intent(out) :: yielded
       type(report_t) :: rep
       call simulate_impact(mat, v0, opts, rep)
-      if (rep%outcome == OUTCOME_UNFINISHED) then
+      if (unknown(rep)) then
         ok = .false.
-        v_fail = v0
+        failed = rep
       end if
       f = indicator(what, rep)
       yielded = rep%hist%yielded

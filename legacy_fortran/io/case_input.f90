@@ -15,14 +15,16 @@ module case_input
   ! Marks a name the deck did not set (for the defaults that depend on other names).
   real(dp), parameter :: ABSENT = -huge(1.0_dp)
 
-  real(dp) :: radius, mass, young, poisson, substrate_young, substrate_poisson
+  real(dp) :: radius, mass, density, radius2, mass2, density2
+  real(dp) :: young, poisson, substrate_young, substrate_poisson
   real(dp) :: a0, adhesion_force, hamaker, yield_strength, damping, tail_eps
   real(dp) :: v_min, v_max, v0
   integer(i8) :: n_hertz, n_gap, max_steps, n_points
   character(len=64) :: adhesion_law
-  namelist /case/ radius, mass, young, poisson, substrate_young, substrate_poisson, &
-                  a0, adhesion_force, hamaker, yield_strength, damping, adhesion_law, &
-                  tail_eps, n_hertz, n_gap, max_steps, v_min, v_max, n_points, v0
+  namelist /case/ radius, mass, density, radius2, mass2, density2, young, poisson, &
+                  substrate_young, substrate_poisson, a0, adhesion_force, hamaker, &
+                  yield_strength, damping, adhesion_law, tail_eps, n_hertz, n_gap, max_steps, &
+                  v_min, v_max, n_points, v0
 
 contains
 
@@ -61,7 +63,11 @@ contains
 
   subroutine set_defaults()
     radius = 0.6e-6_dp
-    mass = 1.8e-15_dp
+    mass = ABSENT
+    density = ABSENT
+    radius2 = ABSENT
+    mass2 = ABSENT
+    density2 = ABSENT
     young = 75.0e9_dp
     poisson = 0.17_dp
     substrate_young = ABSENT
@@ -110,7 +116,11 @@ contains
   subroutine to_case(c)
     type(case_t), intent(out) :: c
     c%material%radius = radius
-    c%material%mass = mass
+    call optional_value(mass, c%material%has_mass, c%material%mass)
+    call optional_value(density, c%material%has_density, c%material%density)
+    call optional_value(radius2, c%material%has_radius2, c%material%radius2)
+    call optional_value(mass2, c%material%has_mass2, c%material%mass2)
+    call optional_value(density2, c%material%has_density2, c%material%density2)
     c%material%young = young
     c%material%poisson = poisson
     c%material%substrate_young = merge(young, substrate_young, substrate_young == ABSENT)
@@ -132,5 +142,14 @@ contains
     c%has_v0 = (v0 /= ABSENT)
     c%v0 = v0
   end subroutine to_case
+
+  ! A key without a default: given or not, and its value.
+  subroutine optional_value(x, given, value)
+    real(dp), intent(in) :: x
+    logical, intent(out) :: given
+    real(dp), intent(out) :: value
+    given = (x /= ABSENT)
+    value = x
+  end subroutine optional_value
 
 end module case_input

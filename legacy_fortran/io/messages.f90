@@ -7,10 +7,18 @@ module messages
                              RULE_POISSON_RATIO, RULE_MICRO_RADIUS, RULE_TAIL_EPS_RANGE, &
                              RULE_INTEGER_AT_LEAST, RULE_STEPS_PER_CONTACT, &
                              RULE_GREATER_THAN_V_MIN, RULE_KAPPA_TOMAS, &
-                             RULE_KAPPA_PLASTIC_CORE, RULE_OVERLAP_TOO_LARGE
+                             RULE_KAPPA_PLASTIC_CORE, RULE_OVERLAP_TOO_LARGE, RULE_BOUND, &
+                             RULE_COUNT_BOUND, RULE_IMPLIED_DENSITY, RULE_BOTH_GIVEN, &
+                             RULE_NEEDS_KEY, RULE_ADHESION_OVERLAP, RULE_TIME_STEP, &
+                             RULE_DAMPING_STABILITY, RULE_STEP_BUDGET
+  use impact, only: report_t, FAILURE_NON_FINITE, FAILURE_ENERGY_GAIN, &
+                    FAILURE_NEGATIVE_DAMPING_WORK
+  use impact_checks, only: warning_t, WARNING_LARGE_OVERLAP, WARNING_MANY_STEPS
+  use material, only: material_params_t, DEFAULT_MASS, sphere_volume
   implicit none
   private
-  public :: error_text, real_text
+  public :: error_text, failure_text, unfinished_text, warning_text, default_mass_note, &
+            real_text, short_text, integer_text
 
 contains
 
@@ -52,9 +60,100 @@ contains
       d = 'an impact at '//v//' m/s would overlap by about '//short_text(err%estimate)// &
           ' m > R/2 = '//short_text(err%limit)//' m; the contact model needs h << R'
     case default
-      d = 'invalid value'//got(v)
+      d = describe_more(err, v)
     end select
   end function describe
+
+  ! The rules added with the valid ranges (docs/model.md sections 1.4 and 5.2).
+  function describe_more(err, v) result(d)
+    type(param_error_t), intent(in) :: err
+    character(len=*), intent(in) :: v
+    character(len=:), allocatable :: d
+    select case (err%rule)
+    case (RULE_BOUND)
+      d = trim(err%detail)//got(v)
+    case (RULE_COUNT_BOUND)
+      d = trim(err%detail)//got(integer_text(err%count))
+    case (RULE_IMPLIED_DENSITY)
+      d = 'implies a density of '//short_text(err%estimate)//' kg/m^3 for a radius of '// &
+          short_text(err%limit)//' m, outside the range of solids [1, 1e5] kg/m^3 (give mass or density)'
+    case (RULE_BOTH_GIVEN)
+      d = 'cannot be given together with '//trim(err%detail)
+    case (RULE_NEEDS_KEY)
+      d = 'needs '//trim(err%detail)
+    case (RULE_ADHESION_OVERLAP)
+      d = 'adhesion alone would press the contact in by about '//short_text(err%estimate)// &
+          ' m > R/2 = '//short_text(err%limit)//' m; the contact model needs h << R (got '//v//')'
+    case (RULE_TIME_STEP)
+      d = 'the time step of an impact at '//v//' m/s underflows (dt = '//short_text(err%estimate)// &
+          ' s): the case''s scales are outside double precision'
+    case (RULE_DAMPING_STABILITY)
+      d = 'at v0 = '//v//' m/s the damping makes the scheme unstable: alpha_d sqrt(k_H/m) h^0.25 dt = '// &
+          short_text(err%estimate)//' > '//short_text(err%limit)// &
+          ' (lower damping or raise n_hertz; docs/model.md section 5.2)'
+    case (RULE_STEP_BUDGET)
+      d = 'must be >= '//integer_text(err%count_limit)//' (got '//integer_text(err%count)// &
+          '): an impact at '//v//' m/s takes at least that many steps to end its contact'
+    case default
+      d = 'invalid value'//got(v)
+    end select
+  end function describe_more
+
+  ! Why the impact of REP is not a result, and the likely cause (docs/model.md section 4.3).
+  function failure_text(rep) result(d)
+    type(report_t), intent(in) :: rep
+    character(len=:), allocatable :: d
+    d = 'numerical failure of the impact at v0 = '//real_text(rep%v0)//' m/s: '
+    select case (rep%failure)
+    case (FAILURE_NON_FINITE)
+      d = d//'a value became NaN or infinite at step '//integer_text(rep%failure_step)// &
+          '; likely cause: inputs at the edge of double precision'
+    case (FAILURE_ENERGY_GAIN)
+      d = d//'E_out = '//short_text(rep%failure_value)//' J exceeds E_in = '//short_text(rep%E_in)// &
+          ' J by more than 1e-4 E_in (the scheme created energy); likely cause: a time step too '// &
+          'coarse for the contact (raise n_hertz or n_gap)'
+    case (FAILURE_NEGATIVE_DAMPING_WORK)
+      d = d//'W_damping = '//short_text(rep%failure_value)//' J < 0 (the damping added energy); '// &
+          'likely cause: a damping factor too large for the time step (raise n_hertz)'
+    case default
+      d = d//'unknown'
+    end select
+  end function failure_text
+
+  ! The impact of REP ran out of steps.
+  function unfinished_text(rep, max_steps) result(d)
+    type(report_t), intent(in) :: rep
+    integer(i8), intent(in) :: max_steps
+    character(len=:), allocatable :: d
+    d = 'the impact at v0 = '//real_text(rep%v0)//' m/s is unfinished after max_steps = '// &
+        integer_text(max_steps)//' steps: no COR (raise max_steps)'
+  end function unfinished_text
+
+  ! A legal but suspicious impact (docs/model.md section 5.2).
+  function warning_text(w) result(d)
+    type(warning_t), intent(in) :: w
+    character(len=:), allocatable :: d
+    if (w%kind == WARNING_LARGE_OVERLAP) then
+      d = 'the largest overlap of an impact at '//real_text(w%v0)//' m/s is about '// &
+          short_text(w%value)//' m > 0.05 R = '//short_text(w%limit)// &
+          ' m: Hertz theory holds only for h << R'
+    else
+      d = 'an impact at '//real_text(w%v0)//' m/s takes about '//short_text(w%value)// &
+          ' steps (more than 1e7): it will be slow'
+    end if
+  end function warning_text
+
+  ! The note printed when the default mass goes with another radius (docs/model.md section
+  ! 1.1), or an empty text.
+  function default_mass_note(p) result(d)
+    type(material_params_t), intent(in) :: p
+    character(len=:), allocatable :: d
+    d = ''
+    if (p%has_mass .or. p%has_density .or. p%radius == 0.6e-6_dp) return
+    d = 'mass: not given, so the default '//real_text(DEFAULT_MASS)//' kg is used: a density of '// &
+        short_text(DEFAULT_MASS/sphere_volume(p%radius))//' kg/m^3 for radius = '// &
+        real_text(p%radius)//' m (give mass or density)'
+  end function default_mass_note
 
   function got(value) result(s)
     character(len=*), intent(in) :: value

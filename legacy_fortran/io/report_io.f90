@@ -4,7 +4,7 @@ module report_io
   use, intrinsic :: iso_fortran_env, only: compiler_version, compiler_options
   use mi_kinds, only: dp, i8
   use material, only: material_t
-  use impact, only: report_t, outcome_name, OUTCOME_REBOUND, OUTCOME_UNFINISHED
+  use impact, only: report_t, outcome_name, OUTCOME_REBOUND, OUTCOME_STICK
   use sweep, only: threshold_t
   use contact_law, only: branch_name
   implicit none
@@ -29,7 +29,8 @@ contains
     real(dp), intent(in) :: x
     logical, intent(in) :: valid
     character(len=25) :: s
-    if (valid) then
+    ! A number that is not finite is never written (docs/model.md section 4.3).
+    if (valid .and. abs(x) <= huge(x)) then
       write(s, RFMT) x
     else
       s = '                     null'
@@ -71,7 +72,8 @@ contains
       write(steps, '(i12)') reps(i)%steps
       write(u, '(a)', iostat=ios) &
         real_field(reps(i)%v0, .true.)//' '// &
-        real_field(reps(i)%cor, reps(i)%outcome /= OUTCOME_UNFINISHED)//' '// &
+        real_field(reps(i)%cor, reps(i)%outcome == OUTCOME_REBOUND .or. &
+                   reps(i)%outcome == OUTCOME_STICK)//' '// &
         adjustr(outcome_name(reps(i)%outcome))//' '// &
         merge('1', '0', reps(i)%hist%yielded)//' '// &
         real_field(reps(i)%hist%h_U, .true.)//' '//real_field(reps(i)%hist%F_U, .true.)//' '// &
@@ -118,8 +120,9 @@ contains
     real(dp), intent(in) :: t, h, v, F, F_d
     integer, intent(in) :: branch
     if (trace_status /= 0) return
-    write(trace_unit, '(i12,5(1x,es25.17e3),1x,a4)', iostat=trace_status) &
-      n, t, h, v, F, F_d, adjustr(branch_name(branch))
+    write(trace_unit, '(i12,5(1x,a),1x,a4)', iostat=trace_status) &
+      n, real_field(t, .true.), real_field(h, .true.), real_field(v, .true.), real_field(F, .true.), &
+      real_field(F_d, .true.), adjustr(branch_name(branch))
   end subroutine trace_to_file
 
 end module report_io

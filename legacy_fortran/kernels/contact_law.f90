@@ -110,7 +110,7 @@ contains
 
     if (.not. (h >= hist%h_U)) return
     hist%h_U = h
-    if (h <= mat%h_Y) then
+    if (mat%elastic .or. h <= mat%h_Y) then
       hist%F_U = hertz_force(mat%k_H, h)
     else
       hist%F_U = plastic_force(mat, h)

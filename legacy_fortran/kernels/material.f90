@@ -1,24 +1,52 @@
 ! The material keys of a case and the constants derived from them (docs/model.md section 1),
 ! computed once per case. Kernel layer: no input, no output.
 module material
-  use, intrinsic :: ieee_arithmetic, only: ieee_value, ieee_positive_inf
   use mi_kinds, only: dp, pi
-  use parameter_error, only: param_error_t, fail_real, RULE_POSITIVE, RULE_NON_NEGATIVE, &
-                             RULE_POISSON_RATIO, RULE_MICRO_RADIUS, RULE_TAIL_EPS_RANGE, &
-                             RULE_KAPPA_TOMAS, RULE_KAPPA_PLASTIC_CORE, RULE_OVERLAP_TOO_LARGE
+  use parameter_error, only: param_error_t, fail_real, fail_detail, RULE_POSITIVE, &
+                             RULE_NON_NEGATIVE, RULE_POISSON_RATIO, RULE_MICRO_RADIUS, &
+                             RULE_TAIL_EPS_RANGE, RULE_KAPPA_TOMAS, RULE_KAPPA_PLASTIC_CORE, &
+                             RULE_OVERLAP_TOO_LARGE, RULE_BOUND, RULE_IMPLIED_DENSITY, &
+                             RULE_BOTH_GIVEN, RULE_NEEDS_KEY, RULE_ADHESION_OVERLAP
   implicit none
   private
   public :: material_params_t, material_t, validate_material, derive_material, &
-            overlap_estimate, check_velocity, ADH_TOMAS, ADH_PLASTIC_CORE
+            particle_mass, sphere_volume, overlap_estimate, check_velocity, &
+            ADH_TOMAS, ADH_PLASTIC_CORE, DEFAULT_MASS
 
   ! The adhesion laws of docs/model.md section 3.1.
   integer, parameter :: ADH_TOMAS = 1, ADH_PLASTIC_CORE = 2
-  ! The model is for micro-particles (docs/model.md section 1.4).
-  real(dp), parameter :: MAX_RADIUS = 1.0e-3_dp
+  ! The particle's mass when neither mass nor density is given [kg].
+  real(dp), parameter :: DEFAULT_MASS = 1.8e-15_dp
+  ! The valid ranges of docs/model.md section 1.4 beyond "finite and > 0"; the words are the
+  ! C++'s too (cpp/kernels/src/material.cpp).
+  real(dp), parameter :: MAX_RADIUS = 1.0e-3_dp, MIN_RADIUS = 1.0e-9_dp, MAX_RADIUS2 = 1.0_dp
+  real(dp), parameter :: MIN_DENSITY = 1.0_dp, MAX_DENSITY = 1.0e5_dp
+  real(dp), parameter :: MIN_YOUNG = 1.0e3_dp, MAX_YOUNG = 1.0e13_dp
+  real(dp), parameter :: MIN_A0 = 1.0e-11_dp, MAX_A0 = 1.0e-8_dp, MAX_HAMAKER = 1.0e-17_dp
+  real(dp), parameter :: MAX_YIELD = 1.0e12_dp, MAX_DAMPING = 2.0_dp, MIN_TAIL_EPS = 1.0e-4_dp
+  character(len=*), parameter :: &
+    TEXT_RADIUS_MIN = 'must be >= 1e-9 m: below a nanometre the continuum contact model does not hold', &
+    TEXT_RADIUS2_MAX = 'must be <= 1 m: for a larger body give no radius2 (a plane)', &
+    TEXT_DENSITY_MIN = 'must be >= 1 kg/m^3: lighter than any solid', &
+    TEXT_DENSITY_MAX = 'must be <= 1e5 kg/m^3: denser than any solid', &
+    TEXT_YOUNG_MIN = 'must be >= 1e3 Pa: softer than any solid', &
+    TEXT_YOUNG_MAX = 'must be <= 1e13 Pa: stiffer than any solid (diamond: 1.2e12 Pa)', &
+    TEXT_A0_MIN = 'must be >= 1e-11 m: a0 is an atomic distance (about 0.2 to 0.4 nm)', &
+    TEXT_A0_MAX = 'must be <= 1e-8 m: a0 is an atomic distance (about 0.2 to 0.4 nm)', &
+    TEXT_HAMAKER_MAX = 'must be <= 1e-17 J: Hamaker constants of solids are 1e-21 to 1e-18 J', &
+    TEXT_YIELD_MAX = 'must be <= 1e12 Pa: stronger than any solid', &
+    TEXT_DAMPING_MAX = 'must be <= 2: with stronger Tsuji damping the contact does not end '// &
+                       '(docs/model.md section 3.4)', &
+    TEXT_TAIL_EPS_MIN = 'must be >= 1e-4: a tail reaching beyond 99 a0 has no physical basis '// &
+                        'and costs n_gap steps per a0'
 
-  ! The material keys of a case file, SI units (docs/model.md section 1.1).
+  ! The material keys of a case file, SI units (docs/model.md section 1.1). Body 1 is the
+  ! particle; body 2 a plane (no radius2) or a sphere, fixed (no mass2, no density2) or free.
   type material_params_t
-    real(dp) :: radius, mass, young, poisson, substrate_young, substrate_poisson
+    real(dp) :: radius
+    logical :: has_mass, has_density, has_radius2, has_mass2, has_density2
+    real(dp) :: mass, density, radius2, mass2, density2   ! valid where has_* is true
+    real(dp) :: young, poisson, substrate_young, substrate_poisson
     real(dp) :: a0, adhesion_force, hamaker
     logical :: elastic             ! no yield_strength: never yields
     real(dp) :: yield_strength     ! valid unless elastic
@@ -28,49 +56,75 @@ module material
   end type material_params_t
 
   type material_t
-    real(dp) :: R, m, a0, F_H0, p_f, alpha_d, tail_eps
-    logical :: elastic
+    real(dp) :: R, m          ! effective radius and mass of the contact (docs/model.md section 7)
+    real(dp) :: a0, F_H0, p_f, alpha_d, tail_eps
+    logical :: elastic        ! never yields (h_Y, F_Y, k_P, kappa_p unused)
     integer :: adhesion_law
     real(dp) :: E_star        ! Tomas's effective modulus (twice Johnson's)
     real(dp) :: E_j           ! Johnson's modulus E_star / 2, used by the Hertz contact time
     real(dp) :: k_H           ! Hertz coefficient, F = k_H h^1.5
-    real(dp) :: h_Y, F_Y      ! yield point; +inf for an elastic case
+    real(dp) :: h_Y, F_Y      ! yield point; 0 for an elastic case, which tests elastic
     real(dp) :: k_P           ! plastic stiffness pi R p_f (0 for an elastic case)
     real(dp) :: p_vdW, kappa_p, gamma
     real(dp) :: s_c           ! tail cut-off gap
     real(dp) :: damp_coef     ! alpha_d sqrt(m k_H)
+    real(dp) :: h_eq          ! overlap where adhesion and Hertz balance, (F_H0/k_H)^(2/3)
+    real(dp) :: v_adh         ! the speed adhesion alone gives: sqrt(1.2 F_H0 h_eq / m)
   end type material_t
 
 contains
 
-  ! The rules of docs/model.md section 1.4 for the material keys, in their order; ERR holds
-  ! the first one broken.
+  ! (4/3) pi R^3.
+  pure real(dp) function sphere_volume(R)
+    real(dp), intent(in) :: R
+    sphere_volume = (4.0_dp/3.0_dp)*pi*(R*R*R)
+  end function sphere_volume
+
+  ! m1: mass, else density times the particle's volume, else the default mass.
+  pure real(dp) function particle_mass(p)
+    type(material_params_t), intent(in) :: p
+    if (p%has_mass) then
+      particle_mass = p%mass
+    else if (p%has_density) then
+      particle_mass = p%density*sphere_volume(p%radius)
+    else
+      particle_mass = DEFAULT_MASS
+    end if
+  end function particle_mass
+
+  ! The rules of docs/model.md section 1.4 for the material keys, in their order (the same as
+  ! validate_material in cpp/kernels/src/material.cpp); ERR holds the first one broken.
   subroutine validate_material(p, err)
     type(material_params_t), intent(in) :: p
     type(param_error_t), intent(inout) :: err
-    call positive('radius', p%radius)
-    if (.not. err%failed .and. .not. (p%radius <= MAX_RADIUS)) &
-      call fail_real(err, 'radius', RULE_MICRO_RADIUS, p%radius)
-    call positive('mass', p%mass)
-    call positive('young', p%young)
+    call validate_bodies(p, err)
+    call validate_modulus('young', p%young)
     call poisson_ratio('poisson', p%poisson)
-    call positive('substrate_young', p%substrate_young)
+    call validate_modulus('substrate_young', p%substrate_young)
     call poisson_ratio('substrate_poisson', p%substrate_poisson)
-    call positive('a0', p%a0)
+    call positive(err, 'a0', p%a0)
+    call at_least(err, 'a0', p%a0, MIN_A0, TEXT_A0_MIN)
+    call at_most(err, 'a0', p%a0, MAX_A0, TEXT_A0_MAX)
     call non_negative('adhesion_force', p%adhesion_force)
     call non_negative('hamaker', p%hamaker)
-    if (.not. p%elastic) call positive('yield_strength', p%yield_strength)
+    call at_most(err, 'hamaker', p%hamaker, MAX_HAMAKER, TEXT_HAMAKER_MAX)
+    if (.not. p%elastic) then
+      call positive(err, 'yield_strength', p%yield_strength)
+      call at_most(err, 'yield_strength', p%yield_strength, MAX_YIELD, TEXT_YIELD_MAX)
+    end if
     call non_negative('damping', p%damping)
+    call at_most(err, 'damping', p%damping, MAX_DAMPING, TEXT_DAMPING_MAX)
     if (.not. err%failed .and. .not. (p%tail_eps > 0.0_dp .and. p%tail_eps <= 1.0_dp)) &
       call fail_real(err, 'tail_eps', RULE_TAIL_EPS_RANGE, p%tail_eps)
+    call at_least(err, 'tail_eps', p%tail_eps, MIN_TAIL_EPS, TEXT_TAIL_EPS_MIN)
   contains
-    ! NaN fails every comparison, so every rule refuses it. Only the first failure counts.
-    subroutine positive(key, x)
+    subroutine validate_modulus(key, E)
       character(len=*), intent(in) :: key
-      real(dp), intent(in) :: x
-      if (.not. err%failed .and. .not. (x > 0.0_dp .and. x <= huge(x))) &
-        call fail_real(err, key, RULE_POSITIVE, x)
-    end subroutine positive
+      real(dp), intent(in) :: E
+      call positive(err, key, E)
+      call at_least(err, key, E, MIN_YOUNG, TEXT_YOUNG_MIN)
+      call at_most(err, key, E, MAX_YOUNG, TEXT_YOUNG_MAX)
+    end subroutine validate_modulus
     subroutine non_negative(key, x)
       character(len=*), intent(in) :: key
       real(dp), intent(in) :: x
@@ -85,16 +139,105 @@ contains
     end subroutine poisson_ratio
   end subroutine validate_material
 
+  ! The two bodies: radii, masses or densities (not both), a density only with a radius.
+  subroutine validate_bodies(p, err)
+    type(material_params_t), intent(in) :: p
+    type(param_error_t), intent(inout) :: err
+    call positive(err, 'radius', p%radius)
+    call at_least(err, 'radius', p%radius, MIN_RADIUS, TEXT_RADIUS_MIN)
+    if (.not. err%failed .and. .not. (p%radius <= MAX_RADIUS)) &
+      call fail_real(err, 'radius', RULE_MICRO_RADIUS, p%radius)
+    call validate_body_mass('mass', p%has_mass, p%mass, 'density', p%has_density, p%density, &
+                            .true., p%radius, err)
+    if (.not. p%has_mass .and. .not. p%has_density) &
+      call solid_density(err, 'mass', DEFAULT_MASS, p%radius)
+    if (p%has_radius2) then
+      call positive(err, 'radius2', p%radius2)
+      call at_least(err, 'radius2', p%radius2, MIN_RADIUS, TEXT_RADIUS_MIN)
+      call at_most(err, 'radius2', p%radius2, MAX_RADIUS2, TEXT_RADIUS2_MAX)
+    end if
+    call validate_body_mass('mass2', p%has_mass2, p%mass2, 'density2', p%has_density2, &
+                            p%density2, p%has_radius2, p%radius2, err)
+  end subroutine validate_bodies
+
+  ! mass or density (not both) of a sphere of RADIUS (HAS_RADIUS false: a plane).
+  subroutine validate_body_mass(mass_key, has_mass, mass, density_key, has_density, density, &
+                                has_radius, radius, err)
+    character(len=*), intent(in) :: mass_key, density_key
+    logical, intent(in) :: has_mass, has_density, has_radius
+    real(dp), intent(in) :: mass, density, radius
+    type(param_error_t), intent(inout) :: err
+    if (has_mass) call positive(err, mass_key, mass)
+    if (.not. has_density) then
+      if (has_mass .and. has_radius) call solid_density(err, mass_key, mass, radius)
+      return
+    end if
+    call positive(err, density_key, density)
+    if (err%failed) return
+    if (has_mass) then
+      call fail_detail(err, density_key, RULE_BOTH_GIVEN, mass_key, density)
+    else if (.not. has_radius) then
+      call fail_detail(err, density_key, RULE_NEEDS_KEY, 'radius2', density)
+    end if
+    call at_least(err, density_key, density, MIN_DENSITY, TEXT_DENSITY_MIN)
+    call at_most(err, density_key, density, MAX_DENSITY, TEXT_DENSITY_MAX)
+  end subroutine validate_body_mass
+
+  ! A mass must be that of a solid sphere of the given radius.
+  subroutine solid_density(err, key, mass, radius)
+    type(param_error_t), intent(inout) :: err
+    character(len=*), intent(in) :: key
+    real(dp), intent(in) :: mass, radius
+    real(dp) :: density
+    if (err%failed) return
+    density = mass/sphere_volume(radius)
+    if (.not. (density >= MIN_DENSITY .and. density <= MAX_DENSITY)) &
+      call fail_real(err, key, RULE_IMPLIED_DENSITY, mass, radius, density)
+  end subroutine solid_density
+
+  ! Finite and > 0 (NaN fails every comparison, so it is caught too). Only the first failure
+  ! counts, here and below.
+  subroutine positive(err, key, x)
+    type(param_error_t), intent(inout) :: err
+    character(len=*), intent(in) :: key
+    real(dp), intent(in) :: x
+    if (.not. err%failed .and. .not. (x > 0.0_dp .and. x <= huge(x))) &
+      call fail_real(err, key, RULE_POSITIVE, x)
+  end subroutine positive
+
+  subroutine at_least(err, key, x, lowest, text)
+    type(param_error_t), intent(inout) :: err
+    character(len=*), intent(in) :: key, text
+    real(dp), intent(in) :: x, lowest
+    if (.not. err%failed .and. .not. (x >= lowest)) call fail_detail(err, key, RULE_BOUND, text, x)
+  end subroutine at_least
+
+  subroutine at_most(err, key, x, highest, text)
+    type(param_error_t), intent(inout) :: err
+    character(len=*), intent(in) :: key, text
+    real(dp), intent(in) :: x, highest
+    if (.not. err%failed .and. .not. (x <= highest)) call fail_detail(err, key, RULE_BOUND, text, x)
+  end subroutine at_most
+
   ! The derived constants of docs/model.md section 1.2 for validated parameters P. ERR is set
-  ! (key yield_strength) when the adhesion law is undefined for kappa_p.
+  ! when the adhesion law is undefined for kappa_p (key yield_strength) or adhesion alone would
+  ! press the contact in beyond R/2 (key adhesion_force). A plane and a fixed body are branches,
+  ! not the formulas with infinities, so that the paper's numbers keep their bits.
   subroutine derive_material(p, mat, err)
     type(material_params_t), intent(in) :: p
     type(material_t), intent(out) :: mat
     type(param_error_t), intent(inout) :: err
-    real(dp) :: x
+    real(dp) :: m1, m2
 
+    m1 = particle_mass(p)
     mat%R = p%radius
-    mat%m = p%mass
+    if (p%has_radius2) mat%R = (p%radius*p%radius2)/(p%radius + p%radius2)
+    mat%m = m1
+    if (p%has_mass2 .or. (p%has_density2 .and. p%has_radius2)) then
+      m2 = p%mass2
+      if (.not. p%has_mass2) m2 = p%density2*sphere_volume(p%radius2)
+      mat%m = (m1*m2)/(m1 + m2)
+    end if
     mat%a0 = p%a0
     mat%F_H0 = p%adhesion_force
     mat%alpha_d = p%damping
@@ -110,28 +253,38 @@ contains
     mat%gamma = p%hamaker / (24.0_dp*pi*mat%a0*mat%a0)
     mat%s_c = mat%a0 * (1.0_dp/sqrt(mat%tail_eps) - 1.0_dp)
     mat%damp_coef = mat%alpha_d * sqrt(mat%m*mat%k_H)
+    mat%h_eq = (mat%F_H0/mat%k_H)**(2.0_dp/3.0_dp)
+    mat%v_adh = 0.0_dp
+    if (mat%F_H0 > 0.0_dp) mat%v_adh = sqrt(1.2_dp*mat%F_H0*mat%h_eq/mat%m)
+    if (.not. (mat%h_eq <= 0.5_dp*mat%R)) &
+      call fail_real(err, 'adhesion_force', RULE_ADHESION_OVERLAP, mat%F_H0, 0.5_dp*mat%R, mat%h_eq)
+    call derive_plastic(p, mat, err)
+  end subroutine derive_material
 
-    if (mat%elastic) then
-      mat%p_f = 0.0_dp
-      mat%h_Y = ieee_value(mat%h_Y, ieee_positive_inf)
-      mat%F_Y = ieee_value(mat%F_Y, ieee_positive_inf)
-      mat%k_P = 0.0_dp
-      mat%kappa_p = 0.0_dp
-      return
-    end if
+  ! The yield point and Tomas's constants; nothing for an elastic case (they stay 0, unused).
+  subroutine derive_plastic(p, mat, err)
+    type(material_params_t), intent(in) :: p
+    type(material_t), intent(inout) :: mat
+    type(param_error_t), intent(inout) :: err
+    real(dp) :: x
+    mat%p_f = 0.0_dp
+    mat%h_Y = 0.0_dp
+    mat%F_Y = 0.0_dp
+    mat%k_P = 0.0_dp
+    mat%kappa_p = 0.0_dp
+    if (mat%elastic .or. err%failed) return
     mat%p_f = p%yield_strength
     x = pi*mat%p_f/mat%E_star
     mat%h_Y = mat%R * (x*x)
     mat%F_Y = mat%k_H * (mat%h_Y*sqrt(mat%h_Y))
     mat%k_P = pi*mat%R*mat%p_f
     mat%kappa_p = mat%p_vdW / mat%p_f
-
     ! The pull-off laws divide by kappa_A - kappa_p (kappa_A >= 2/3) or by 1 - kappa_p.
     if (mat%adhesion_law == ADH_TOMAS .and. .not. (mat%kappa_p < 2.0_dp/3.0_dp)) &
       call fail_real(err, 'yield_strength', RULE_KAPPA_TOMAS, mat%kappa_p)
     if (mat%adhesion_law == ADH_PLASTIC_CORE .and. .not. (mat%kappa_p < 1.0_dp)) &
       call fail_real(err, 'yield_strength', RULE_KAPPA_PLASTIC_CORE, mat%kappa_p)
-  end subroutine derive_material
+  end subroutine derive_plastic
 
   ! Largest overlap an impact at V0 reaches, estimated without adhesion and damping: Hertz,
   ! and for a yielding case also the plastic branch (0.5 m v0^2 = 0.5 k_P h^2).

@@ -117,7 +117,7 @@ BOOST_DATA_TEST_CASE(unloading_passes_through_U_and_A, bdata::make(load_cases), 
     const double h_U = lc.h_U_over_h_Y * h_scale(mat);
     const ContactHistory hist = loaded_to(mat, h_U);
     BOOST_TEST(hist.h_U == h_U);
-    BOOST_TEST(hist.yielded == (h_U > mat.h_Y));
+    BOOST_TEST(hist.yielded == (!mat.elastic && h_U > mat.h_Y));
 
     const long double X = static_cast<long double>(hist.h_U) - hist.h_A;
     const long double lhs = mat.k_H * X * std::sqrt(X) - hist.F_HA;

@@ -134,7 +134,7 @@ BOOST_DATA_TEST_CASE(closed_form_matches_loop_quadrature, bdata::make(loop_cases
                          std::sqrt(a - h0), std::sqrt(b - h0), n);
     };
     long double W = -F_H0 * h_U;
-    if (h_U <= h_Y) {
+    if (mat.elastic || h_U <= h_Y) {
         W += hertz_work(0.0L, 0.0L, h_U);
     } else {
         W += hertz_work(0.0L, 0.0L, h_Y);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "microimpact/io/case_file.hpp"
+#include "microimpact/kernels/contact_law.hpp"
 #include "microimpact/kernels/material.hpp"
 #include "microimpact/io/messages.hpp"
 #include "microimpact_test/support.hpp"
@@ -188,17 +189,22 @@ BOOST_AUTO_TEST_CASE(damping_coefficient) {
     Case c;
     c.material.damping = 0.35;
     const Material mat = test::material_of(c);
-    const long double expected = 0.35L * std::sqrt(static_cast<long double>(c.material.mass) * mat.k_H);
+    const long double expected = 0.35L * std::sqrt(static_cast<long double>(default_mass) * mat.k_H);
     BOOST_TEST(rel_eps(mat.damp_coef, expected) <= 4.0);
 }
 
-// Without p_f the sphere never yields: h_Y = F_Y = +inf, no plastic stiffness.
+// Without p_f the sphere never yields, at any overlap: the elastic case is a flag, not
+// h_Y = +inf, so that no compiler option can turn it plastic (docs/model.md section 1.2).
 BOOST_AUTO_TEST_CASE(elastic_case_never_yields) {
     const Material mat = test::material_of(Case{});
     BOOST_TEST(mat.elastic);
-    BOOST_TEST((std::isinf(mat.h_Y) && mat.h_Y > 0.0));
-    BOOST_TEST((std::isinf(mat.F_Y) && mat.F_Y > 0.0));
     BOOST_TEST(mat.k_P == 0.0);
+    for (const double h : {1e-12, 1e-9, 1e-7, 0.5 * mat.R}) {
+        const ContactHistory hist = advance_history(mat, h, initial_history(mat));
+        BOOST_TEST(!hist.yielded, "h = " << h);
+        BOOST_TEST(hist.F_U == mat.k_H * (h * std::sqrt(h)), "h = " << h);
+        BOOST_TEST(hist.F_HA == mat.F_H0);
+    }
 }
 
 // kappa_p < 2/3 for tomas and < 1 for plastic-core, else a ParameterError naming the key and

@@ -95,12 +95,13 @@ bool integrate_loading(const Material& mat, double v0, PhaseIntegrator& in, Cont
     constexpr std::array<Event, 2> loading_events{Event::yield, Event::turning_point};
     constexpr std::array<Event, 1> yielded_loading_events{Event::turning_point};
     Event fired{};
-    const double t_H = hertz_contact_time(mat, v0);
+    const double t_H = hertz_contact_time(mat, reference_speed(mat, v0));
     hist = advance_history(mat, 0.0, virgin);
     if (!in.enter(Phase::loading, hist, Clock::quartic_time, 0.1 * std::sqrt(std::sqrt(t_H)))) return false;
     for (bool yielded = false;;) {
-        const Result r = in.advance(yielded ? std::span<const Event>(yielded_loading_events)
-                                            : std::span<const Event>(loading_events),
+        // An elastic particle has no yield point to watch for.
+        const Result r = in.advance(yielded || mat.elastic ? std::span<const Event>(yielded_loading_events)
+                                                           : std::span<const Event>(loading_events),
                                     std::nullopt, fired);
         // h grows monotonically while loading: the history so far is that of the current h.
         hist = advance_history(mat, in.now().Y[ih], virgin);

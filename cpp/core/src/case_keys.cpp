@@ -7,9 +7,13 @@ namespace microimpact {
 namespace {
 
 // Captureless lambdas: each returns the member that the key names.
-const std::array<CaseKey, 20> keys{{
+const std::array<CaseKey, 24> keys{{
     {"radius", "m", +[](Case& c) -> double& { return c.material.radius; }},
-    {"mass", "kg", +[](Case& c) -> double& { return c.material.mass; }},
+    {"mass", "kg", +[](Case& c) -> std::optional<double>& { return c.material.mass; }},
+    {"density", "kg/m^3", +[](Case& c) -> std::optional<double>& { return c.material.density; }},
+    {"radius2", "m", +[](Case& c) -> std::optional<double>& { return c.material.radius2; }},
+    {"mass2", "kg", +[](Case& c) -> std::optional<double>& { return c.material.mass2; }},
+    {"density2", "kg/m^3", +[](Case& c) -> std::optional<double>& { return c.material.density2; }},
     {"young", "Pa", +[](Case& c) -> double& { return c.material.young; }},
     {"poisson", "-", +[](Case& c) -> double& { return c.material.poisson; }},
     {"substrate_young", "Pa", +[](Case& c) -> double& { return c.material.substrate_young; }},

@@ -1,6 +1,7 @@
 #include "microimpact/core/impact_report.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include "microimpact/kernels/detachment_tail.hpp"
 
@@ -37,7 +38,48 @@ void finish_report(const Material& mat, double v_final, ImpactReport& rep) {
             break;
         }
         case Outcome::stick: rep.cor = 0.0; break;
-        case Outcome::unfinished: break;
+        case Outcome::unfinished:
+        case Outcome::failed: break;
+    }
+    check_validity(rep);
+}
+
+namespace {
+
+bool finite(double x) { return std::fabs(x) <= std::numeric_limits<double>::max(); }
+bool finite(const std::optional<double>& x) { return !x || finite(*x); }
+
+bool all_finite(const ImpactReport& r) {
+    return finite(r.E_in) && finite(r.W_damping) && finite(r.cor) && finite(r.hist.h_U) && finite(r.hist.F_U) &&
+           finite(r.hist.F_HA) && finite(r.hist.h_A) && finite(r.contact_time) && finite(r.E_out) &&
+           finite(r.W_contact) && finite(r.W_contact_closed_form) && finite(r.W_plastic) && finite(r.W_adhesion);
+}
+
+void fail(ImpactReport& rep, Failure why, double value) {
+    rep.outcome = Outcome::failed;
+    rep.failure = why;
+    rep.failure_value = value;
+    rep.cor.reset();
+    rep.E_out.reset();
+    rep.W_contact.reset();
+    rep.W_contact_closed_form.reset();
+    rep.W_plastic.reset();
+    rep.W_adhesion.reset();
+}
+
+}  // namespace
+
+// Same checks, same order as check_validity in legacy_fortran/core/impact.f90.
+void check_validity(ImpactReport& rep) {
+    if (rep.outcome == Outcome::failed) {
+        fail(rep, rep.failure, rep.failure_value);  // the integrator stopped on a non-finite state
+    } else if (!all_finite(rep)) {
+        fail(rep, Failure::non_finite, 0.0);
+        rep.failure_step = rep.steps;
+    } else if (rep.E_out && *rep.E_out - rep.E_in > energy_gain_tolerance * rep.E_in) {
+        fail(rep, Failure::energy_gain, *rep.E_out);
+    } else if (rep.W_damping < -(damping_work_tolerance * rep.E_in)) {
+        fail(rep, Failure::negative_damping_work, rep.W_damping);
     }
 }
 
@@ -45,9 +87,20 @@ std::string_view to_string(Outcome outcome) {
     switch (outcome) {
         case Outcome::rebound: return "rebound";
         case Outcome::stick: return "stick";
+        case Outcome::failed: return "failed";
         case Outcome::unfinished: break;
     }
     return "unfinished";
+}
+
+std::string_view to_string(Failure failure) {
+    switch (failure) {
+        case Failure::non_finite: return "non_finite";
+        case Failure::energy_gain: return "energy_gain";
+        case Failure::negative_damping_work: return "negative_damping_work";
+        case Failure::none: break;
+    }
+    return "none";
 }
 
 }  // namespace microimpact

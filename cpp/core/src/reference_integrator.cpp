@@ -2,39 +2,60 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "microimpact/kernels/parameter_error.hpp"
 
 namespace microimpact {
 namespace {
 
-// Fewer steps per Hertz contact time cannot resolve the contact (docs/model.md section 1.4).
+// Fewer steps per Hertz contact time cannot resolve the contact; the upper bounds keep an
+// impact within days (docs/model.md section 1.4).
 constexpr std::int64_t min_n_hertz = 50;
+constexpr std::int64_t max_resolution = 100000000;
+constexpr std::int64_t max_budget = 1000000000000;
+constexpr const char* resolution_text = "must be an integer <= 100000000: finer steps only cost time";
+constexpr const char* budget_text = "must be an integer <= 1000000000000: a longer impact runs for days";
+
+bool finite(double x) { return std::fabs(x) <= std::numeric_limits<double>::max(); }
 
 void require_at_least(const char* key, std::int64_t n, std::int64_t lowest) {
     if (!(n >= lowest)) throw ParameterError(key, Rule::integer_at_least, n, lowest);
 }
+void require_at_most(const char* key, std::int64_t n, std::int64_t highest, const char* text) {
+    if (!(n <= highest)) throw ParameterError(key, Rule::count_bound, text, 0.0, n);
+}
 
 }  // namespace
 
+// Same rules, same order as validate_reference_options in legacy_fortran/core/impact.f90.
 void validate_reference_options(const ReferenceOptions& o) {
     if (!(o.n_hertz >= min_n_hertz)) throw ParameterError("n_hertz", Rule::steps_per_contact, o.n_hertz, min_n_hertz);
+    require_at_most("n_hertz", o.n_hertz, max_resolution, resolution_text);
     require_at_least("n_gap", o.n_gap, 1);
+    require_at_most("n_gap", o.n_gap, max_resolution, resolution_text);
     require_at_least("max_steps", o.max_steps, 1);
+    require_at_most("max_steps", o.max_steps, max_budget, budget_text);
 }
 
-double hertz_contact_time(const Material& mat, double v0) {
-    return 2.868 * std::pow((mat.m * mat.m) / (mat.R * mat.E_j * mat.E_j * v0), 0.2);
+double reference_speed(const Material& mat, double v0) { return std::max(v0, mat.v_adh); }
+
+double hertz_contact_time(const Material& mat, double v) {
+    return 2.868 * std::pow((mat.m * mat.m) / (mat.R * mat.E_j * mat.E_j * v), 0.2);
 }
 
+// Operation order as time_step in legacy_fortran/core/impact.f90.
 double time_step(const Material& mat, double v0, const ReferenceOptions& options) {
-    const double t_H = hertz_contact_time(mat, v0);
+    const double v_ref = reference_speed(mat, v0);
+    const double t_H = hertz_contact_time(mat, v_ref);
     return std::min(t_H / static_cast<double>(options.n_hertz),
-                    mat.a0 / (static_cast<double>(options.n_gap) * v0));
+                    mat.a0 / (static_cast<double>(options.n_gap) * v_ref));
 }
 
 // Velocity Verlet step for step as simulate_impact in legacy_fortran/core/impact.f90: the
 // same expressions in the same order, so the two agree to the bit (docs/model.md section 5).
+// Long function: the scheme is kept in one piece so that it reads line for line against the
+// Fortran's.
 ImpactReport simulate_impact(const Material& mat, double v0, const ReferenceOptions& options, TraceSink* trace) {
     ImpactReport rep;
     rep.v0 = v0;
@@ -70,6 +91,13 @@ ImpactReport simulate_impact(const Material& mat, double v0, const ReferenceOpti
         F_d = f.F_d;
         if (trace) trace->record({n, t, h, v, f.F, F_d, f.branch});
 
+        // A state that is no longer a number ends the impact (docs/model.md section 4.3).
+        if (!(finite(h) && finite(v))) {
+            rep.outcome = Outcome::failed;
+            rep.failure = Failure::non_finite;
+            rep.failure_step = n;
+            break;
+        }
         // The outcome tests of docs/model.md section 4.1, in their order.
         if (v < 0.0) moved_out = true;
         if (moved_out && !rep.contact_time && h <= hist.h_A) rep.contact_time = t;

@@ -9,11 +9,21 @@
 
 namespace microimpact {
 
+// Same rules, same order as validate_grid in legacy_fortran/core/sweep.f90.
 void validate_grid(const VelocityGrid& g) {
     if (!(g.n_points >= 2)) throw ParameterError("n_points", Rule::integer_at_least, g.n_points, 2);
-    for (const auto& [key, v] : {std::pair{"v_min", g.v_min}, std::pair{"v_max", g.v_max}})
-        if (!(v > 0.0 && v <= std::numeric_limits<double>::max())) throw ParameterError(key, Rule::positive, v);
+    if (!(g.n_points <= max_grid_points))
+        throw ParameterError("n_points", Rule::count_bound, "must be an integer <= 1000000: a longer sweep runs for days",
+                             0.0, g.n_points);
+    for (const auto& [key, v] : {std::pair{"v_min", g.v_min}, std::pair{"v_max", g.v_max}}) validate_speed(key, v);
     if (!(g.v_max > g.v_min)) throw ParameterError("v_max", Rule::greater_than_v_min, g.v_max, g.v_min);
+}
+
+void validate_speed(const char* key, double v) {
+    if (!(v > 0.0 && v <= std::numeric_limits<double>::max())) throw ParameterError(key, Rule::positive, v);
+    if (!(v >= min_speed))
+        throw ParameterError(key, Rule::bound, "must be >= 1e-100 m/s: below, E_in = m v0^2/2 leaves the range of doubles",
+                             v);
 }
 
 // Operation order as velocity_grid in legacy_fortran/core/sweep.f90.

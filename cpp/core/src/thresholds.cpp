@@ -16,6 +16,9 @@ namespace {
 
 enum class Indicator { sticking, yield };
 
+// No outcome to bisect on (docs/model.md section 4.3).
+bool unknown(const ImpactReport& r) { return r.outcome == Outcome::unfinished || r.outcome == Outcome::failed; }
+
 // Numbers in messages: 17 significant digits, or the shortest text that reads back.
 std::string scientific(double x) {
     std::array<char, 40> buf{};
@@ -33,11 +36,11 @@ struct Search {
     const ReferenceOptions& options;
     Indicator what;
     std::vector<std::pair<double, bool>> yielded_at;
-    std::optional<double> unfinished_at;
+    std::optional<ImpactReport> unknown_outcome;  // the first unfinished or failed impact
 
     double operator()(double v0) {
         const ImpactReport rep = simulate_impact(mat, v0, options);
-        if (rep.outcome == Outcome::unfinished && !unfinished_at) unfinished_at = v0;
+        if (unknown(rep) && !unknown_outcome) unknown_outcome = rep;
         yielded_at.emplace_back(v0, rep.hist.yielded);
         const bool up = what == Indicator::yield ? rep.hist.yielded : rep.outcome == Outcome::rebound;
         return up ? 1.0 : -1.0;
@@ -75,13 +78,11 @@ Bracket bisect(const Material& mat, const ReferenceOptions& options, Indicator w
         status = gsl_root_fsolver_iterate(solver.get());
         lo = gsl_root_fsolver_x_lower(solver.get());
         hi = gsl_root_fsolver_x_upper(solver.get());
-        if (search.unfinished_at || gsl_root_test_interval(lo, hi, 0.0, threshold_epsrel) == GSL_SUCCESS)
+        if (search.unknown_outcome || gsl_root_test_interval(lo, hi, 0.0, threshold_epsrel) == GSL_SUCCESS)
             break;
     }
     gsl_set_error_handler(previous);
-    if (search.unfinished_at)
-        throw std::runtime_error("threshold search: the impact at v0 = " + scientific(*search.unfinished_at) +
-                                 " m/s is unfinished within max_steps");
+    if (search.unknown_outcome) throw ThresholdSearchError(*search.unknown_outcome);
     if (status != GSL_SUCCESS)
         throw std::runtime_error("threshold search: GSL bisection failed on [" + shortest(a) + ", " + shortest(b) +
                                  "]: " + gsl_strerror(status));
@@ -89,6 +90,11 @@ Bracket bisect(const Material& mat, const ReferenceOptions& options, Indicator w
 }
 
 }  // namespace
+
+ThresholdSearchError::ThresholdSearchError(const ImpactReport& impact_)
+    : std::runtime_error("threshold search: the impact at v0 = " + scientific(impact_.v0) + " m/s is " +
+                         std::string(to_string(impact_.outcome))),
+      impact(impact_) {}
 
 // Same decisions, in the same order, as find_thresholds in legacy_fortran/core/sweep.f90.
 Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
@@ -112,7 +118,7 @@ Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
     }
     for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
         const Outcome below = grid[i].outcome, above = grid[i + 1].outcome;
-        if (below == Outcome::unfinished || above == Outcome::unfinished || below == above) continue;
+        if (unknown(grid[i]) || unknown(grid[i + 1]) || below == above) continue;
         const Bracket b = bisect(mat, options, Indicator::sticking, grid[i].v0, grid[i + 1].v0);
         // The yield point lies inside the final bracket: the outcome jumps with the yield
         // (the "tomas" pull-off jump), so report the yield velocity itself.

@@ -10,4 +10,45 @@ std::string message(const ParameterError& e, std::string_view source) {
 
 InputError input_error(const ParameterError& e, std::string_view source) { return InputError(message(e, source)); }
 
+// The same words as failure_text in legacy_fortran/io/messages.f90.
+std::string failure_text(const ImpactReport& rep) {
+    std::string d = "numerical failure of the impact at v0 = " + fortran_g0(rep.v0) + " m/s: ";
+    switch (rep.failure) {
+        case Failure::non_finite:
+            return d + "a value became NaN or infinite at step " + std::to_string(rep.failure_step) +
+                   "; likely cause: inputs at the edge of double precision";
+        case Failure::energy_gain:
+            return d + "E_out = " + fortran_es10_3(rep.failure_value) + " J exceeds E_in = " +
+                   fortran_es10_3(rep.E_in) +
+                   " J by more than 1e-4 E_in (the scheme created energy); likely cause: a time step too "
+                   "coarse for the contact (raise n_hertz or n_gap)";
+        case Failure::negative_damping_work:
+            return d + "W_damping = " + fortran_es10_3(rep.failure_value) +
+                   " J < 0 (the damping added energy); likely cause: a damping factor too large for the time "
+                   "step (raise n_hertz)";
+        case Failure::none: break;
+    }
+    return d + "unknown";
+}
+
+std::string unfinished_text(const ImpactReport& rep, std::int64_t max_steps) {
+    return "the impact at v0 = " + fortran_g0(rep.v0) + " m/s is unfinished after max_steps = " +
+           std::to_string(max_steps) + " steps: no COR (raise max_steps)";
+}
+
+std::string warning_text(const ImpactWarning& w) {
+    if (w.kind == WarningKind::large_overlap)
+        return "the largest overlap of an impact at " + fortran_g0(w.v0) + " m/s is about " + fortran_es10_3(w.value) +
+               " m > 0.05 R = " + fortran_es10_3(w.limit) + " m: Hertz theory holds only for h << R";
+    return "an impact at " + fortran_g0(w.v0) + " m/s takes about " + fortran_es10_3(w.value) +
+           " steps (more than 1e7): it will be slow";
+}
+
+std::optional<std::string> default_mass_note(const MaterialParameters& p) {
+    if (p.mass || p.density || p.radius == MaterialParameters{}.radius) return std::nullopt;
+    return "mass: not given, so the default " + fortran_g0(default_mass) + " kg is used: a density of " +
+           fortran_es10_3(default_mass / sphere_volume(p.radius)) + " kg/m^3 for radius = " + fortran_g0(p.radius) +
+           " m (give mass or density)";
+}
+
 }  // namespace microimpact

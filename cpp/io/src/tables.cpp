@@ -12,7 +12,9 @@
 namespace microimpact {
 namespace {
 
-std::string field(const std::optional<double>& x) { return x ? format_real(*x) : std::string(); }
+// A number that is not finite is never written (docs/model.md section 4.3): empty, as null.
+std::string field(double x) { return std::isfinite(x) ? format_real(x) : std::string(); }
+std::string field(const std::optional<double>& x) { return x ? field(*x) : std::string(); }
 
 // JSON numbers: the shortest text that reads back as the same double; JSON has no NaN or
 // infinity, so those (and a missing value) are null.
@@ -57,11 +59,11 @@ void write_impact_csv(std::ostream& out, const std::vector<ImpactReport>& report
            "E_in[J],E_out[J],W_damping[J],W_contact[J],W_contact_closed_form[J],W_plastic[J],"
            "W_adhesion[J]\n";
     for (const ImpactReport& r : reports) {
-        out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", format_real(r.v0),
+        out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", field(r.v0),
                            field(r.cor), to_string(r.outcome), r.hist.yielded ? 1 : 0,
-                           format_real(r.hist.h_U), format_real(r.hist.F_U), format_real(r.hist.F_HA),
-                           format_real(r.hist.h_A), field(r.contact_time), r.steps, format_real(r.E_in),
-                           field(r.E_out), format_real(r.W_damping), field(r.W_contact),
+                           field(r.hist.h_U), field(r.hist.F_U), field(r.hist.F_HA),
+                           field(r.hist.h_A), field(r.contact_time), r.steps, field(r.E_in),
+                           field(r.E_out), field(r.W_damping), field(r.W_contact),
                            field(r.W_contact_closed_form), field(r.W_plastic), field(r.W_adhesion));
     }
 }
@@ -79,8 +81,8 @@ CsvTraceWriter::CsvTraceWriter(std::ostream& out) : out_(out) {
 }
 
 void CsvTraceWriter::record(const TraceRow& row) {
-    out_ << fmt::format("{},{:.17e},{:.17e},{:.17e},{:.17e},{:.17e},{}\n", row.step, row.t, row.h, row.v,
-                        row.F, row.F_d, to_string(row.branch));
+    out_ << fmt::format("{},{},{},{},{},{},{}\n", row.step, field(row.t), field(row.h), field(row.v), field(row.F),
+                        field(row.F_d), to_string(row.branch));
 }
 
 std::string report_json(const ImpactReport& rep) {

@@ -18,7 +18,7 @@ ContactHistory initial_history(const Material& mat) {
 ContactHistory advance_history(const Material& mat, double h, ContactHistory hist) {
     if (!(h >= hist.h_U)) return hist;
     hist.h_U = h;
-    if (h <= mat.h_Y) {
+    if (mat.elastic || h <= mat.h_Y) {
         hist.F_U = hertz_force(mat.k_H, h);
     } else {
         hist.F_U = plastic_force(mat, h);

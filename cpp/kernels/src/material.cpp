@@ -11,8 +11,27 @@
 namespace microimpact {
 namespace {
 
-// The model is for micro-particles (docs/model.md section 1.4).
-constexpr double max_radius = 1.0e-3;
+// The valid ranges of docs/model.md section 1.4 beyond "finite and > 0". The words are the
+// Fortran's too (legacy_fortran/kernels/material.f90).
+struct Bound {
+    double value;
+    const char* text;
+};
+constexpr Bound radius_min{1e-9, "must be >= 1e-9 m: below a nanometre the continuum contact model does not hold"};
+constexpr double radius_max = 1.0e-3;  // Rule::micro_radius
+constexpr Bound radius2_max{1.0, "must be <= 1 m: for a larger body give no radius2 (a plane)"};
+constexpr Bound density_min{1.0, "must be >= 1 kg/m^3: lighter than any solid"};
+constexpr Bound density_max{1e5, "must be <= 1e5 kg/m^3: denser than any solid"};
+constexpr Bound young_min{1e3, "must be >= 1e3 Pa: softer than any solid"};
+constexpr Bound young_max{1e13, "must be <= 1e13 Pa: stiffer than any solid (diamond: 1.2e12 Pa)"};
+constexpr Bound a0_min{1e-11, "must be >= 1e-11 m: a0 is an atomic distance (about 0.2 to 0.4 nm)"};
+constexpr Bound a0_max{1e-8, "must be <= 1e-8 m: a0 is an atomic distance (about 0.2 to 0.4 nm)"};
+constexpr Bound hamaker_max{1e-17, "must be <= 1e-17 J: Hamaker constants of solids are 1e-21 to 1e-18 J"};
+constexpr Bound yield_max{1e12, "must be <= 1e12 Pa: stronger than any solid"};
+constexpr Bound damping_max{2.0, "must be <= 2: with stronger Tsuji damping the contact does not end "
+                                 "(docs/model.md section 3.4)"};
+constexpr Bound tail_eps_min{1e-4, "must be >= 1e-4: a tail reaching beyond 99 a0 has no physical basis "
+                                   "and costs n_gap steps per a0"};
 
 bool finite_positive(double x) { return x > 0.0 && x <= std::numeric_limits<double>::max(); }
 bool finite_non_negative(double x) { return x >= 0.0 && x <= std::numeric_limits<double>::max(); }
@@ -27,6 +46,54 @@ void require_non_negative(std::string_view key, double x) {
 void require_poisson_ratio(std::string_view key, double x) {
     if (!(x > -1.0 && x < 0.5)) throw ParameterError(std::string(key), Rule::poisson_ratio, x);
 }
+void require_at_least(std::string_view key, double x, const Bound& b) {
+    if (!(x >= b.value)) throw ParameterError(std::string(key), Rule::bound, b.text, x);
+}
+void require_at_most(std::string_view key, double x, const Bound& b) {
+    if (!(x <= b.value)) throw ParameterError(std::string(key), Rule::bound, b.text, x);
+}
+
+// A mass must be that of a solid sphere of the given radius.
+void require_solid_density(std::string_view key, double mass, double radius) {
+    const double density = mass / sphere_volume(radius);
+    if (!(density >= density_min.value && density <= density_max.value))
+        throw ParameterError(std::string(key), Rule::implied_density, mass, radius, density);
+}
+
+// mass or density (not both) of a sphere of radius R (absent for a plane).
+void validate_body_mass(std::string_view mass_key, const std::optional<double>& mass, std::string_view density_key,
+                        const std::optional<double>& density, const std::optional<double>& radius) {
+    if (mass) require_positive(mass_key, *mass);
+    if (!density) {
+        if (mass && radius) require_solid_density(mass_key, *mass, *radius);
+        return;
+    }
+    require_positive(density_key, *density);
+    if (mass) throw ParameterError(std::string(density_key), Rule::both_given, std::string(mass_key), *density);
+    if (!radius) throw ParameterError(std::string(density_key), Rule::needs_key, "radius2", *density);
+    require_at_least(density_key, *density, density_min);
+    require_at_most(density_key, *density, density_max);
+}
+
+void validate_bodies(const MaterialParameters& p) {
+    require_positive("radius", p.radius);
+    require_at_least("radius", p.radius, radius_min);
+    if (!(p.radius <= radius_max)) throw ParameterError("radius", Rule::micro_radius, p.radius);
+    validate_body_mass("mass", p.mass, "density", p.density, p.radius);
+    if (!p.mass && !p.density) require_solid_density("mass", default_mass, p.radius);
+    if (p.radius2) {
+        require_positive("radius2", *p.radius2);
+        require_at_least("radius2", *p.radius2, radius_min);
+        require_at_most("radius2", *p.radius2, radius2_max);
+    }
+    validate_body_mass("mass2", p.mass2, "density2", p.density2, p.radius2);
+}
+
+void validate_modulus(std::string_view key, double E) {
+    require_positive(key, E);
+    require_at_least(key, E, young_min);
+    require_at_most(key, E, young_max);
+}
 
 }  // namespace
 
@@ -38,29 +105,53 @@ std::string_view to_string(AdhesionLaw law) {
     return "plastic-core";
 }
 
-// Same rules, same order as validate_material in legacy_fortran/kernels/material.f90.
-void validate_material(const MaterialParameters& p) {
-    require_positive("radius", p.radius);
-    if (!(p.radius <= max_radius)) throw ParameterError("radius", Rule::micro_radius, p.radius);
-    require_positive("mass", p.mass);
-    require_positive("young", p.young);
-    require_poisson_ratio("poisson", p.poisson);
-    require_positive("substrate_young", p.substrate_young);
-    require_poisson_ratio("substrate_poisson", p.substrate_poisson);
-    require_positive("a0", p.a0);
-    require_non_negative("adhesion_force", p.adhesion_force);
-    require_non_negative("hamaker", p.hamaker);
-    if (p.yield_strength) require_positive("yield_strength", *p.yield_strength);
-    require_non_negative("damping", p.damping);
-    if (!(p.tail_eps > 0.0 && p.tail_eps <= 1.0)) throw ParameterError("tail_eps", Rule::tail_eps_range, p.tail_eps);
+double sphere_volume(double R) { return (4.0 / 3.0) * std::numbers::pi * (R * R * R); }
+
+double particle_mass(const MaterialParameters& p) {
+    if (p.mass) return *p.mass;
+    if (p.density) return *p.density * sphere_volume(p.radius);
+    return default_mass;
 }
 
-// Operation order as derive_material in legacy_fortran/kernels/material.f90.
+std::optional<double> second_body_mass(const MaterialParameters& p) {
+    if (p.mass2) return *p.mass2;
+    if (p.density2 && p.radius2) return *p.density2 * sphere_volume(*p.radius2);
+    return std::nullopt;
+}
+
+// Same rules, same order as validate_material in legacy_fortran/kernels/material.f90.
+void validate_material(const MaterialParameters& p) {
+    validate_bodies(p);
+    validate_modulus("young", p.young);
+    require_poisson_ratio("poisson", p.poisson);
+    validate_modulus("substrate_young", p.substrate_young);
+    require_poisson_ratio("substrate_poisson", p.substrate_poisson);
+    require_positive("a0", p.a0);
+    require_at_least("a0", p.a0, a0_min);
+    require_at_most("a0", p.a0, a0_max);
+    require_non_negative("adhesion_force", p.adhesion_force);
+    require_non_negative("hamaker", p.hamaker);
+    require_at_most("hamaker", p.hamaker, hamaker_max);
+    if (p.yield_strength) {
+        require_positive("yield_strength", *p.yield_strength);
+        require_at_most("yield_strength", *p.yield_strength, yield_max);
+    }
+    require_non_negative("damping", p.damping);
+    require_at_most("damping", p.damping, damping_max);
+    if (!(p.tail_eps > 0.0 && p.tail_eps <= 1.0)) throw ParameterError("tail_eps", Rule::tail_eps_range, p.tail_eps);
+    require_at_least("tail_eps", p.tail_eps, tail_eps_min);
+}
+
+// Operation order as derive_material in legacy_fortran/kernels/material.f90. A plane and a
+// fixed body are branches, not the formulas with infinities, so that the paper's numbers keep
+// their bits.
 Material derive_material(const MaterialParameters& p) {
     using std::numbers::pi;
     Material mat{};
-    mat.R = p.radius;
-    mat.m = p.mass;
+    const double m1 = particle_mass(p);
+    const std::optional<double> m2 = second_body_mass(p);
+    mat.R = p.radius2 ? (p.radius * *p.radius2) / (p.radius + *p.radius2) : p.radius;
+    mat.m = m2 ? (m1 * *m2) / (m1 + *m2) : m1;
     mat.a0 = p.a0;
     mat.F_H0 = p.adhesion_force;
     mat.alpha_d = p.damping;
@@ -76,15 +167,12 @@ Material derive_material(const MaterialParameters& p) {
     mat.gamma = p.hamaker / (24.0 * pi * mat.a0 * mat.a0);
     mat.s_c = mat.a0 * (1.0 / std::sqrt(mat.tail_eps) - 1.0);
     mat.damp_coef = mat.alpha_d * std::sqrt(mat.m * mat.k_H);
+    mat.h_eq = std::pow(mat.F_H0 / mat.k_H, 2.0 / 3.0);
+    mat.v_adh = mat.F_H0 > 0.0 ? std::sqrt(1.2 * mat.F_H0 * mat.h_eq / mat.m) : 0.0;
+    if (!(mat.h_eq <= 0.5 * mat.R))
+        throw ParameterError("adhesion_force", Rule::adhesion_overlap, mat.F_H0, 0.5 * mat.R, mat.h_eq);
 
-    if (mat.elastic) {
-        mat.p_f = 0.0;
-        mat.h_Y = std::numeric_limits<double>::infinity();
-        mat.F_Y = std::numeric_limits<double>::infinity();
-        mat.k_P = 0.0;
-        mat.kappa_p = 0.0;
-        return mat;
-    }
+    if (mat.elastic) return mat;  // h_Y, F_Y, k_P, p_f, kappa_p stay 0: never used
     mat.p_f = *p.yield_strength;
     const double x = pi * mat.p_f / mat.E_star;
     mat.h_Y = mat.R * (x * x);

@@ -24,6 +24,15 @@ ParameterError::ParameterError(std::string key_, Rule rule_, std::int64_t count_
     : std::invalid_argument(key_), key(std::move(key_)), rule(rule_), count(count_), count_limit(count_limit_),
       what_(key + ": " + describe(*this, plain_numbers())) {}
 
+ParameterError::ParameterError(std::string key_, Rule rule_, double value_, std::int64_t count_,
+                               std::int64_t count_limit_)
+    : std::invalid_argument(key_), key(std::move(key_)), rule(rule_), value(value_), count(count_),
+      count_limit(count_limit_), what_(key + ": " + describe(*this, plain_numbers())) {}
+
+ParameterError::ParameterError(std::string key_, Rule rule_, std::string detail_, double value_, std::int64_t count_)
+    : std::invalid_argument(key_), key(std::move(key_)), rule(rule_), value(value_), count(count_),
+      detail(std::move(detail_)), what_(key + ": " + describe(*this, plain_numbers())) {}
+
 NumberStyle plain_numbers() { return {&shortest, &shortest}; }
 
 // The one place the rules are put into words (docs/model.md section 1.4); the Fortran's
@@ -48,6 +57,26 @@ std::string describe(const ParameterError& e, const NumberStyle& style) {
         case Rule::overlap_too_large:
             return "an impact at " + v + " m/s would overlap by about " + style.short_real(e.estimate) +
                    " m > R/2 = " + style.short_real(e.limit) + " m; the contact model needs h << R";
+        case Rule::bound: return e.detail + got(v);
+        case Rule::count_bound: return e.detail + got(std::to_string(e.count));
+        case Rule::implied_density:
+            return "implies a density of " + style.short_real(e.estimate) + " kg/m^3 for a radius of " +
+                   style.short_real(e.limit) + " m, outside the range of solids [1, 1e5] kg/m^3 (give mass or density)";
+        case Rule::both_given: return "cannot be given together with " + e.detail;
+        case Rule::needs_key: return "needs " + e.detail;
+        case Rule::adhesion_overlap:
+            return "adhesion alone would press the contact in by about " + style.short_real(e.estimate) +
+                   " m > R/2 = " + style.short_real(e.limit) + " m; the contact model needs h << R (got " + v + ")";
+        case Rule::time_step:
+            return "the time step of an impact at " + v + " m/s underflows (dt = " + style.short_real(e.estimate) +
+                   " s): the case's scales are outside double precision";
+        case Rule::damping_stability:
+            return "at v0 = " + v + " m/s the damping makes the scheme unstable: alpha_d sqrt(k_H/m) h^0.25 dt = " +
+                   style.short_real(e.estimate) + " > " + style.short_real(e.limit) +
+                   " (lower damping or raise n_hertz; docs/model.md section 5.2)";
+        case Rule::step_budget:
+            return "must be >= " + std::to_string(e.count_limit) + " (got " + std::to_string(e.count) +
+                   "): an impact at " + v + " m/s takes at least that many steps to end its contact";
     }
     return "invalid value" + got(v);
 }

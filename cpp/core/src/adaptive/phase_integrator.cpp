@@ -101,10 +101,12 @@ double hermite_root(double g0, double D0, double g1, double D1) {
 PhaseIntegrator::PhaseIntegrator(const Material& mat, double v0, const AdaptiveOptions& options)
     : mat_(mat), sys_{mat, Phase::loading, Clock::quartic_time, initial_history(mat), 0},
       max_steps_(options.max_steps) {
-    // Scales of t, h, v, W; the tolerances are relative to them (see AdaptiveOptions).
-    const double t_H = hertz_contact_time(mat, v0);
-    const double h_hertz = std::pow(5.0 * mat.m * v0 * v0 / (4.0 * mat.k_H), 0.4);
-    scale_ = {t_H, std::min(mat.a0, h_hertz), v0, 0.5 * mat.m * v0 * v0};
+    // Scales of t, h, v, W; the tolerances are relative to them (see AdaptiveOptions). Below
+    // the adhesion speed the motion is set by adhesion, not by v0 (docs/model.md section 5).
+    const double v_ref = reference_speed(mat, v0);
+    const double t_H = hertz_contact_time(mat, v_ref);
+    const double h_hertz = std::pow(5.0 * mat.m * v_ref * v_ref / (4.0 * mat.k_H), 0.4);
+    scale_ = {t_H, std::min(mat.a0, h_hertz), v_ref, 0.5 * mat.m * v_ref * v_ref};
     rel_tol_ = options.rel_tol;
     const double abs_tol = options.abs_tol > 0.0 ? options.abs_tol : options.rel_tol;
     step_.reset(gsl_odeiv2_step_alloc(step_type(options.stepper), dim));

@@ -10,12 +10,21 @@
 
 namespace microimpact {
 
-enum class Outcome { rebound, stick, unfinished };
+enum class Outcome { rebound, stick, unfinished, failed };
+
+// Why a finished impact is not a result (docs/model.md section 4.3): no mechanism of the model
+// creates energy, and every reported number is finite.
+enum class Failure {
+    none,
+    non_finite,             // h or v became NaN or infinite (at step failure_step)
+    energy_gain,            // E_out > E_in (1 + 1e-4): the scheme created energy
+    negative_damping_work,  // W_damping < -1e-10 E_in: the damping added energy
+};
 
 struct ImpactReport {
     double v0 = 0.0;
     Outcome outcome = Outcome::unfinished;
-    std::optional<double> cor;            // 0 for stick, null when unfinished
+    std::optional<double> cor;            // 0 for stick, null when unfinished or failed
     ContactHistory hist;                  // h_U, F_U, F_HA, h_A, yielded at the stop
     std::optional<double> contact_time;   // null if the tail was never reached
     std::int64_t steps = 0;
@@ -25,6 +34,11 @@ struct ImpactReport {
     double W_damping = 0.0;
     // Rebound only:
     std::optional<double> E_out, W_contact, W_contact_closed_form, W_plastic, W_adhesion;
+    // Failed only: which check, at which step (non_finite), and the offending value (E_out or
+    // W_damping; the report's own fields are cleared).
+    Failure failure = Failure::none;
+    std::int64_t failure_step = 0;
+    double failure_value = 0.0;
 };
 
 // Loop area of branches A, B and C for a reached history (docs/model.md section 4.2).
@@ -35,9 +49,18 @@ struct ClosedFormWork {
 ClosedFormWork closed_form_work(const Material& mat, const ContactHistory& hist);
 
 // Fill the report's outcome-dependent fields (COR, E_out, W_contact and its closed form)
-// from the final velocity; shared by the reference and the adaptive integrators.
+// from the final velocity, then apply the validity checks; shared by the reference and the
+// adaptive integrators.
 void finish_report(const Material& mat, double v_final, ImpactReport& rep);
 
+// The validity checks of docs/model.md section 4.3, in their order: every reported number
+// finite, E_out <= E_in (1 + energy_gain_tolerance), W_damping >= -damping_work_tolerance E_in.
+// A report that fails one becomes outcome `failed` with no COR and no rebound fields.
+inline constexpr double energy_gain_tolerance = 1e-4;
+inline constexpr double damping_work_tolerance = 1e-10;
+void check_validity(ImpactReport& rep);
+
 std::string_view to_string(Outcome outcome);
+std::string_view to_string(Failure failure);
 
 }  // namespace microimpact

@@ -18,10 +18,14 @@ struct ReferenceOptions {
 // The rules of docs/model.md section 1.4 for the options; throws ParameterError.
 void validate_reference_options(const ReferenceOptions& o);
 
-// t_H = 2.868 (m^2 / (R Ej^2 v0))^(1/5).
-double hertz_contact_time(const Material& mat, double v0);
+// v_ref = max(v0, v_adh): below the adhesion speed the motion is set by adhesion, not by v0.
+double reference_speed(const Material& mat, double v0);
 
-// dt = min(t_H / n_hertz, a0 / (n_gap v0)), t_H the Hertz contact duration (Johnson modulus).
+// t_H = 2.868 (m^2 / (R Ej^2 v))^(1/5), the Hertz contact duration at the speed v.
+double hertz_contact_time(const Material& mat, double v);
+
+// dt = min(t_H / n_hertz, a0 / (n_gap v_ref)), t_H the Hertz contact duration at v_ref
+// (Johnson modulus); docs/model.md section 5.1.
 double time_step(const Material& mat, double v0, const ReferenceOptions& options);
 
 // One step of a trajectory dump: n = 0 is the initial state.

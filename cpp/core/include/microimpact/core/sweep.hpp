@@ -18,7 +18,12 @@ struct VelocityGrid {
 };
 
 // The rules of docs/model.md section 1.4 for the grid; throws ParameterError.
+inline constexpr std::int64_t max_grid_points = 1000000;
 void validate_grid(const VelocityGrid& g);
+
+// An impact velocity (v_min, v_max, v0): finite, > 0 and >= min_speed.
+inline constexpr double min_speed = 1e-100;
+void validate_speed(const char* key, double v);
 
 // v_i = v_min (v_max/v_min)^(i/(n-1)), i = 0 .. n-1, both ends exact.
 std::vector<double> velocity_grid(const VelocityGrid& g);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "microimpact/core/reference_integrator.hpp"
@@ -25,8 +26,17 @@ struct Thresholds {
     std::vector<StickingVelocity> sticking; // ascending
 };
 
-// `grid` holds the reports of the sweep, in grid order. Throws std::runtime_error when an
-// impact of the search ends unfinished.
+// An impact of the search whose outcome is unknown (unfinished or failed): no threshold is
+// reported then.
+class ThresholdSearchError : public std::runtime_error {
+public:
+    explicit ThresholdSearchError(const ImpactReport& impact);
+    ImpactReport impact;
+};
+
+// `grid` holds the reports of the sweep, in grid order; pairs of neighbours with an
+// unfinished or failed end are skipped. Throws ThresholdSearchError when an impact of a
+// bisection ends unfinished or failed (docs/model.md section 6.2).
 Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
                            const std::vector<ImpactReport>& grid);
 

@@ -2,9 +2,13 @@
 // written as the Fortran reference writes them, so both programs print the same text.
 #pragma once
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
+#include "microimpact/core/impact_checks.hpp"
+#include "microimpact/core/impact_report.hpp"
 #include "microimpact/io/case_file.hpp"
 #include "microimpact/kernels/parameter_error.hpp"
 
@@ -15,5 +19,18 @@ std::string message(const ParameterError& e, std::string_view source);
 
 // The same as an InputError (exit status 2 on the command line).
 InputError input_error(const ParameterError& e, std::string_view source);
+
+// Why a failed impact is not a result, and the likely cause (docs/model.md section 4.3).
+std::string failure_text(const ImpactReport& rep);
+
+// An impact that ran out of its max_steps.
+std::string unfinished_text(const ImpactReport& rep, std::int64_t max_steps);
+
+// A legal but suspicious impact (docs/model.md section 5.2).
+std::string warning_text(const ImpactWarning& w);
+
+// The note printed when the default mass goes with another radius (docs/model.md section 1.1),
+// or nothing.
+std::optional<std::string> default_mass_note(const MaterialParameters& p);
 
 }  // namespace microimpact

@@ -11,10 +11,19 @@ enum class AdhesionLaw { tomas, plastic_core };  // docs/model.md section 3.1
 
 std::string_view to_string(AdhesionLaw law);
 
+// The particle's mass when neither `mass` nor `density` is given [kg].
+inline constexpr double default_mass = 1.8e-15;
+
 // The material keys of a case file, SI units, with their defaults (docs/model.md section 1.1).
+// Body 1 is the particle; body 2 is a plane (no radius2) or a sphere, fixed (no mass2, no
+// density2) or free.
 struct MaterialParameters {
-    double radius = 0.6e-6;             // R [m]
-    double mass = 1.8e-15;              // m [kg]
+    double radius = 0.6e-6;             // R1 [m]
+    std::optional<double> mass;         // m1 [kg]; absent: from density, or default_mass
+    std::optional<double> density;      // rho1 [kg/m^3]: m1 = rho1 (4/3) pi R1^3; not with mass
+    std::optional<double> radius2;      // R2 [m]; absent: a plane
+    std::optional<double> mass2;        // m2 [kg]; absent (and no density2): a fixed body
+    std::optional<double> density2;     // rho2 [kg/m^3]: m2 = rho2 (4/3) pi R2^3; needs radius2
     double young = 75e9;                // E1 [Pa]
     double poisson = 0.17;              // nu1
     double substrate_young = 75e9;      // E2 [Pa]; a case file without it takes `young`
@@ -32,22 +41,35 @@ struct MaterialParameters {
 // ParameterError for the first one broken.
 void validate_material(const MaterialParameters& p);
 
+// m1: `mass`, else `density` times the particle's volume, else default_mass.
+double particle_mass(const MaterialParameters& p);
+
+// m2: `mass2`, else `density2` times the second sphere's volume; nothing for a fixed body.
+std::optional<double> second_body_mass(const MaterialParameters& p);
+
+// (4/3) pi R^3.
+double sphere_volume(double R);
+
 struct Material {
-    double R, m, a0, F_H0, p_f, alpha_d, tail_eps;
-    bool elastic;                 // no yield strength: never yields
+    double R, m;                  // effective radius and mass of the contact (docs/model.md section 7)
+    double a0, F_H0, p_f, alpha_d, tail_eps;
+    bool elastic;                 // no yield strength: never yields (h_Y, F_Y, k_P, kappa_p unused)
     AdhesionLaw adhesion_law;
     double E_star;                // Tomas's effective modulus (twice Johnson's)
     double E_j;                   // Johnson's modulus E_star / 2 (Hertz contact time)
     double k_H;                   // Hertz coefficient, F = k_H h^1.5
-    double h_Y, F_Y;              // yield point; +inf for an elastic case
+    double h_Y, F_Y;              // yield point; 0 for an elastic case, which tests `elastic`
     double k_P;                   // plastic stiffness pi R p_f (0 for an elastic case)
     double p_vdW, kappa_p, gamma;
     double s_c;                   // detachment-tail cut-off gap
     double damp_coef;             // alpha_d sqrt(m k_H)
+    double h_eq;                  // overlap where adhesion and Hertz balance, (F_H0/k_H)^(2/3)
+    double v_adh;                 // the speed adhesion alone gives: sqrt(1.2 F_H0 h_eq / m)
 };
 
 // The derived constants of docs/model.md section 1.2 for validated parameters. Throws
-// ParameterError (key yield_strength) when the adhesion law is undefined for kappa_p.
+// ParameterError when the adhesion law is undefined for kappa_p (key yield_strength) or
+// adhesion alone would press the contact in beyond R/2 (key adhesion_force).
 Material derive_material(const MaterialParameters& p);
 
 // Largest overlap of an impact at v0, estimated without adhesion and damping: Hertz, and for

@@ -21,6 +21,15 @@ enum class Rule {
     kappa_tomas,         // kappa_p = p_vdW/p_f < 2/3 (value = kappa_p)
     kappa_plastic_core,  // kappa_p < 1
     overlap_too_large,   // an impact at v0 = value would overlap by `estimate` > R/2 = limit
+    bound,               // a documented bound of the key's valid range; `detail` says which and why
+    count_bound,         // the same for an integer key
+    implied_density,     // mass (value) implies the density `estimate` for the radius `limit`
+    both_given,          // two keys that exclude each other (`detail` names the other)
+    needs_key,           // the key needs another (`detail` names it)
+    adhesion_overlap,    // adhesion alone presses in by `estimate` > R/2 = limit (value = F_H0)
+    time_step,           // the time step `estimate` at v0 = value underflows
+    damping_stability,   // alpha_d sqrt(k_H/m) h^0.25 dt = estimate > limit at v0 = value
+    step_budget,         // max_steps (count) below count_limit, the steps the contact takes at v0 = value
 };
 
 class ParameterError : public std::invalid_argument {
@@ -29,6 +38,10 @@ public:
     ParameterError(std::string key, Rule rule, double value, double limit = 0.0, double estimate = 0.0);
     // An integer rule.
     ParameterError(std::string key, Rule rule, std::int64_t count, std::int64_t count_limit);
+    // An integer rule about an impact at the velocity `value` (step_budget).
+    ParameterError(std::string key, Rule rule, double value, std::int64_t count, std::int64_t count_limit);
+    // A rule worded by `detail` (bound, count_bound, both_given, needs_key).
+    ParameterError(std::string key, Rule rule, std::string detail, double value, std::int64_t count = 0);
 
     // "KEY: " and the description in plain numbers.
     const char* what() const noexcept override { return what_.c_str(); }
@@ -37,6 +50,7 @@ public:
     Rule rule;
     double value = 0.0, limit = 0.0, estimate = 0.0;
     std::int64_t count = 0, count_limit = 0;
+    std::string detail;
 
 private:
     std::string what_;
