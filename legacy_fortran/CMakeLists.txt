@@ -1,7 +1,9 @@
 # The legacy Fortran reference, microimpact_f90, in the same layers as the C++
 # (docs/port-map.md): kernels (kinds, parameter errors, material, contact law), core (impact,
 # impact checks, sweep, case data), io (messages, case input, report output), app (the main program).
+configure_file(io/mi_version.f90.in ${CMAKE_CURRENT_BINARY_DIR}/mi_version.f90 @ONLY)
 add_executable(microimpact_f90
+  ${CMAKE_CURRENT_BINARY_DIR}/mi_version.f90
   kernels/mi_kinds.f90
   kernels/parameter_error.f90
   kernels/material.f90
@@ -24,7 +26,8 @@ set_target_properties(microimpact_f90 PROPERTIES
 # Namelist decks generated from cases/*.toml, one per case, at build time.
 set(MICROIMPACT_DECKS_DIR ${CMAKE_BINARY_DIR}/decks CACHE INTERNAL "")
 set(_decks "")
-foreach(case_file IN LISTS MICROIMPACT_COR_CASES MICROIMPACT_TRAJ_CASES)
+foreach(case_file IN LISTS MICROIMPACT_COR_CASES MICROIMPACT_TRAJ_CASES MICROIMPACT_SPHERE_COR_CASES
+                          MICROIMPACT_SPHERE_TRAJ_CASES)
   get_filename_component(name ${case_file} NAME_WE)
   set(deck ${MICROIMPACT_DECKS_DIR}/${name}.nml)
   add_custom_command(OUTPUT ${deck}

@@ -88,7 +88,7 @@ ImpactReport simulate(const RunOptions& o, const LoadedCase& lc, double v0) {
     if (o.trace_path.empty()) return simulate_impact(lc.mat, v0, lc.c.reference);
     ImpactReport rep;
     write_file_atomically(o.trace_path, [&](std::ostream& out) {
-        write_provenance(out, "run (trace)", o.case_path, lc.mat);
+        write_provenance(out, {"run (trace)", o.case_path, lc.c, o.integrator}, lc.mat);
         out << "# v0[m/s] = " << format_real(v0) << '\n';
         CsvTraceWriter writer(out);
         rep = simulate_impact(lc.mat, v0, lc.c.reference, &writer);
@@ -99,7 +99,7 @@ ImpactReport simulate(const RunOptions& o, const LoadedCase& lc, double v0) {
 void write_report_table(const RunOptions& o, const LoadedCase& lc, const ImpactReport& rep) {
     try {
         write_file_atomically(o.out_path, [&](std::ostream& out) {
-            write_provenance(out, "run", o.case_path, lc.mat);
+            write_provenance(out, {"run", o.case_path, lc.c, o.integrator}, lc.mat);
             out << "# integrator: " << o.integrator << '\n';
             write_impact_csv(out, {rep});
         });
@@ -121,7 +121,8 @@ int run_command(const RunOptions& o) {
         throw InputError("--trace: only available with --integrator reference");
     const ImpactReport rep = simulate(o, lc, v0);
     if (!o.out_path.empty()) write_report_table(o, lc, rep);
-    write_stdout(o.json ? report_json(rep) + "\n" : human_report(rep, o.case_path, o.integrator));
+    const Provenance provenance{"run", o.case_path, lc.c, o.integrator};
+    write_stdout(o.json ? report_json(rep, &provenance) + "\n" : human_report(rep, o.case_path, o.integrator));
     if (rep.outcome == Outcome::unfinished) warn(o.case_path, unfinished_text(rep, lc.c.reference.max_steps));
     fail_on_numerical_failures(lc, {rep});
     return 0;

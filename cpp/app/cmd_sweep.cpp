@@ -25,7 +25,7 @@ int sweep_command(const SweepOptions& o) {
     const std::vector<ImpactReport> reports =
         sweep_with_progress(lc, v0s, jobs, progress, "sweep " + case_name(o.case_path));
     const auto fill = [&](std::ostream& out) {
-        write_provenance(out, "sweep", o.case_path, lc.mat);
+        write_provenance(out, {"sweep", o.case_path, lc.c}, lc.mat);
         write_impact_csv(out, reports);
     };
     if (!o.out_path.empty()) {

@@ -56,16 +56,17 @@ int thresholds_command(const ThresholdsOptions& o) {
     const Thresholds th = locate_thresholds(lc, reports);
     progress.finish();
 
+    const Provenance provenance{"thresholds", o.case_path, lc.c};
     if (o.out_path.empty()) {
-        write_stdout(o.json ? thresholds_json(th) + "\n" : human_thresholds(th, lc));
+        write_stdout(o.json ? thresholds_json(th, &provenance) + "\n" : human_thresholds(th, lc));
         return 0;
     }
     write_file_atomically(o.out_path, [&](std::ostream& out) {
         if (o.json) {
-            out << thresholds_json(th) << '\n';
+            out << thresholds_json(th, &provenance) << '\n';
             return;
         }
-        write_provenance(out, "thresholds", o.case_path, lc.mat);
+        write_provenance(out, provenance, lc.mat);
         write_thresholds_csv(out, th);
     });
     return 0;

@@ -72,14 +72,14 @@ Curve compute_curve(const CaseFile& file, const Run& run) {
         run.progress.item_status(run.total, fmt::format("{}: {}/{} impacts", file.name, done, n));
     });
     write_file_atomically(run.curves_dir / (file.name + ".csv"), [&](std::ostream& out) {
-        write_provenance(out, "reproduce", lc.path, lc.mat);
+        write_provenance(out, {"reproduce", lc.path, lc.c}, lc.mat);
         write_impact_csv(out, curve.grid);
     });
     fail_on_numerical_failures(lc, curve.grid);  // no threshold rests on a failed impact
     run.progress.item_status(run.total, file.name + ": threshold search");
     curve.thresholds = locate_thresholds(lc, curve.grid);
     write_file_atomically(run.curves_dir / (file.name + ".thresholds.csv"), [&](std::ostream& out) {
-        write_provenance(out, "reproduce", lc.path, lc.mat);
+        write_provenance(out, {"reproduce", lc.path, lc.c}, lc.mat);
         write_thresholds_csv(out, curve.thresholds);
     });
     for (std::size_t i = 0; i < table_velocities.size(); ++i) {
@@ -119,13 +119,13 @@ Trajectory compute_trajectory(const CaseFile& file, const Run& run) {
     prepare_impact(lc, *lc.c.v0, "v0");
     write_file_atomically(run.traj_dir / (file.name + ".trace.csv"), [&](std::ostream& out) {
         traj.rows.clear();  // a retried fill starts over
-        write_provenance(out, "reproduce", lc.path, lc.mat);
+        write_provenance(out, {"reproduce", lc.path, lc.c}, lc.mat);
         CsvTraceWriter writer(out);
         RecordingTrace recorder(writer, traj.rows);
         traj.report = simulate_impact(lc.mat, *lc.c.v0, lc.c.reference, &recorder);
     });
     write_file_atomically(run.traj_dir / (file.name + ".csv"), [&](std::ostream& out) {
-        write_provenance(out, "reproduce", lc.path, lc.mat);
+        write_provenance(out, {"reproduce", lc.path, lc.c}, lc.mat);
         write_impact_csv(out, {traj.report});
     });
     run.progress.item_done(run.total, fmt::format("{}: 1 impact ({}), {} steps, {:.1f} s", file.name,

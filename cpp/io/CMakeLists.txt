@@ -11,6 +11,7 @@ target_link_libraries(microimpact_io
   PUBLIC microimpact_core
   PRIVATE fmt::fmt microimpact_numerics microimpact_warnings)
 set_target_properties(microimpact_io PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_definitions(microimpact_io PRIVATE MICROIMPACT_VERSION="${PROJECT_VERSION}")
 if(MICROIMPACT_FUZZ)
   # The fuzzer needs toml++ compiled into the instrumented reader (header-only mode) to see
   # its coverage; Debian's shared library is not instrumented. NDEBUG as in Debian's build:

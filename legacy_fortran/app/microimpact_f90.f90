@@ -104,7 +104,7 @@ contains
       call thresholds_checked(reps, th, n_th)
     end if
     call open_checked(out_path, u)
-    call write_header(u, mode, deck, mat, ios)
+    call write_header(u, mode, deck, c, mat, ios)
     if (ios == 0) then
       if (mode == 'sweep') then
         call write_impact_table(u, reps, ios)
@@ -140,7 +140,7 @@ contains
     v0 = impact_velocity()
     if (len(trace_path) > 0) then
       call open_checked(trace_path, trace_unit)
-      call write_header(trace_unit, 'trace', deck, mat, trace_status)
+      call write_header(trace_unit, 'trace', deck, c, mat, trace_status)
       if (trace_status == 0) call write_trace_columns(trace_unit, trace_status)
       call simulate_impact(mat, v0, c%reference, reps(1), trace_to_file)
       call close_checked(trace_unit, trace_path, trace_status)
@@ -148,7 +148,7 @@ contains
       call simulate_impact(mat, v0, c%reference, reps(1))
     end if
     call open_checked(out_path, u)
-    call write_header(u, mode, deck, mat, ios)
+    call write_header(u, mode, deck, c, mat, ios)
     if (ios == 0) call write_impact_table(u, reps, ios)
     if (ios /= 0 .and. len(trace_path) > 0) call delete_file(trace_path)
     call close_checked(u, out_path, ios)
@@ -213,7 +213,8 @@ contains
       '              receives every step: step t h v F F_d branch', &
       '', &
       'Output: formatted text, every real in ES25.17E3, null for a missing value.', &
-      'Exit status: 0 success, 2 bad input or unwritable output (one line on stderr).'
+      'Exit status: 0 success, 2 bad input or unwritable output (one line on stderr),', &
+      '3 a numerical failure (docs/model.md section 4.3), 1 an internal error.'
   end subroutine usage
 
 end program microimpact_f90

@@ -3,7 +3,9 @@
 module report_io
   use, intrinsic :: iso_fortran_env, only: compiler_version, compiler_options
   use mi_kinds, only: dp, i8
-  use material, only: material_t
+  use mi_version, only: VERSION
+  use material, only: material_t, ADH_TOMAS
+  use case_data, only: case_t
   use impact, only: report_t, outcome_name, OUTCOME_REBOUND, OUTCOME_STICK
   use sweep, only: threshold_t
   use contact_law, only: branch_name
@@ -37,18 +39,84 @@ contains
     end if
   end function real_field
 
-  subroutine write_header(u, mode, deck, mat, ios)
+  ! The head of every table: the program and its version, the deck, the compiler, every input
+  ! value (absent keys as null; the same keys as the C++'s, in the same order) and the derived
+  ! constants.
+  subroutine write_header(u, mode, deck, c, mat, ios)
     integer, intent(in) :: u
     character(len=*), intent(in) :: mode, deck
+    type(case_t), intent(in) :: c
+    type(material_t), intent(in) :: mat
+    integer, intent(out) :: ios
+    write(u, '(a)', iostat=ios) '# microimpact_f90 '//mode//' (legacy Fortran reference)'
+    if (ios == 0) write(u, '(a)', iostat=ios) '# program: microimpact_f90 '//VERSION// &
+                                               ', legacy Fortran reference, reference integrator'
+    if (ios == 0) write(u, '(a)', iostat=ios) '# deck: '//deck
+    if (ios == 0) write(u, '(a)', iostat=ios) '# compiler: '//compiler_version()
+    if (ios == 0) write(u, '(a)', iostat=ios) '# flags: '//compiler_options()
+    if (ios == 0) call write_inputs(u, c, ios)
+    if (ios == 0) call write_constants(u, mat, ios)
+  end subroutine write_header
+
+  subroutine write_inputs(u, c, ios)
+    integer, intent(in) :: u
+    type(case_t), intent(in) :: c
+    integer, intent(out) :: ios
+    character(len=12) :: law
+    law = 'tomas'
+    if (c%material%adhesion_law /= ADH_TOMAS) law = 'plastic-core'
+    call input_real(u, 'radius[m]', c%material%radius, .true., ios)
+    call input_real(u, 'mass[kg]', c%material%mass, c%material%has_mass, ios)
+    call input_real(u, 'density[kg/m^3]', c%material%density, c%material%has_density, ios)
+    call input_real(u, 'radius2[m]', c%material%radius2, c%material%has_radius2, ios)
+    call input_real(u, 'mass2[kg]', c%material%mass2, c%material%has_mass2, ios)
+    call input_real(u, 'density2[kg/m^3]', c%material%density2, c%material%has_density2, ios)
+    call input_real(u, 'young[Pa]', c%material%young, .true., ios)
+    call input_real(u, 'poisson[-]', c%material%poisson, .true., ios)
+    call input_real(u, 'substrate_young[Pa]', c%material%substrate_young, .true., ios)
+    call input_real(u, 'substrate_poisson[-]', c%material%substrate_poisson, .true., ios)
+    call input_real(u, 'a0[m]', c%material%a0, .true., ios)
+    call input_real(u, 'adhesion_force[N]', c%material%adhesion_force, .true., ios)
+    call input_real(u, 'hamaker[J]', c%material%hamaker, .true., ios)
+    call input_real(u, 'yield_strength[Pa]', c%material%yield_strength, .not. c%material%elastic, ios)
+    call input_real(u, 'damping[-]', c%material%damping, .true., ios)
+    if (ios == 0) write(u, '(a)', iostat=ios) '# input: adhesion_law = '//trim(law)
+    call input_real(u, 'tail_eps[-]', c%material%tail_eps, .true., ios)
+    call input_integer(u, 'n_hertz[-]', c%reference%n_hertz, ios)
+    call input_integer(u, 'n_gap[-]', c%reference%n_gap, ios)
+    call input_integer(u, 'max_steps[-]', c%reference%max_steps, ios)
+    call input_real(u, 'v_min[m/s]', c%grid%v_min, .true., ios)
+    call input_real(u, 'v_max[m/s]', c%grid%v_max, .true., ios)
+    call input_integer(u, 'n_points[-]', c%grid%n_points, ios)
+    call input_real(u, 'v0[m/s]', c%v0, c%has_v0, ios)
+  end subroutine write_inputs
+
+  subroutine input_real(u, name, x, given, ios)
+    integer, intent(in) :: u
+    character(len=*), intent(in) :: name
+    real(dp), intent(in) :: x
+    logical, intent(in) :: given
+    integer, intent(inout) :: ios
+    if (ios == 0) write(u, '(a)', iostat=ios) '# input: '//name//' = '//trim(adjustl(real_field(x, given)))
+  end subroutine input_real
+
+  subroutine input_integer(u, name, n, ios)
+    integer, intent(in) :: u
+    character(len=*), intent(in) :: name
+    integer(i8), intent(in) :: n
+    integer, intent(inout) :: ios
+    character(len=24) :: buf
+    write(buf, '(i0)') n
+    if (ios == 0) write(u, '(a)', iostat=ios) '# input: '//name//' = '//trim(buf)
+  end subroutine input_integer
+
+  subroutine write_constants(u, mat, ios)
+    integer, intent(in) :: u
     type(material_t), intent(in) :: mat
     integer, intent(out) :: ios
     logical :: plastic
     plastic = .not. mat%elastic
-    write(u, '(a)', iostat=ios) '# microimpact_f90 '//mode//' (legacy Fortran reference)'
-    if (ios == 0) write(u, '(a)', iostat=ios) '# deck: '//deck
-    if (ios == 0) write(u, '(a)', iostat=ios) '# compiler: '//compiler_version()
-    if (ios == 0) write(u, '(a)', iostat=ios) '# flags: '//compiler_options()
-    if (ios == 0) write(u, '(a)', iostat=ios) '# E_star[Pa] = '//real_field(mat%E_star, .true.)
+    write(u, '(a)', iostat=ios) '# E_star[Pa] = '//real_field(mat%E_star, .true.)
     if (ios == 0) write(u, '(a)', iostat=ios) '# k_H[N/m^1.5] = '//real_field(mat%k_H, .true.)
     if (ios == 0) write(u, '(a)', iostat=ios) '# h_Y[m] = '//real_field(mat%h_Y, plastic)
     if (ios == 0) write(u, '(a)', iostat=ios) '# F_Y[N] = '//real_field(mat%F_Y, plastic)
@@ -56,7 +124,7 @@ contains
     if (ios == 0) write(u, '(a)', iostat=ios) '# p_vdW[Pa] = '//real_field(mat%p_vdW, .true.)
     if (ios == 0) write(u, '(a)', iostat=ios) '# gamma[J/m^2] = '//real_field(mat%gamma, .true.)
     if (ios == 0) write(u, '(a)', iostat=ios) '# s_c[m] = '//real_field(mat%s_c, .true.)
-  end subroutine write_header
+  end subroutine write_constants
 
   subroutine write_impact_table(u, reps, ios)
     integer, intent(in) :: u

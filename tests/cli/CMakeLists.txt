@@ -84,7 +84,27 @@ set(invalid_cases
   "v_max_absurd_plastic|v_max: an impact at 2000\\.0000000000000 m/s would overlap by about [0-9.]+E-0[0-9] m > R/2 = 3\\.000E-07 m"
   "two_errors|radius: must be a finite number > 0"
   "kappa_tomas|yield_strength: kappa_p = p_vdW/p_f = [0-9.e+]+ must be < 2/3 for adhesion_law \"tomas\"$"
-  "kappa_plastic_core|yield_strength: kappa_p = p_vdW/p_f = [0-9.e+]+ must be < 1 for adhesion_law \"plastic-core\"$")
+  "kappa_plastic_core|yield_strength: kappa_p = p_vdW/p_f = [0-9.e+]+ must be < 1 for adhesion_law \"plastic-core\"$"
+  # The valid ranges beyond "> 0" (docs/model.md section 1.4).
+  "radius_tiny|radius: must be >= 1e-9 m: below a nanometre the continuum contact model does not hold \\(got 0\\.10000000000000000E-9\\)$"
+  "density_light|density: must be >= 1 kg/m\\^3: lighter than any solid \\(got 0\\.50000000000000000\\)$"
+  "density_heavy|density: must be <= 1e5 kg/m\\^3: denser than any solid \\(got 200000\\.00000000000\\)$"
+  "radius2_large|radius2: must be <= 1 m: for a larger body give no radius2 \\(a plane\\) \\(got 2\\.0000000000000000\\)$"
+  "mass2_light|mass2: implies a density of 2\\.387E-13 kg/m\\^3 for a radius of 1\\.000E-06 m, outside the range of solids"
+  "young_soft|young: must be >= 1e3 Pa: softer than any solid \\(got 100\\.00000000000000\\)$"
+  "substrate_young_stiff|substrate_young: must be <= 1e13 Pa: stiffer than any solid"
+  "a0_small|a0: must be >= 1e-11 m: a0 is an atomic distance"
+  "a0_large|a0: must be <= 1e-8 m: a0 is an atomic distance"
+  "hamaker_large|hamaker: must be <= 1e-17 J: Hamaker constants of solids are 1e-21 to 1e-18 J"
+  "yield_strength_large|yield_strength: must be <= 1e12 Pa: stronger than any solid"
+  "damping_large|damping: must be <= 2: with stronger Tsuji damping the contact does not end"
+  "tail_eps_tiny|tail_eps: must be >= 1e-4: a tail reaching beyond 99 a0 has no physical basis"
+  "n_hertz_huge|n_hertz: must be an integer <= 100000000: finer steps only cost time \\(got 200000000\\)$"
+  "n_gap_huge|n_gap: must be an integer <= 100000000: finer steps only cost time \\(got 200000000\\)$"
+  "max_steps_huge|max_steps: must be an integer <= 1000000000000: a longer impact runs for days \\(got 2000000000000\\)$"
+  "n_points_huge|n_points: must be an integer <= 1000000: a longer sweep runs for days \\(got 2000000\\)$"
+  "v_min_tiny|v_min: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles"
+  "v0_tiny|v0: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles")
 foreach(entry IN LISTS invalid_cases)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
@@ -118,7 +138,7 @@ cli_output(NAME integers_accepted_for_reals REGEX "\"outcome\": \"rebound\""
 cli_output(NAME substrate_follows_particle FILE ${OUT}/young_override.csv
            FILE_REGEX "\n# E_star\\[Pa\\] = 1\\.5446400988569[0-9]+e\\+11\n"
            COMMAND sweep ${DATA}/young_override.toml --out ${OUT}/young_override.csv)
-cli_output(NAME run_traj_json REGEX "^{\n.*\"outcome\": \"rebound\",\n.*\"W_adhesion\": [-0-9.e]+\n}\n$"
+cli_output(NAME run_traj_json REGEX "^{\n.*\"outcome\": \"rebound\",\n.*\"W_adhesion\": [-0-9.e]+,\n  \"failure\": null,\n  \"provenance\": {\n    \"program\": \"microimpact\",\n    \"version\": \"[0-9.]+\",\n.*\"inputs\": {\n      \"radius\": 6e-07,\n.*\"v0\": 1\n    }\n  }\n}\n$"
            COMMAND run ${MICROIMPACT_CASES_DIR}/traj_pf500_d000_v1.toml --json)
 cli_output(NAME run_readable REGEX "outcome +rebound\n.*COR +0\\.69[0-9]+.*E_in +9e-16 J"
            COMMAND run ${MICROIMPACT_CASES_DIR}/traj_pf500_d000_v1.toml)
@@ -131,7 +151,7 @@ cli_output(NAME thresholds_csv FILE ${OUT}/thresholds.csv
            FILE_REGEX "\nkind,v0\\[m/s\\],coincides_with_yield,from,to\nyield,1\\.[0-9]+e-01,0,elastic,yielded\nsticking,[0-9.]+e-0[0-9],0,stick,rebound\n$"
            COMMAND thresholds ${DATA}/small.toml --out ${OUT}/thresholds.csv)
 cli_output(NAME sweep_csv FILE ${OUT}/sweep.csv
-           FILE_REGEX "^# microimpact sweep\n# case: [^\n]*tiny.toml\n# E_star\\[Pa\\] = [^\n]+\n(# [^\n]+\n)*v0\\[m/s\\],cor\\[-\\],outcome,yielded,h_U\\[m\\],F_U\\[N\\],F_HA\\[N\\],h_A\\[m\\],contact_time\\[s\\],steps,E_in\\[J\\],E_out\\[J\\],W_damping\\[J\\],W_contact\\[J\\],W_contact_closed_form\\[J\\],W_plastic\\[J\\],W_adhesion\\[J\\]\n5\\.00000000000000000e-01,[^\n]+\n1\\.00000000000000000e\\+00,[^\n]+\n$"
+           FILE_REGEX "^# microimpact sweep\n# program: microimpact [0-9.]+, C\\+\\+ port, reference integrator\n# case: [^\n]*tiny.toml\n(# input: [a-z_0-9]+(\\[[^]\n]+\\])? = [^\n]+\n)+# E_star\\[Pa\\] = [^\n]+\n(# [^\n]+\n)*v0\\[m/s\\],cor\\[-\\],outcome,yielded,h_U\\[m\\],F_U\\[N\\],F_HA\\[N\\],h_A\\[m\\],contact_time\\[s\\],steps,E_in\\[J\\],E_out\\[J\\],W_damping\\[J\\],W_contact\\[J\\],W_contact_closed_form\\[J\\],W_plastic\\[J\\],W_adhesion\\[J\\]\n5\\.00000000000000000e-01,[^\n]+\n1\\.00000000000000000e\\+00,[^\n]+\n$"
            COMMAND sweep ${DATA}/tiny.toml --out ${OUT}/sweep.csv)
 add_test(NAME cli.sweep_jobs_do_not_change_results
          COMMAND ${CMAKE_COMMAND} "-DCMD_A=${MI};sweep;${DATA}/small.toml;--jobs;1"

@@ -14,13 +14,17 @@ set(REF ${PROJECT_SOURCE_DIR}/tests/reference)
 file(MAKE_DIRECTORY ${XV}/fortran ${XV}/cpp)
 
 # Registers the Fortran side of one output: a run of microimpact_f90 into ${XV}/fortran,
-# or nothing (the committed reference is used). Sets <var> to the file to compare.
+# or nothing (the committed reference is used). Sets <var> to the file to compare. The paper's
+# cases have committed references (REFERENCED), the two-sphere cases of cases/spheres/ do not.
 function(xval_fortran_side var name fixture)
   if(MICROIMPACT_WITH_FORTRAN)
     set(${var} ${XV}/fortran/${name} PARENT_SCOPE)
     add_test(NAME xval.run_fortran.${fixture} COMMAND ${ARGN})
     set_tests_properties(xval.run_fortran.${fixture} PROPERTIES
       FIXTURES_SETUP f.${fixture} LABELS "xval")
+    if(NOT REFERENCED)
+      return()
+    endif()
     # The committed reference must still be what the Fortran produces (comments aside).
     add_test(NAME xval.reference_current.${fixture}
              COMMAND ${CMP} ${REF}/${name} ${XV}/fortran/${name})
@@ -45,7 +49,8 @@ function(xval_cpp_side fixture)
   set_tests_properties(xval.run_cpp.${fixture} PROPERTIES FIXTURES_SETUP c.${fixture} LABELS "xval")
 endfunction()
 
-foreach(case_file IN LISTS MICROIMPACT_COR_CASES)
+function(xval_curves)
+foreach(case_file IN LISTS ARGN)
   get_filename_component(name ${case_file} NAME_WE)
   set(deck ${MICROIMPACT_DECKS_DIR}/${name}.nml)
 
@@ -60,18 +65,22 @@ foreach(case_file IN LISTS MICROIMPACT_COR_CASES)
                 --out ${XV}/cpp/${name}.thresholds.csv)
   xval_compare(thresholds.${name} ${f_th} ${XV}/cpp/${name}.thresholds.csv)
 endforeach()
+endfunction()
 
-foreach(case_file IN LISTS MICROIMPACT_TRAJ_CASES)
+function(xval_trajectories)
+foreach(case_file IN LISTS ARGN)
   get_filename_component(name ${case_file} NAME_WE)
   set(deck ${MICROIMPACT_DECKS_DIR}/${name}.nml)
   # One run of each program gives the report and the trace; both are compared.
   xval_fortran_side(f_rep ${name}.txt trajectory.${name}
                     ${F90} run ${deck} - ${XV}/fortran/${name}.txt ${XV}/fortran/${name}.trace.txt)
-  if(MICROIMPACT_WITH_FORTRAN)
+  if(MICROIMPACT_WITH_FORTRAN AND REFERENCED)
     add_test(NAME xval.reference_current.trace.${name}
              COMMAND ${CMP} ${REF}/${name}.trace.txt ${XV}/fortran/${name}.trace.txt)
     set_tests_properties(xval.reference_current.trace.${name} PROPERTIES
       FIXTURES_REQUIRED f.trajectory.${name} LABELS "xval")
+  endif()
+  if(MICROIMPACT_WITH_FORTRAN)
     set(f_trace ${XV}/fortran/${name}.trace.txt)
   else()
     set(f_trace ${REF}/${name}.trace.txt)
@@ -87,3 +96,17 @@ foreach(case_file IN LISTS MICROIMPACT_TRAJ_CASES)
   set_tests_properties(xval.trajectory.${name}.trace PROPERTIES
     FIXTURES_REQUIRED "${required}" LABELS "xval")
 endforeach()
+endfunction()
+
+set(REFERENCED ON)
+xval_curves(${MICROIMPACT_COR_CASES})
+xval_trajectories(${MICROIMPACT_TRAJ_CASES})
+# The two-sphere cases (docs/model.md section 7) are compared with a Fortran run only.
+set(REFERENCED OFF)
+if(MICROIMPACT_WITH_FORTRAN)
+  xval_curves(${MICROIMPACT_SPHERE_COR_CASES})
+  xval_trajectories(${MICROIMPACT_SPHERE_TRAJ_CASES})
+else()
+  add_test(NAME xval.spheres COMMAND ${CMAKE_COMMAND} -E echo "SKIP: no Fortran compiler, no reference for cases/spheres")
+  set_tests_properties(xval.spheres PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP" LABELS "xval")
+endif()

@@ -4,9 +4,12 @@
 
 #include <cmath>
 #include <optional>
+#include <type_traits>
+#include <variant>
 
 #include <fmt/format.h>
 
+#include "microimpact/core/case_keys.hpp"
 #include "microimpact/io/number_text.hpp"
 
 namespace microimpact {
@@ -32,13 +35,55 @@ std::optional<double> unless_elastic(const Material& mat, double x) {
     return mat.elastic ? std::nullopt : std::optional<double>(x);
 }
 
+// A key's value as the tables write it (reals in full precision), or nothing when absent;
+// json: as a JSON value (numbers shortest, strings quoted, null when absent).
+std::optional<std::string> key_value(const Case& c, const CaseKey& key, bool json) {
+    Case& slots = const_cast<Case&>(c);  // the slots are only read
+    return std::visit(
+        [&](auto get) -> std::optional<std::string> {
+            using T = std::remove_cvref_t<decltype(get(slots))>;
+            if constexpr (std::is_same_v<T, AdhesionLaw>) {
+                return json ? json_string(to_string(get(slots))) : std::string(to_string(get(slots)));
+            } else if constexpr (std::is_same_v<T, std::int64_t>) {
+                return std::to_string(get(slots));
+            } else {
+                const std::optional<double> x = get(slots);
+                if (!x) return std::nullopt;
+                return json ? json_number(*x) : format_real(*x);
+            }
+        },
+        key.slot);
+}
+
+std::string unit_suffix(const CaseKey& key) { return key.unit.empty() ? "" : "[" + std::string(key.unit) + "]"; }
+
 }  // namespace
 
-void write_provenance(std::ostream& out, std::string_view heading, const std::string& case_path,
-                      const Material& mat) {
-    out << "# microimpact " << heading << '\n' << "# case: " << case_path << '\n';
+void write_provenance(std::ostream& out, const Provenance& p, const Material& mat) {
+    out << "# microimpact " << p.command << '\n'
+        << "# program: microimpact " << MICROIMPACT_VERSION << ", C++ port, " << p.integrator << " integrator\n"
+        << "# case: " << p.case_path << '\n';
+    for (const CaseKey& key : case_keys())
+        out << "# input: " << key.name << unit_suffix(key) << " = " << key_value(p.c, key, false).value_or("null")
+            << '\n';
     write_material_comments(out, mat);
 }
+
+namespace {
+
+std::string provenance_json(const Provenance& p) {
+    std::string inputs;
+    for (const CaseKey& key : case_keys())
+        inputs += fmt::format("{}\n      \"{}\": {}", inputs.empty() ? "" : ",", key.name,
+                              key_value(p.c, key, true).value_or("null"));
+    return fmt::format("{{\n    \"program\": \"microimpact\",\n    \"version\": \"{}\",\n"
+                       "    \"implementation\": \"C++ port\",\n    \"command\": {},\n    \"case\": {},\n"
+                       "    \"integrator\": {},\n    \"inputs\": {{{}\n    }}\n  }}",
+                       MICROIMPACT_VERSION, json_string(p.command), json_string(p.case_path),
+                       json_string(p.integrator), inputs);
+}
+
+}  // namespace
 
 void write_material_comments(std::ostream& out, const Material& mat) {
     const auto line = [&](std::string_view name, const std::optional<double>& x) {
@@ -85,7 +130,7 @@ void CsvTraceWriter::record(const TraceRow& row) {
                         field(row.F_d), to_string(row.branch));
 }
 
-std::string report_json(const ImpactReport& rep) {
+std::string report_json(const ImpactReport& rep, const Provenance* p) {
     const std::pair<std::string_view, std::string> members[] = {
         {"v0", json_number(rep.v0)},
         {"cor", json_number(rep.cor)},
@@ -104,15 +149,17 @@ std::string report_json(const ImpactReport& rep) {
         {"W_contact_closed_form", json_number(rep.W_contact_closed_form)},
         {"W_plastic", json_number(rep.W_plastic)},
         {"W_adhesion", json_number(rep.W_adhesion)},
+        {"failure", rep.failure == Failure::none ? "null" : json_string(to_string(rep.failure))},
     };
     std::string s = "{\n";
     for (std::size_t i = 0; i < std::size(members); ++i)
         s += fmt::format("  \"{}\": {}{}\n", members[i].first, members[i].second,
-                         i + 1 < std::size(members) ? "," : "");
+                         i + 1 < std::size(members) || p ? "," : "");
+    if (p) s += "  \"provenance\": " + provenance_json(*p) + "\n";
     return s + "}";
 }
 
-std::string thresholds_json(const Thresholds& th) {
+std::string thresholds_json(const Thresholds& th, const Provenance* p) {
     std::string velocities, sticking;
     for (const StickingVelocity& s : th.sticking) {
         const std::string_view sep = velocities.empty() ? "" : ", ";
@@ -123,8 +170,9 @@ std::string thresholds_json(const Thresholds& th) {
                         json_string(to_string(s.above)), json_bool(s.coincides_with_yield));
     }
     return fmt::format(
-        "{{\n  \"sticking_velocities\": [{}],\n  \"yield_velocity\": {},\n  \"sticking\": [{}{}]\n}}",
-        velocities, json_number(th.yield_velocity), sticking, sticking.empty() ? "" : "\n  ");
+        "{{\n  \"sticking_velocities\": [{}],\n  \"yield_velocity\": {},\n  \"sticking\": [{}{}]{}\n}}",
+        velocities, json_number(th.yield_velocity), sticking, sticking.empty() ? "" : "\n  ",
+        p ? ",\n  \"provenance\": " + provenance_json(*p) : "");
 }
 
 }  // namespace microimpact

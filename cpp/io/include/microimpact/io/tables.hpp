@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "microimpact/core/case.hpp"
 #include "microimpact/core/impact_report.hpp"
 #include "microimpact/core/reference_integrator.hpp"
 #include "microimpact/core/thresholds.hpp"
@@ -16,9 +17,18 @@ namespace microimpact {
 // `# name = value` comment lines with the derived constants (docs/formats.md).
 void write_material_comments(std::ostream& out, const Material& mat);
 
-// The head of every table: `# microimpact HEADING`, `# case: PATH` and the derived constants.
-void write_provenance(std::ostream& out, std::string_view heading, const std::string& case_path,
-                      const Material& mat);
+// Where a table or a report comes from: the program and its version, the command, the case
+// file and every input value of it (absent keys as null), the integrator.
+struct Provenance {
+    std::string_view command;       // "sweep", "run", "run (trace)", "reproduce", ...
+    std::string case_path;
+    const Case& c;
+    std::string_view integrator = "reference";
+};
+
+// The head of every table: `# microimpact COMMAND`, `# program: ...`, `# case: PATH`,
+// `# input: KEY[UNIT] = VALUE` for every key, then the derived constants.
+void write_provenance(std::ostream& out, const Provenance& p, const Material& mat);
 
 // Impact table (sweep and run), header line with units, one row per report.
 void write_impact_csv(std::ostream& out, const std::vector<ImpactReport>& reports);
@@ -33,8 +43,10 @@ private:
     std::ostream& out_;
 };
 
-// JSON objects with the keys of docs/model.md section 4.2 (null where undefined).
-std::string report_json(const ImpactReport& rep);
-std::string thresholds_json(const Thresholds& th);
+// JSON objects with the keys of docs/model.md section 4.2 (null where undefined), and with a
+// provenance object {program, version, implementation, command, case, integrator, inputs}
+// when one is given.
+std::string report_json(const ImpactReport& rep, const Provenance* p = nullptr);
+std::string thresholds_json(const Thresholds& th, const Provenance* p = nullptr);
 
 }  // namespace microimpact
