@@ -3,8 +3,8 @@
 module impact
   use mi_kinds, only: dp, i8
   use material, only: material_t
-  use contact_law, only: history_t, initial_history, advance_history, contact_force, &
-                         is_free, tail_work
+  use contact_law, only: history_t, initial_history, advance_history, settle_pull_off, &
+                         contact_force, is_free, tail_work
   use parameter_error, only: param_error_t, fail_count, fail_detail, RULE_INTEGER_AT_LEAST, &
                              RULE_STEPS_PER_CONTACT, RULE_COUNT_BOUND
   implicit none
@@ -189,6 +189,7 @@ contains
       if (n == opts%max_steps) exit
     end do
 
+    call settle_pull_off(mat, hist)
     rep%v0 = v0
     rep%dt = dt
     rep%hist = hist

@@ -119,7 +119,7 @@ contains
     do i = 1, size(reps) - 1
       if (unknown(reps(i)) .or. unknown(reps(i + 1))) cycle
       if (reps(i)%outcome == reps(i + 1)%outcome) cycle
-      call bisect(mat, opts, KIND_STICKING, reps(i)%v0, reps(i + 1)%v0, v_lo, v_hi, y_lo, y_hi, &
+      call bisect(mat, opts, KIND_STICKING, reps(i), reps(i + 1), v_lo, v_hi, y_lo, y_hi, &
                   ok, failed)
       if (.not. ok) return
       n_th = n_th + 1
@@ -169,9 +169,9 @@ contains
       call simulate_impact(mat, YIELD_PROBE_FACTOR*reps(1)%v0, opts, probe)
       yield%found = .true.
       if (probe%hist%yielded) return
-      call bisect(mat, opts, KIND_YIELD, probe%v0, reps(1)%v0, v_lo, v_hi, y_lo, y_hi, ok, failed)
+      call bisect(mat, opts, KIND_YIELD, probe, reps(1), v_lo, v_hi, y_lo, y_hi, ok, failed)
     else
-      call bisect(mat, opts, KIND_YIELD, reps(first - 1)%v0, reps(first)%v0, v_lo, v_hi, &
+      call bisect(mat, opts, KIND_YIELD, reps(first - 1), reps(first), v_lo, v_hi, &
                   y_lo, y_hi, ok, failed)
     end if
     if (.not. ok) return
@@ -204,11 +204,11 @@ contains
 
   ! Bisect [A, B] on the indicator WHAT until the bracket [LO, HI] is below THRESHOLD_EPSREL
   ! relative; Y_LO and Y_HI tell whether the impacts at its ends yielded.
-  subroutine bisect(mat, opts, what, a, b, lo, hi, y_lo, y_hi, ok, failed)
+  subroutine bisect(mat, opts, what, end_a, end_b, lo, hi, y_lo, y_hi, ok, failed)
     type(material_t), intent(in) :: mat
     type(reference_options_t), intent(in) :: opts
     integer, intent(in) :: what
-    real(dp), intent(in) :: a, b
+    type(report_t), intent(in) :: end_a, end_b
     real(dp), intent(out) :: lo, hi
     logical, intent(out) :: y_lo, y_hi, ok
     type(report_t), intent(out) :: failed
@@ -217,11 +217,12 @@ contains
     logical :: y_mid
     integer :: iter
 
+    ! The ends are impacts the caller already has (grid points, the probe): not run again.
     ok = .true.
-    lo = a
-    hi = b
-    call evaluate(lo, f_lo, y_lo)
-    if (ok) call evaluate(hi, f_hi, y_hi)
+    lo = end_a%v0
+    hi = end_b%v0
+    call take(end_a, f_lo, y_lo)
+    if (ok) call take(end_b, f_hi, y_hi)
     if (.not. ok) return
     do iter = 1, MAX_ITERATIONS
       mid = (lo + hi)/2.0_dp
@@ -245,13 +246,19 @@ contains
       logical, intent(out) :: yielded
       type(report_t) :: rep
       call simulate_impact(mat, v0, opts, rep)
+      call take(rep, f, yielded)
+    end subroutine evaluate
+    subroutine take(rep, f, yielded)
+      type(report_t), intent(in) :: rep
+      real(dp), intent(out) :: f
+      logical, intent(out) :: yielded
       if (unknown(rep)) then
         ok = .false.
         failed = rep
       end if
       f = indicator(what, rep)
       yielded = rep%hist%yielded
-    end subroutine evaluate
+    end subroutine take
   end subroutine bisect
 
 end module sweep

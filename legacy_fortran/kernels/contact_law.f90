@@ -9,7 +9,7 @@ module contact_law
   use material, only: material_t, ADH_TOMAS
   implicit none
   private
-  public :: history_t, initial_history, advance_history, contact_force, is_free
+  public :: history_t, initial_history, advance_history, settle_pull_off, contact_force, is_free
   public :: hertz_force, plastic_force, pull_off_force, unloading_end, tail_force, tail_work, &
             tsuji_damping
   public :: BRANCH_FREE, BRANCH_A, BRANCH_B, BRANCH_C, branch_name
@@ -22,6 +22,9 @@ module contact_law
     real(dp) :: F_HA     ! current pull-off force
     real(dp) :: h_A      ! overlap where the unloading curve reaches -F_HA
     logical :: yielded   ! h_U > h_Y ever
+    ! F_HA and h_A of a yielded load are computed when unloading starts, not at every loading
+    ! step (branch A needs neither): true while they are not yet those of h_U.
+    logical :: pull_off_pending = .false.
   end type history_t
 
 contains
@@ -34,6 +37,7 @@ contains
     hist%F_HA = mat%F_H0
     hist%h_A = 0.0_dp
     hist%yielded = .false.
+    hist%pull_off_pending = .false.
   end function initial_history
 
   ! Hertz: F = k_H d^1.5 for an elastic deformation d >= 0.
@@ -102,13 +106,17 @@ contains
     is_free = (hist%h_A - h >= mat%s_c)
   end function is_free
 
-  ! Branch A moves the history: a new largest overlap, its repulsion and the pull-off after it.
+  ! Branch A moves the history: a new largest overlap and its repulsion; the pull-off after it
+  ! is computed once, when unloading starts (it depends on h_U and F_U only).
   subroutine advance_history(mat, h, hist)
     type(material_t), intent(in) :: mat
     real(dp), intent(in) :: h
     type(history_t), intent(inout) :: hist
 
-    if (.not. (h >= hist%h_U)) return
+    if (.not. (h >= hist%h_U)) then
+      call settle_pull_off(mat, hist)
+      return
+    end if
     hist%h_U = h
     if (mat%elastic .or. h <= mat%h_Y) then
       hist%F_U = hertz_force(mat%k_H, h)
@@ -121,9 +129,18 @@ contains
       hist%h_A = 0.0_dp
       return
     end if
+    hist%pull_off_pending = .true.
+  end subroutine advance_history
+
+  ! F_HA and h_A of the load, if still pending: for unloading, a report or a copy.
+  subroutine settle_pull_off(mat, hist)
+    type(material_t), intent(in) :: mat
+    type(history_t), intent(inout) :: hist
+    if (.not. hist%pull_off_pending) return
     hist%F_HA = pull_off_force(mat, hist%h_U, hist%F_U)
     hist%h_A = unloading_end(mat, hist%h_U, hist%F_U, hist%F_HA)
-  end subroutine advance_history
+    hist%pull_off_pending = .false.
+  end subroutine settle_pull_off
 
   ! Force on the particle at overlap H with velocity VSTAR for the (advanced) history:
   ! F = F_c + F_d, positive = repulsive, branches in the order A, B, C, free. BRANCH tells

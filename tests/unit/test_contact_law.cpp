@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "microimpact/kernels/contact_law.hpp"
+#include "microimpact/kernels/pull_off.hpp"
 #include "microimpact/kernels/material.hpp"
 #include "microimpact_test/support.hpp"
 
@@ -39,8 +40,9 @@ Material material(std::optional<double> p_f, AdhesionLaw law = AdhesionLaw::toma
 }
 
 // The history after loading from rest straight to h_U (one branch-A evaluation).
+// The history after a load to h_U, with its pull-off (settled), as unloading sees it.
 ContactHistory loaded_to(const Material& mat, double h_U) {
-    return advance_history(mat, h_U, initial_history(mat));
+    return settled(mat, advance_history(mat, h_U, initial_history(mat)));
 }
 
 // The last overlap of the tail: the gap h_A - h is below s_c there and reaches it one double
@@ -301,4 +303,22 @@ BOOST_DATA_TEST_CASE(no_damping_without_alpha_d, bdata::make(velocities), v) {
         const ContactHistory at = advance_history(mat, h, hist);
         BOOST_TEST(contact_force(mat, h, v, at).F_d == 0.0, "h = " << h);
     }
+}
+
+// The pull-off of a yielded load is computed when unloading starts, with the same numbers as
+// when it was computed at every loading step: the first advance below h_U settles it.
+BOOST_AUTO_TEST_CASE(pull_off_settles_when_unloading_starts) {
+    const Material mat = material(500e6);
+    const ContactHistory loading = advance_history(mat, 3.0 * mat.h_Y, initial_history(mat));
+    BOOST_TEST(loading.pull_off_pending);
+    const ContactHistory unloading = advance_history(mat, 2.9 * mat.h_Y, loading);
+    BOOST_TEST(!unloading.pull_off_pending);
+    BOOST_TEST(unloading.F_HA == pull_off_force(mat, loading.h_U, loading.F_U));
+    BOOST_TEST(unloading.h_A == unloading_end(mat, loading.h_U, loading.F_U, unloading.F_HA));
+    const ContactHistory s = settled(mat, loading);
+    BOOST_TEST((s.F_HA == unloading.F_HA && s.h_A == unloading.h_A && s.h_U == loading.h_U));
+    // Never yielded: nothing pending, F_HA = F_H0 and h_A = 0 at once.
+    const ContactHistory elastic = advance_history(mat, 0.5 * mat.h_Y, initial_history(mat));
+    BOOST_TEST(!elastic.pull_off_pending);
+    BOOST_TEST((elastic.F_HA == mat.F_H0 && elastic.h_A == 0.0));
 }

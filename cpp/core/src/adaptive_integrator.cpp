@@ -103,8 +103,9 @@ bool integrate_loading(const Material& mat, double v0, PhaseIntegrator& in, Cont
         const Result r = in.advance(yielded || mat.elastic ? std::span<const Event>(yielded_loading_events)
                                                            : std::span<const Event>(loading_events),
                                     std::nullopt, fired);
-        // h grows monotonically while loading: the history so far is that of the current h.
-        hist = advance_history(mat, in.now().Y[ih], virgin);
+        // h grows monotonically while loading: the history so far is that of the current h
+        // (settled: the unloading phase needs its pull-off).
+        hist = settled(mat, advance_history(mat, in.now().Y[ih], virgin));
         if (r == Result::failed) return false;
         if (r == Result::event && fired == Event::turning_point) return true;
         // The yield point: F_rep turns from Hertz to linear (continuous in value and slope

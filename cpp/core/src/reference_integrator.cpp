@@ -111,7 +111,7 @@ ImpactReport simulate_impact(const Material& mat, double v0, const ReferenceOpti
         }
         if (n == options.max_steps) break;  // unfinished
     }
-    rep.hist = hist;
+    rep.hist = settled(mat, hist);
     rep.steps = n;
     rep.force_evaluations = n + 1;
     rep.W_damping = W_damping;

@@ -30,16 +30,22 @@ std::string shortest(double x) {
 }
 
 // The function GSL bisects: +1 rebound / -1 stick, or +1 yielded / -1 not. It remembers
-// whether each evaluated impact yielded, for the coincidence test at the final bracket.
+// whether each evaluated impact yielded, for the coincidence test at the final bracket. The
+// bracket's ends are impacts the caller already has (grid points, the probe): GSL evaluates
+// them first, and they are not run again.
 struct Search {
     const Material& mat;
     const ReferenceOptions& options;
     Indicator what;
+    const ImpactReport& end_a;
+    const ImpactReport& end_b;
     std::vector<std::pair<double, bool>> yielded_at;
     std::optional<ImpactReport> unknown_outcome;  // the first unfinished or failed impact
 
     double operator()(double v0) {
-        const ImpactReport rep = simulate_impact(mat, v0, options);
+        const ImpactReport rep = v0 == end_a.v0   ? end_a
+                                 : v0 == end_b.v0 ? end_b
+                                                  : simulate_impact(mat, v0, options);
         if (unknown(rep) && !unknown_outcome) unknown_outcome = rep;
         yielded_at.emplace_back(v0, rep.hist.yielded);
         const bool up = what == Indicator::yield ? rep.hist.yielded : rep.outcome == Outcome::rebound;
@@ -61,8 +67,10 @@ double call_search(double v0, void* params) { return (*static_cast<Search*>(para
 
 // GSL's bisection on [a, b] until the bracket is below threshold_epsrel relative; the same
 // iteration as bisect() in legacy_fortran/core/sweep.f90.
-Bracket bisect(const Material& mat, const ReferenceOptions& options, Indicator what, double a, double b) {
-    Search search{mat, options, what, {}, {}};
+Bracket bisect(const Material& mat, const ReferenceOptions& options, Indicator what, const ImpactReport& end_a,
+               const ImpactReport& end_b) {
+    const double a = end_a.v0, b = end_b.v0;
+    Search search{mat, options, what, end_a, end_b, {}, {}};
     gsl_function F{&call_search, &search};
     struct SolverDeleter {
         void operator()(gsl_root_fsolver* s) const { gsl_root_fsolver_free(s); }
@@ -104,22 +112,22 @@ Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
         std::size_t first = 0;
         while (first < grid.size() && !grid[first].hist.yielded) ++first;
         if (first == 0) {
-            const double probe_v0 = yield_probe_factor * grid[0].v0;
-            if (simulate_impact(mat, probe_v0, options).hist.yielded) {
+            const ImpactReport probe = simulate_impact(mat, yield_probe_factor * grid[0].v0, options);
+            if (probe.hist.yielded) {
                 th.yield_velocity = 0.0;
             } else {
-                const Bracket b = bisect(mat, options, Indicator::yield, probe_v0, grid[0].v0);
+                const Bracket b = bisect(mat, options, Indicator::yield, probe, grid[0]);
                 th.yield_velocity = 0.5 * (b.lo + b.hi);
             }
         } else if (first < grid.size()) {
-            const Bracket b = bisect(mat, options, Indicator::yield, grid[first - 1].v0, grid[first].v0);
+            const Bracket b = bisect(mat, options, Indicator::yield, grid[first - 1], grid[first]);
             th.yield_velocity = 0.5 * (b.lo + b.hi);
         }
     }
     for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
         const Outcome below = grid[i].outcome, above = grid[i + 1].outcome;
         if (unknown(grid[i]) || unknown(grid[i + 1]) || below == above) continue;
-        const Bracket b = bisect(mat, options, Indicator::sticking, grid[i].v0, grid[i + 1].v0);
+        const Bracket b = bisect(mat, options, Indicator::sticking, grid[i], grid[i + 1]);
         // The yield point lies inside the final bracket: the outcome jumps with the yield
         // (the "tomas" pull-off jump), so report the yield velocity itself.
         const bool coincides = b.yielded_lo != b.yielded_hi && th.yield_velocity.has_value();

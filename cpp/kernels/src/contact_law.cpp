@@ -13,10 +13,11 @@ ContactHistory initial_history(const Material& mat) {
     return hist;
 }
 
-// Branch A: a new largest overlap, its repulsion and the load-dependent pull-off after it.
-// Operation order as advance_history in legacy_fortran/kernels/contact_law.f90.
+// Branch A: a new largest overlap and its repulsion; the load-dependent pull-off after it is
+// computed once, when unloading starts (the same numbers as at every step: it depends on
+// h_U and F_U only). Operation order as advance_history in legacy_fortran/kernels/contact_law.f90.
 ContactHistory advance_history(const Material& mat, double h, ContactHistory hist) {
-    if (!(h >= hist.h_U)) return hist;
+    if (!(h >= hist.h_U)) return settled(mat, hist);
     hist.h_U = h;
     if (mat.elastic || h <= mat.h_Y) {
         hist.F_U = hertz_force(mat.k_H, h);
@@ -29,8 +30,15 @@ ContactHistory advance_history(const Material& mat, double h, ContactHistory his
         hist.h_A = 0.0;
         return hist;
     }
+    hist.pull_off_pending = true;
+    return hist;
+}
+
+ContactHistory settled(const Material& mat, ContactHistory hist) {
+    if (!hist.pull_off_pending) return hist;
     hist.F_HA = pull_off_force(mat, hist.h_U, hist.F_U);
     hist.h_A = unloading_end(mat, hist.h_U, hist.F_U, hist.F_HA);
+    hist.pull_off_pending = false;
     return hist;
 }
 

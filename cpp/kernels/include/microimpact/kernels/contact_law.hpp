@@ -17,6 +17,9 @@ struct ContactHistory {
     double F_HA = 0.0;    // current pull-off force
     double h_A = 0.0;     // overlap where the unloading curve reaches -F_HA
     bool yielded = false; // h_U > h_Y ever
+    // F_HA and h_A of a yielded load are computed when unloading starts, not at every loading
+    // step (branch A needs neither): true while they are not yet those of h_U.
+    bool pull_off_pending = false;
 };
 
 enum class Branch { free, A, B, C };
@@ -30,8 +33,12 @@ struct ContactForce {
 
 ContactHistory initial_history(const Material& mat);
 
-// The history after the particle reaches overlap h: unchanged unless h >= h_U (branch A).
+// The history after the particle reaches overlap h: a new load if h >= h_U (branch A);
+// otherwise the pull-off of the last load, if pending, so that contact_force can use it.
 ContactHistory advance_history(const Material& mat, double h, ContactHistory hist);
+
+// The history with F_HA and h_A of its load whatever comes next: for a report or a copy.
+ContactHistory settled(const Material& mat, ContactHistory hist);
 
 // Force at overlap h and velocity v_star for a history already advanced to h.
 ContactForce contact_force(const Material& mat, double h, double v_star, const ContactHistory& hist);
