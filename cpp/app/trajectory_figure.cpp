@@ -155,6 +155,7 @@ std::string outcome_phrase(Outcome o) {
     switch (o) {
         case Outcome::rebound: return "rebounds";
         case Outcome::stick: return "sticks";
+        case Outcome::failed: return "a numerical failure";
         case Outcome::unfinished: break;
     }
     return "unfinished within max_steps";

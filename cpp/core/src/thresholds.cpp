@@ -34,8 +34,7 @@ std::string shortest(double x) {
 // bracket's ends are impacts the caller already has (grid points, the probe): GSL evaluates
 // them first, and they are not run again.
 struct Search {
-    const Material& mat;
-    const ReferenceOptions& options;
+    const ImpactFunction& impact;
     Indicator what;
     const ImpactReport& end_a;
     const ImpactReport& end_b;
@@ -45,7 +44,7 @@ struct Search {
     double operator()(double v0) {
         const ImpactReport rep = v0 == end_a.v0   ? end_a
                                  : v0 == end_b.v0 ? end_b
-                                                  : simulate_impact(mat, v0, options);
+                                                  : impact(v0);
         if (unknown(rep) && !unknown_outcome) unknown_outcome = rep;
         yielded_at.emplace_back(v0, rep.hist.yielded);
         const bool up = what == Indicator::yield ? rep.hist.yielded : rep.outcome == Outcome::rebound;
@@ -67,10 +66,9 @@ double call_search(double v0, void* params) { return (*static_cast<Search*>(para
 
 // GSL's bisection on [a, b] until the bracket is below threshold_epsrel relative; the same
 // iteration as bisect() in legacy_fortran/core/sweep.f90.
-Bracket bisect(const Material& mat, const ReferenceOptions& options, Indicator what, const ImpactReport& end_a,
-               const ImpactReport& end_b) {
+Bracket bisect(const ImpactFunction& impact, Indicator what, const ImpactReport& end_a, const ImpactReport& end_b) {
     const double a = end_a.v0, b = end_b.v0;
-    Search search{mat, options, what, end_a, end_b, {}, {}};
+    Search search{impact, what, end_a, end_b, {}, {}};
     gsl_function F{&call_search, &search};
     struct SolverDeleter {
         void operator()(gsl_root_fsolver* s) const { gsl_root_fsolver_free(s); }
@@ -104,30 +102,34 @@ ThresholdSearchError::ThresholdSearchError(const ImpactReport& impact_)
                          std::string(to_string(impact_.outcome))),
       impact(impact_) {}
 
-// Same decisions, in the same order, as find_thresholds in legacy_fortran/core/sweep.f90.
 Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
                            const std::vector<ImpactReport>& grid) {
+    return find_thresholds(mat, [&](double v0) { return simulate_impact(mat, v0, options); }, grid);
+}
+
+// Same decisions, in the same order, as find_thresholds in legacy_fortran/core/sweep.f90.
+Thresholds find_thresholds(const Material& mat, const ImpactFunction& impact, const std::vector<ImpactReport>& grid) {
     Thresholds th;
     if (!mat.elastic && !grid.empty()) {
         std::size_t first = 0;
         while (first < grid.size() && !grid[first].hist.yielded) ++first;
         if (first == 0) {
-            const ImpactReport probe = simulate_impact(mat, yield_probe_factor * grid[0].v0, options);
+            const ImpactReport probe = impact(yield_probe_factor * grid[0].v0);
             if (probe.hist.yielded) {
                 th.yield_velocity = 0.0;
             } else {
-                const Bracket b = bisect(mat, options, Indicator::yield, probe, grid[0]);
+                const Bracket b = bisect(impact, Indicator::yield, probe, grid[0]);
                 th.yield_velocity = 0.5 * (b.lo + b.hi);
             }
         } else if (first < grid.size()) {
-            const Bracket b = bisect(mat, options, Indicator::yield, grid[first - 1], grid[first]);
+            const Bracket b = bisect(impact, Indicator::yield, grid[first - 1], grid[first]);
             th.yield_velocity = 0.5 * (b.lo + b.hi);
         }
     }
     for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
         const Outcome below = grid[i].outcome, above = grid[i + 1].outcome;
         if (unknown(grid[i]) || unknown(grid[i + 1]) || below == above) continue;
-        const Bracket b = bisect(mat, options, Indicator::sticking, grid[i], grid[i + 1]);
+        const Bracket b = bisect(impact, Indicator::sticking, grid[i], grid[i + 1]);
         // The yield point lies inside the final bracket: the outcome jumps with the yield
         // (the "tomas" pull-off jump), so report the yield velocity itself.
         const bool coincides = b.yielded_lo != b.yielded_hi && th.yield_velocity.has_value();

@@ -3,6 +3,7 @@
 // 1e-6 relative, step for step as legacy_fortran/core/sweep.f90 does.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <vector>
@@ -39,5 +40,10 @@ public:
 // bisection ends unfinished or failed (docs/model.md section 6.2).
 Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
                            const std::vector<ImpactReport>& grid);
+
+// The same decisions with another integrator: `impact(v0)` gives the report at v0 (e.g. the
+// adaptive mode, for the scatter of thresholds over many samples).
+using ImpactFunction = std::function<ImpactReport(double v0)>;
+Thresholds find_thresholds(const Material& mat, const ImpactFunction& impact, const std::vector<ImpactReport>& grid);
 
 }  // namespace microimpact
