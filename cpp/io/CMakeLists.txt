@@ -5,7 +5,10 @@ add_library(microimpact_io STATIC
   src/messages.cpp
   src/number_text.cpp
   src/tables.cpp
-  src/atomic_file.cpp)
+  src/atomic_file.cpp
+  src/pending_file.cpp
+  src/fd_streambuf.cpp
+  src/signal_cleanup.cpp)
 target_include_directories(microimpact_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(microimpact_io
   PUBLIC microimpact_core

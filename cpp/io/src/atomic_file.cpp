@@ -1,45 +1,57 @@
 // Whole-or-nothing output files (docs/robustness.md): written to a temporary file beside the
-// target, checked, then renamed over it.
+// target (pending_file.hpp: unnamed where Linux allows, else a hidden name), checked, synced,
+// then given the target's name.
 #include "microimpact/io/atomic_file.hpp"
 
-#include <atomic>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
 #include <optional>
+#include <ostream>
 #include <system_error>
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <unistd.h>
+
+#include "fd_streambuf.hpp"
+#include "pending_file.hpp"
 
 namespace microimpact {
 namespace {
 
 std::string reason(int err) { return err != 0 ? std::strerror(err) : "write failed"; }
 
-// Let `fill` write, then flush: the reason of a failure, or nothing. A stream does not keep
-// the error of a failed write, so errno is read right after the writes (it is the only
-// trace of e.g. ENOSPC).
-std::optional<std::string> fill_and_flush(std::ostream& out, const std::function<void(std::ostream&)>& fill) {
-    errno = 0;
-    fill(out);
-    if (!out.good()) return reason(errno);
-    errno = 0;
-    out.flush();
-    if (!out.good()) return reason(errno);
+// Let `fill` write into `fd`, then flush: the reason of a failure, or nothing. The stream
+// throws at the first failed write, so that a full disk stops the work that fills it; the
+// errno of that write (e.g. ENOSPC) is the reason. Other exceptions of `fill` pass.
+std::optional<std::string> fill_fd(int fd, const std::function<void(std::ostream&)>& fill) {
+    FdStreambuf buf(fd);
+    std::ostream out(&buf);
+    out.exceptions(std::ios::badbit);
+    try {
+        fill(out);
+        out.flush();
+    } catch (const std::ios_base::failure&) {
+        if (buf.error() == 0) throw;
+    }
+    if (buf.error() != 0) return reason(buf.error());
+    if (!out.good()) return reason(0);
     return std::nullopt;
 }
 
 // Devices, FIFOs and the like (/dev/stdout, /dev/full, a pipe): written in place, since
 // renaming over them would replace the device node; failures are still reported.
 void write_in_place(const std::filesystem::path& path, const std::function<void(std::ostream&)>& fill) {
-    errno = 0;
-    std::ofstream out(path, std::ios::out | std::ios::binary);
-    if (!out) throw OutputError(fmt::format("{}: cannot write: {}", path.string(), reason(errno)));
-    auto failure = fill_and_flush(out, fill);
-    errno = 0;
-    out.close();
-    if (!failure && out.fail()) failure = reason(errno);
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) throw OutputError(fmt::format("{}: cannot write: {}", path.string(), reason(errno)));
+    std::optional<std::string> failure;
+    try {
+        failure = fill_fd(fd, fill);
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    if (::close(fd) != 0 && !failure) failure = reason(errno);
     if (failure) throw OutputError(fmt::format("{}: cannot write: {}", path.string(), *failure));
 }
 
@@ -83,49 +95,26 @@ void write_file_atomically(const std::filesystem::path& path,
     if (path.empty()) throw OutputError("(empty path): cannot write: no file name");
     const std::optional<fs::path> regular = regular_target(path);
     if (!regular) return write_in_place(path, fill);
-    const fs::path target = *regular;
-    std::error_code ec;
-
-    // A name no other writer uses at the same time: this process's id and a counter.
-    static std::atomic<unsigned long> counter{0};
-    const fs::path dir = target.parent_path();
-    const fs::path temp = dir / fmt::format(".{}.tmp.{}.{}", target.filename().string(),
-                                            static_cast<long>(::getpid()), counter++);
+    const fs::path dir = regular->parent_path();
     const auto fail = [&](const std::string& why) {
-        std::error_code ignored;
-        fs::remove(temp, ignored);
         throw OutputError(fmt::format("{}: cannot write: {}", path.string(), why));
     };
 
-    errno = 0;
-    std::ofstream out(temp, std::ios::out | std::ios::trunc | std::ios::binary);
-    if (!out) {
-        const int err = errno;
+    PendingFile pending(*regular);  // removed by its destructor unless published
+    if (pending.fd() < 0) {
+        std::error_code ec;
         // The usual cause: no such directory (it is never created here).
-        if (!dir.empty() && !fs::exists(dir, ec))
-            fail(fmt::format("directory {} does not exist", dir.string()));
-        if (!dir.empty() && !fs::is_directory(dir, ec))
-            fail(fmt::format("{} is not a directory", dir.string()));
-        fail(reason(err));
+        if (!dir.empty() && !fs::exists(dir, ec)) fail(fmt::format("directory {} does not exist", dir.string()));
+        if (!dir.empty() && !fs::is_directory(dir, ec)) fail(fmt::format("{} is not a directory", dir.string()));
+        fail(reason(pending.open_error()));
     }
-    std::optional<std::string> failure;
-    try {
-        failure = fill_and_flush(out, fill);
-    } catch (...) {
-        out.close();
-        std::error_code ignored;
-        fs::remove(temp, ignored);
-        throw;
-    }
-    if (failure) {
-        out.close();
-        fail(*failure);
-    }
-    errno = 0;
-    out.close();
-    if (out.fail()) fail(reason(errno));
-    fs::rename(temp, target, ec);
-    if (ec) fail(ec.message());
+    if (const std::optional<std::string> failure = fill_fd(pending.fd(), fill)) fail(*failure);
+    if (const int err = pending.publish(); err != 0) fail(reason(err));
+}
+
+void write_standard_output(const std::function<void(std::ostream&)>& fill) {
+    if (const std::optional<std::string> failure = fill_fd(STDOUT_FILENO, fill))
+        throw OutputError(fmt::format("standard output: cannot write: {}", *failure));
 }
 
 }  // namespace microimpact

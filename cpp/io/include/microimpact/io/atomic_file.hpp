@@ -15,10 +15,18 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Write `path` atomically: `fill` writes into a temporary file in the same directory,
-// which is flushed, checked and renamed over `path`; on any failure the temporary file is
-// removed and OutputError thrown, so no partial output is ever left behind.
+// Write `path` atomically: `fill` writes into a temporary file in the same directory (on
+// Linux an unnamed O_TMPFILE file, which nothing can leave behind; else a hidden name removed
+// on SIGINT, SIGTERM and SIGHUP), which is flushed, checked, synced and then given the name
+// `path`, replacing the file there; on any failure the temporary file is removed and
+// OutputError thrown, so no partial output is ever left behind. A device or FIFO is written
+// in place; a symbolic link is followed and kept. The first failed write (ENOSPC, EFBIG)
+// throws out of `fill` (std::ios_base::failure), so that the work filling it stops.
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& fill);
+
+// The same checks for standard output (written as it comes, not all or nothing): a failed
+// write is an OutputError "standard output: cannot write: ...".
+void write_standard_output(const std::function<void(std::ostream&)>& fill);
 
 }  // namespace microimpact
