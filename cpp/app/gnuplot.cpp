@@ -1,5 +1,6 @@
 // Running gnuplot on the figure scripts: found in PATH, spawned with its outputs in a
-// temporary folder that is renamed into place only when it succeeded.
+// temporary folder that is renamed into place only when it succeeded; on SIGINT, SIGTERM or
+// SIGHUP gnuplot is killed and the folder removed.
 #include "gnuplot.hpp"
 
 #include <cerrno>
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <string_view>
 #include <system_error>
+#include <vector>
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -20,6 +22,7 @@
 #include "gnuplot_text.hpp"
 #include "microimpact/core/parallel.hpp"
 #include "microimpact/io/atomic_file.hpp"
+#include "microimpact/io/signal_cleanup.hpp"
 
 extern char** environ;
 
@@ -43,15 +46,19 @@ fs::path find_gnuplot() {
 
 namespace {
 
-// A temporary directory removed with everything in it when it goes out of scope.
+// A temporary directory removed with everything in it when it goes out of scope, and on
+// SIGINT, SIGTERM and SIGHUP (the files it will hold are registered by name; the handler
+// removes them, then the directory).
 class TempDir {
 public:
-    explicit TempDir(const fs::path& parent, const std::string& stem) {
+    TempDir(const fs::path& parent, const std::string& stem, const std::vector<std::string>& entries) {
         std::string templ = (parent / ("." + stem + ".tmp-XXXXXX")).string();
         if (!::mkdtemp(templ.data()))
             throw OutputError(fmt::format("{}: cannot create a temporary directory: {}", parent.string(),
                                           std::strerror(errno)));
         path_ = templ;
+        cleanup_.emplace_back(path_, SignalCleanup::Kind::directory);
+        for (const std::string& entry : entries) cleanup_.emplace_back(path_ / entry, SignalCleanup::Kind::file);
     }
     ~TempDir() {
         std::error_code ec;
@@ -62,7 +69,25 @@ public:
     const fs::path& path() const { return path_; }
 private:
     fs::path path_;
+    std::vector<SignalCleanup> cleanup_;
 };
+
+// Waits for the child to end and reaps it. The child stays registered for the signal
+// handler (which kills it) until it has ended; it is forgotten before it is reaped, so that
+// its process id cannot be taken by another process while it is registered.
+int wait_for(pid_t pid, const std::string& figure_name) {
+    SignalCleanup registered = SignalCleanup::child(pid);
+    siginfo_t info{};
+    while (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) < 0)
+        if (errno != EINTR)
+            throw std::runtime_error(fmt::format("{}: waiting for gnuplot: {}", figure_name, std::strerror(errno)));
+    registered.release();
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0)
+        if (errno != EINTR)
+            throw std::runtime_error(fmt::format("{}: waiting for gnuplot: {}", figure_name, std::strerror(errno)));
+    return status;
+}
 
 // gnuplot's warnings (it draws anyway), for the user to see.
 std::vector<std::string> gnuplot_warnings(const fs::path& log) {
@@ -90,7 +115,7 @@ std::string gnuplot_error_line(const fs::path& log) {
 
 std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const fs::path& figures_dir,
                                      const std::string& figure_name) {
-    const TempDir tmp(figures_dir, figure_name);
+    const TempDir tmp(figures_dir, figure_name, {"gnuplot.log", figure_name + ".png", figure_name + ".svg"});
     const fs::path script = figures_dir / (figure_name + ".gp");
     const fs::path log = tmp.path() / "gnuplot.log";
     const std::string assignments = fmt::format("outdir = {}; datadir = {}", gnuplot_text::single_quote(tmp.path().string()),
@@ -110,10 +135,7 @@ std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const fs::path& fi
     if (rc != 0)
         throw std::runtime_error(fmt::format("{}: cannot run gnuplot ({}): {}: {}", figure_name, gnuplot.string(),
                                              std::strerror(rc), hint));
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR)
-            throw std::runtime_error(fmt::format("{}: waiting for gnuplot: {}", figure_name, std::strerror(errno)));
+    const int status = wait_for(pid, figure_name);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         const std::string what = WIFEXITED(status) ? fmt::format("exit status {}", WEXITSTATUS(status))
                                                    : fmt::format("signal {}", WTERMSIG(status));
