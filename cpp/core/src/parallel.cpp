@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -14,14 +15,21 @@ unsigned resolve_jobs(unsigned jobs, std::size_t tasks) {
 }
 
 void parallel_for(std::size_t n, unsigned jobs, const std::function<void(std::size_t)>& task) {
-    std::vector<std::exception_ptr> errors(n);
+    // Only the exception of the lowest index is kept: memory does not grow with n.
+    std::exception_ptr first_error;
+    std::size_t first_index = n;
+    std::mutex error_mutex;
     std::atomic<std::size_t> next{0};
     auto work = [&] {
         for (std::size_t i; (i = next.fetch_add(1)) < n;) {
             try {
                 task(i);
             } catch (...) {
-                errors[i] = std::current_exception();
+                const std::lock_guard lock(error_mutex);
+                if (i < first_index) {
+                    first_index = i;
+                    first_error = std::current_exception();
+                }
             }
         }
     };
@@ -32,8 +40,7 @@ void parallel_for(std::size_t n, unsigned jobs, const std::function<void(std::si
         std::vector<std::jthread> workers;
         for (unsigned j = 0; j < threads; ++j) workers.emplace_back(work);
     }  // jthreads join here
-    for (const std::exception_ptr& e : errors)
-        if (e) std::rethrow_exception(e);
+    if (first_error) std::rethrow_exception(first_error);
 }
 
 }  // namespace microimpact
