@@ -47,19 +47,21 @@ LoadedCase load_case_for_sweep(const std::string& path) {
     return lc;
 }
 
-std::vector<ImpactReport> sweep_with_progress(const LoadedCase& lc, unsigned jobs, ProgressDisplay& progress,
-                                              const std::string& label) {
-    const std::vector<double> v0s = velocity_grid(lc.c.grid);
-    auto reports = run_sweep(lc.mat, v0s, lc.c.reference, jobs,
-                             [&](std::size_t done, std::size_t total) { progress.bar(label, done, total); });
+void sweep_with_progress(const LoadedCase& lc, unsigned jobs, ProgressDisplay& progress, const std::string& label,
+                         const ReportSink& sink) {
+    std::size_t unfinished = 0;
+    stream_sweep(
+        lc.mat, lc.c.grid, lc.c.reference, jobs,
+        [&](std::size_t i, const ImpactReport& r) {
+            if (r.outcome == Outcome::unfinished) ++unfinished;
+            sink(i, r);
+        },
+        [&](std::size_t done, std::size_t total) { progress.bar(label, done, total); });
     progress.finish();
     // Unfinished impacts have no COR and are skipped by the threshold search: say so.
-    const auto unfinished = std::count_if(reports.begin(), reports.end(),
-                                          [](const ImpactReport& r) { return r.outcome == Outcome::unfinished; });
     if (unfinished > 0)
         std::cerr << fmt::format("microimpact: warning: {} of {} impacts unfinished within max_steps = {}\n",
-                                 unfinished, reports.size(), lc.c.reference.max_steps);
-    return reports;
+                                 unfinished, lc.c.grid.n_points, lc.c.reference.max_steps);
 }
 
 double parse_v0(const std::string& text) {

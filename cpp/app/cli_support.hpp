@@ -8,6 +8,7 @@
 
 #include "microimpact/core/case.hpp"
 #include "microimpact/core/impact_report.hpp"
+#include "microimpact/core/sweep.hpp"
 #include "microimpact/kernels/material.hpp"
 #include "progress.hpp"
 
@@ -39,9 +40,11 @@ LoadedCase load_case_for_sweep(const std::string& path);
 // The physical-range guard of docs/model.md section 1.4 as an InputError naming the file.
 void check_velocity_of(const LoadedCase& lc, double v0, std::string_view key);
 
-// The sweep over the case's grid with a progress bar named `label`; warns on stderr about unfinished impacts.
-std::vector<ImpactReport> sweep_with_progress(const LoadedCase& lc, unsigned jobs, ProgressDisplay& progress,
-                                              const std::string& label);
+// The sweep over the case's grid with a progress bar named `label`, each report handed to
+// `sink` in grid order as soon as it is ready (core stream_sweep: nothing is kept here);
+// warns on stderr about unfinished impacts.
+void sweep_with_progress(const LoadedCase& lc, unsigned jobs, ProgressDisplay& progress, const std::string& label,
+                         const ReportSink& sink);
 
 // --v0 as the Fortran reads V0: a finite number > 0, reported with the text as given.
 double parse_v0(const std::string& text);

@@ -1,7 +1,8 @@
 // microimpact sweep: the COR curve over the case's velocity grid, as the impact table (CSV).
 #include <memory>
-#include <sstream>
 #include <string>
+
+#include <unistd.h>
 
 #include "cli_support.hpp"
 #include "commands.hpp"
@@ -17,22 +18,24 @@ struct SweepOptions {
     long long jobs = 0;
 };
 
+// The rows are written as the sweep hands them on, in grid order: nothing is kept, so a sweep
+// of any size needs the memory of a few rows (core stream_sweep).
 int sweep_command(const SweepOptions& o) {
     const unsigned jobs = parse_jobs(o.jobs);
     const LoadedCase lc = load_case_for_sweep(o.case_path);
-    ProgressDisplay progress;
-    const std::vector<ImpactReport> reports = sweep_with_progress(lc, jobs, progress, "sweep " + case_name(o.case_path));
+    // Rows on a terminal would run through the live bar on the same terminal.
+    const bool rows_on_terminal = o.out_path.empty() && ::isatty(STDOUT_FILENO) != 0;
+    ProgressDisplay progress(!rows_on_terminal);
     const auto fill = [&](std::ostream& out) {
         write_provenance(out, "sweep", o.case_path, lc.mat);
-        write_impact_csv(out, reports);
+        write_impact_header(out);
+        sweep_with_progress(lc, jobs, progress, "sweep " + case_name(o.case_path),
+                            [&](std::size_t, const ImpactReport& r) { write_impact_row(out, r); });
     };
-    if (!o.out_path.empty()) {
+    if (!o.out_path.empty())
         write_file_atomically(o.out_path, fill);
-    } else {
-        std::ostringstream text;
-        fill(text);
-        write_stdout(text.str());
-    }
+    else
+        write_standard_output(fill);
     return 0;
 }
 
@@ -46,8 +49,9 @@ Command add_sweep_command(CLI::App& parent) {
         "to v_max [m/s], both ends included (case keys). Output: CSV (docs/formats.md), comment\n"
         "lines with the case and its derived constants (E_star[Pa], k_H[N/m^1.5], ...), then the\n"
         "header v0[m/s],cor[-],outcome,yielded,h_U[m],...,W_adhesion[J] and one row per velocity;\n"
-        "an empty field is null. The rows do not depend on --jobs. A progress bar goes to stderr\n"
-        "when it is a terminal."));
+        "an empty field is null. The rows do not depend on --jobs; each is written as soon as it and\n"
+        "all before it are done, so memory does not grow with n_points. A progress bar goes to\n"
+        "stderr when it is a terminal (and the rows do not go to the same terminal)."));
     cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
     cmd->add_option("--out", o->out_path, "write the CSV to FILE, whole or not at all (default: stdout)")
         ->type_name("FILE");

@@ -48,9 +48,13 @@ int thresholds_command(const ThresholdsOptions& o) {
     const LoadedCase lc = load_case_for_sweep(o.case_path);
     ProgressDisplay progress;
     const std::string label = "thresholds " + case_name(o.case_path);
-    const std::vector<ImpactReport> reports = sweep_with_progress(lc, jobs, progress, label);
+    // What the search needs of each point, 16 bytes, not its report.
+    std::vector<GridPoint> points;
+    points.reserve(static_cast<std::size_t>(lc.c.grid.n_points));
+    sweep_with_progress(lc, jobs, progress, label,
+                        [&](std::size_t, const ImpactReport& r) { points.push_back(grid_point(r)); });
     progress.status(label + ": locating the thresholds by bisection ...");
-    const Thresholds th = find_thresholds(lc.mat, lc.c.reference, reports);
+    const Thresholds th = find_thresholds(lc.mat, lc.c.reference, points);
     progress.finish();
 
     if (o.out_path.empty()) {

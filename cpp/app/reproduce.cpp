@@ -75,7 +75,7 @@ Curve compute_curve(const CaseFile& file, const Run& run) {
         write_impact_csv(out, curve.grid);
     });
     run.progress.item_status(run.total, file.name + ": threshold search");
-    curve.thresholds = find_thresholds(lc.mat, lc.c.reference, curve.grid);
+    curve.thresholds = find_thresholds(lc.mat, lc.c.reference, grid_points(curve.grid));
     write_file_atomically(run.curves_dir / (file.name + ".thresholds.csv"), [&](std::ostream& out) {
         write_provenance(out, "reproduce", lc.path, lc.mat);
         write_thresholds_csv(out, curve.thresholds);

@@ -1,15 +1,20 @@
 // run_sweep is deterministic: any number of worker threads gives the serial reports, bit for
-// bit and in grid order, and the progress callback counts every impact once.
+// bit and in grid order, and the progress callback counts every impact once. stream_sweep
+// hands the same reports on in grid order, holds no more than its window, and stops when
+// its sink fails.
 #define BOOST_TEST_MODULE sweep_parallel
 #include <boost/test/unit_test.hpp>
 #include <boost/test/data/test_case.hpp>
 #include <boost/test/data/monomorphic.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "microimpact/kernels/material.hpp"
+#include "microimpact/core/parallel.hpp"
 #include "microimpact/core/sweep.hpp"
 #include "microimpact_test/support.hpp"
 
@@ -92,4 +97,55 @@ BOOST_DATA_TEST_CASE(progress_counts_every_impact, bdata::make(job_counts), jobs
     BOOST_TEST(totals_ok);
     BOOST_TEST_REQUIRE(done_seen.size() == v0s.size());
     for (std::size_t i = 0; i < done_seen.size(); ++i) BOOST_TEST(done_seen[i] == i + 1);
+}
+
+// The streamed sweep: the reports of run_sweep, in grid order, for any number of threads.
+BOOST_DATA_TEST_CASE(streamed_sweep_is_bit_identical, bdata::make(job_counts), jobs) {
+    const Case defaults;
+    const std::vector<double> v0s = velocity_grid(defaults.grid);
+    for (std::size_t i = 0; i < v0s.size(); ++i)
+        BOOST_TEST(grid_velocity(defaults.grid, static_cast<std::int64_t>(i)) == v0s[i]);
+    const std::vector<ImpactReport> serial = run_sweep(mat, v0s, budget(20000), 1);
+    std::vector<ImpactReport> streamed;
+    bool in_order = true;
+    stream_sweep(mat, defaults.grid, budget(20000), jobs, [&](std::size_t i, const ImpactReport& r) {
+        in_order = in_order && i == streamed.size();
+        streamed.push_back(r);
+    });
+    BOOST_TEST(in_order);
+    BOOST_TEST_REQUIRE(streamed.size() == serial.size());
+    for (std::size_t i = 0; i < serial.size(); ++i) check_identical(serial[i], streamed[i], i);
+}
+
+// Finished but not yet handed on: never more than the window (64 per thread).
+BOOST_DATA_TEST_CASE(streamed_sweep_holds_at_most_its_window, bdata::make(job_counts), jobs) {
+    const VelocityGrid grid{0.5, 1.0, 2000};
+    ReferenceOptions cheap;
+    cheap.n_hertz = 50;
+    std::size_t finished = 0, handed_on = 0, most_held = 0;
+    stream_sweep(
+        mat, grid, cheap, jobs, [&](std::size_t, const ImpactReport&) { ++handed_on; },
+        [&](std::size_t done, std::size_t) {
+            finished = done;
+            most_held = std::max(most_held, finished - handed_on);
+        });
+    BOOST_TEST(handed_on == 2000u);
+    BOOST_TEST(most_held <= sweep_window_per_job * resolve_jobs(jobs, 2000));
+}
+
+// A failing sink (a full disk) stops the sweep: its exception comes out, nothing more is
+// handed on, and the impacts not yet started are never run.
+BOOST_DATA_TEST_CASE(failing_sink_stops_the_sweep, bdata::make(job_counts), jobs) {
+    const VelocityGrid grid{0.5, 1.0, 5000};
+    ReferenceOptions cheap;
+    cheap.n_hertz = 50;
+    std::size_t handed_on = 0, finished = 0;
+    const auto sink = [&](std::size_t i, const ImpactReport&) {
+        if (i == 5) throw std::runtime_error("disk full");
+        ++handed_on;
+    };
+    BOOST_CHECK_THROW(stream_sweep(mat, grid, cheap, jobs, sink, [&](std::size_t done, std::size_t) { finished = done; }),
+                      std::runtime_error);
+    BOOST_TEST(handed_on == 5u);
+    BOOST_TEST(finished <= 6 + (sweep_window_per_job + 1) * resolve_jobs(jobs, 5000));
 }

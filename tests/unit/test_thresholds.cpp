@@ -29,7 +29,7 @@ Case coarse_case(std::optional<double> p_f) {
 Thresholds thresholds_of(const Case& c) {
     const Material mat = test::material_of(c);
     const std::vector<ImpactReport> grid = run_sweep(mat, velocity_grid(c.grid), c.reference, 2);
-    return find_thresholds(mat, c.reference, grid);
+    return find_thresholds(mat, c.reference, grid_points(grid));
 }
 
 // Either side of a located threshold, outside the 1e-6 bracket.

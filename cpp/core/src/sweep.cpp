@@ -1,8 +1,10 @@
 #include "microimpact/core/sweep.hpp"
 
 #include <cmath>
+#include <condition_variable>
 #include <limits>
 #include <mutex>
+#include <optional>
 
 #include "microimpact/core/parallel.hpp"
 #include "microimpact/kernels/parameter_error.hpp"
@@ -17,13 +19,15 @@ void validate_grid(const VelocityGrid& g) {
 }
 
 // Operation order as velocity_grid in legacy_fortran/core/sweep.f90.
-std::vector<double> velocity_grid(const VelocityGrid& g) {
+double grid_velocity(const VelocityGrid& g, std::int64_t i) {
     const std::int64_t n = g.n_points;
-    std::vector<double> v(static_cast<std::size_t>(n));
-    for (std::int64_t i = 0; i < n; ++i)
-        v[static_cast<std::size_t>(i)] =
-            g.v_min * std::pow(g.v_max / g.v_min, static_cast<double>(i) / static_cast<double>(n - 1));
-    v.back() = g.v_max;
+    if (i == n - 1) return g.v_max;
+    return g.v_min * std::pow(g.v_max / g.v_min, static_cast<double>(i) / static_cast<double>(n - 1));
+}
+
+std::vector<double> velocity_grid(const VelocityGrid& g) {
+    std::vector<double> v(static_cast<std::size_t>(g.n_points));
+    for (std::size_t i = 0; i < v.size(); ++i) v[i] = grid_velocity(g, static_cast<std::int64_t>(i));
     return v;
 }
 
@@ -40,6 +44,81 @@ std::vector<ImpactReport> run_sweep(const Material& mat, const std::vector<doubl
         }
     });
     return reports;
+}
+
+namespace {
+
+// The reports of a streamed sweep, handed on in grid order: a ring of `window` slots holds
+// the ones finished ahead of an earlier one.
+class OrderedHandOver {
+public:
+    OrderedHandOver(std::size_t n, std::size_t window, const ReportSink& sink, const Progress& progress)
+        : n_(n), slots_(window), sink_(sink), progress_(progress) {}
+
+    // Waits until point i may start; false when the sweep has been stopped.
+    bool wait_for_room(std::size_t i) {
+        std::unique_lock lock(mutex_);
+        room_.wait(lock, [&] { return stopped_ || i < next_ + slots_.size(); });
+        return !stopped_;
+    }
+
+    void finished(std::size_t i, ImpactReport&& report) {
+        const std::lock_guard lock(mutex_);
+        if (stopped_) return;
+        slots_[i % slots_.size()] = std::move(report);
+        if (progress_) progress_(++done_, n_);
+        try {
+            while (next_ < n_) {
+                std::optional<ImpactReport>& slot = slots_[next_ % slots_.size()];
+                if (!slot) break;
+                sink_(next_, *slot);
+                slot.reset();
+                ++next_;
+            }
+        } catch (...) {
+            stop_locked();
+            throw;
+        }
+        room_.notify_all();
+    }
+
+    void stop() {
+        const std::lock_guard lock(mutex_);
+        stop_locked();
+    }
+
+private:
+    void stop_locked() {
+        stopped_ = true;
+        room_.notify_all();
+    }
+    const std::size_t n_;
+    std::vector<std::optional<ImpactReport>> slots_;
+    const ReportSink& sink_;
+    const Progress& progress_;
+    std::size_t next_ = 0, done_ = 0;
+    bool stopped_ = false;
+    std::mutex mutex_;
+    std::condition_variable room_;
+};
+
+}  // namespace
+
+void stream_sweep(const Material& mat, const VelocityGrid& grid, const ReferenceOptions& options,
+                  unsigned jobs, const ReportSink& sink, const Progress& progress) {
+    const std::size_t n = static_cast<std::size_t>(grid.n_points);
+    OrderedHandOver hand_over(n, sweep_window_per_job * resolve_jobs(jobs, n), sink, progress);
+    parallel_for(n, jobs, [&](std::size_t i) {
+        if (!hand_over.wait_for_room(i)) return;
+        ImpactReport report;
+        try {
+            report = simulate_impact(mat, grid_velocity(grid, static_cast<std::int64_t>(i)), options);
+        } catch (...) {
+            hand_over.stop();
+            throw;
+        }
+        hand_over.finished(i, std::move(report));
+    });
 }
 
 }  // namespace microimpact

@@ -90,13 +90,22 @@ Bracket bisect(const Material& mat, const ReferenceOptions& options, Indicator w
 
 }  // namespace
 
+GridPoint grid_point(const ImpactReport& report) { return {report.v0, report.outcome, report.hist.yielded}; }
+
+std::vector<GridPoint> grid_points(const std::vector<ImpactReport>& reports) {
+    std::vector<GridPoint> points;
+    points.reserve(reports.size());
+    for (const ImpactReport& r : reports) points.push_back(grid_point(r));
+    return points;
+}
+
 // Same decisions, in the same order, as find_thresholds in legacy_fortran/core/sweep.f90.
 Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
-                           const std::vector<ImpactReport>& grid) {
+                           const std::vector<GridPoint>& grid) {
     Thresholds th;
     if (!mat.elastic && !grid.empty()) {
         std::size_t first = 0;
-        while (first < grid.size() && !grid[first].hist.yielded) ++first;
+        while (first < grid.size() && !grid[first].yielded) ++first;
         if (first == 0) {
             const double probe_v0 = yield_probe_factor * grid[0].v0;
             if (simulate_impact(mat, probe_v0, options).hist.yielded) {

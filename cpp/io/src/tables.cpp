@@ -52,18 +52,24 @@ void write_material_comments(std::ostream& out, const Material& mat) {
     line("s_c[m]", mat.s_c);
 }
 
-void write_impact_csv(std::ostream& out, const std::vector<ImpactReport>& reports) {
+void write_impact_header(std::ostream& out) {
     out << "v0[m/s],cor[-],outcome,yielded,h_U[m],F_U[N],F_HA[N],h_A[m],contact_time[s],steps,"
            "E_in[J],E_out[J],W_damping[J],W_contact[J],W_contact_closed_form[J],W_plastic[J],"
            "W_adhesion[J]\n";
-    for (const ImpactReport& r : reports) {
-        out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", format_real(r.v0),
-                           field(r.cor), to_string(r.outcome), r.hist.yielded ? 1 : 0,
-                           format_real(r.hist.h_U), format_real(r.hist.F_U), format_real(r.hist.F_HA),
-                           format_real(r.hist.h_A), field(r.contact_time), r.steps, format_real(r.E_in),
-                           field(r.E_out), format_real(r.W_damping), field(r.W_contact),
-                           field(r.W_contact_closed_form), field(r.W_plastic), field(r.W_adhesion));
-    }
+}
+
+void write_impact_row(std::ostream& out, const ImpactReport& r) {
+    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", format_real(r.v0), field(r.cor),
+                       to_string(r.outcome), r.hist.yielded ? 1 : 0, format_real(r.hist.h_U),
+                       format_real(r.hist.F_U), format_real(r.hist.F_HA), format_real(r.hist.h_A),
+                       field(r.contact_time), r.steps, format_real(r.E_in), field(r.E_out),
+                       format_real(r.W_damping), field(r.W_contact), field(r.W_contact_closed_form),
+                       field(r.W_plastic), field(r.W_adhesion));
+}
+
+void write_impact_csv(std::ostream& out, const std::vector<ImpactReport>& reports) {
+    write_impact_header(out);
+    for (const ImpactReport& r : reports) write_impact_row(out, r);
 }
 
 void write_thresholds_csv(std::ostream& out, const Thresholds& th) {

@@ -25,9 +25,19 @@ struct Thresholds {
     std::vector<StickingVelocity> sticking; // ascending
 };
 
-// `grid` holds the reports of the sweep, in grid order. Throws std::runtime_error when an
+// What the search needs of one point of the sweep: a sweep of any size keeps these 16 bytes
+// per point, not its reports.
+struct GridPoint {
+    double v0;
+    Outcome outcome;
+    bool yielded;   // h_U > h_Y was reached
+};
+GridPoint grid_point(const ImpactReport& report);
+std::vector<GridPoint> grid_points(const std::vector<ImpactReport>& reports);
+
+// `grid` holds the points of the sweep, in grid order. Throws std::runtime_error when an
 // impact of the search ends unfinished.
 Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
-                           const std::vector<ImpactReport>& grid);
+                           const std::vector<GridPoint>& grid);
 
 }  // namespace microimpact

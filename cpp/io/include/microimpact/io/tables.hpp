@@ -20,8 +20,11 @@ void write_material_comments(std::ostream& out, const Material& mat);
 void write_provenance(std::ostream& out, std::string_view heading, const std::string& case_path,
                       const Material& mat);
 
-// Impact table (sweep and run), header line with units, one row per report.
+// Impact table (sweep and run), header line with units, one row per report; the header and
+// the rows also one by one, for a sweep that streams its rows.
 void write_impact_csv(std::ostream& out, const std::vector<ImpactReport>& reports);
+void write_impact_header(std::ostream& out);
+void write_impact_row(std::ostream& out, const ImpactReport& r);
 void write_thresholds_csv(std::ostream& out, const Thresholds& th);
 
 // A trace sink writing rows of the trajectory table (header written on construction).
