@@ -5,6 +5,7 @@ add_executable(microimpact
   cli_support.cpp
   progress.cpp
   cmd_run.cpp
+  trace_output.cpp
   cmd_sweep.cpp
   cmd_thresholds.cpp
   cmd_reproduce.cpp

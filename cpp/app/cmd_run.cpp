@@ -9,6 +9,7 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "trace_output.hpp"
 #include "microimpact/core/adaptive_integrator.hpp"
 #include "microimpact/core/reference_integrator.hpp"
 #include "microimpact/io/atomic_file.hpp"
@@ -24,6 +25,7 @@ struct RunOptions {
     std::string v0_text;
     CLI::Option* v0_option = nullptr;  // given or not
     std::string trace_path;
+    long long trace_every = 1;  // --trace-every
     std::string out_path;
     bool json = false;
     std::string integrator = "reference";
@@ -85,14 +87,7 @@ ImpactReport simulate(const RunOptions& o, const LoadedCase& lc, double v0) {
         return simulate_impact_adaptive(lc.mat, v0, options);
     }
     if (o.trace_path.empty()) return simulate_impact(lc.mat, v0, lc.c.reference);
-    ImpactReport rep;
-    write_file_atomically(o.trace_path, [&](std::ostream& out) {
-        write_provenance(out, "run (trace)", o.case_path, lc.mat);
-        out << "# v0[m/s] = " << format_real(v0) << '\n';
-        CsvTraceWriter writer(out);
-        rep = simulate_impact(lc.mat, v0, lc.c.reference, &writer);
-    });
-    return rep;
+    return simulate_with_trace(lc, v0, o.trace_path, parse_trace_every(o.trace_every));
 }
 
 void write_report_table(const RunOptions& o, const LoadedCase& lc, const ImpactReport& rep) {
@@ -136,12 +131,21 @@ Command add_run_command(CLI::App& parent) {
         "object with the keys v0, cor, outcome, yielded, h_U, F_U, F_HA, h_A, contact_time, steps,\n"
         "E_in, E_out, W_damping, W_contact, W_contact_closed_form, W_plastic, W_adhesion (SI units,\n"
         "null where undefined). --out writes the same as a one-row impact table (CSV), --trace every\n"
-        "step as step,t[s],h[m],v[m/s],F[N],F_d[N],branch (reference integrator only)."));
+        "step as step,t[s],h[m],v[m/s],F[N],F_d[N],branch (reference integrator only); with\n"
+        "--trace-every N only every N-th step, step 0 and the last step. A trace expected above\n"
+        "1 GB (2 Hertz contact times / dt steps, 140 bytes a row) is written after a warning."));
     cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
     o->v0_option =
         cmd->add_option("--v0", o->v0_text, "impact velocity [m/s], finite and > 0 (default: the case's v0)")
             ->type_name("V");
-    cmd->add_option("--trace", o->trace_path, "write the trajectory, one CSV row per step")->type_name("FILE");
+    CLI::Option* trace =
+        cmd->add_option("--trace", o->trace_path, "write the trajectory, one CSV row per step")->type_name("FILE");
+    cmd->add_option("--trace-every", o->trace_every,
+                    "with --trace: write only every N-th step, plus step 0 and the\n"
+                    "last step (1: every step)")
+        ->type_name("N")
+        ->needs(trace)
+        ->capture_default_str();
     cmd->add_option("--out", o->out_path, "also write the one-row impact table (CSV)")->type_name("FILE");
     cmd->add_flag("--json", o->json, "print one JSON object instead of the readable report");
     cmd->add_option("--integrator", o->integrator,

@@ -1,0 +1,81 @@
+#include "trace_output.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/io/atomic_file.hpp"
+#include "microimpact/io/case_file.hpp"
+#include "microimpact/io/number_text.hpp"
+#include "microimpact/io/tables.hpp"
+
+namespace microimpact {
+namespace {
+
+// Passes on every `every`-th step and step 0; the last step, known only at the end, is
+// kept until finish().
+class ThinnedTrace : public TraceSink {
+public:
+    ThinnedTrace(TraceSink& next, std::int64_t every) : next_(next), every_(every) {}
+    void record(const TraceRow& row) override {
+        if (row.step % every_ == 0) {
+            next_.record(row);
+            held_.reset();
+        } else {
+            held_ = row;
+        }
+    }
+    void finish() {
+        if (held_) next_.record(*held_);
+        held_.reset();
+    }
+private:
+    TraceSink& next_;
+    std::int64_t every_;
+    std::optional<TraceRow> held_;
+};
+
+void warn_if_large(const LoadedCase& lc, double v0, std::int64_t every) {
+    const TraceEstimate e = expected_trace_size(lc, v0, every);
+    if (e.bytes <= trace_warning_bytes) return;
+    const double enough = std::ceil(e.steps * trace_row_bytes / trace_warning_bytes);
+    std::cerr << fmt::format(
+        "microimpact: warning: --trace: about {:.1f} GB expected ({:.3g} steps: 2 Hertz contact times / dt, "
+        "{:.0f} bytes a row); --trace-every {:.0f} keeps it under 1 GB\n",
+        e.bytes / 1e9, e.steps, trace_row_bytes, enough);
+}
+
+}  // namespace
+
+std::int64_t parse_trace_every(long long every) {
+    if (every < 1) throw InputError(fmt::format("--trace-every: must be an integer >= 1 (got {})", every));
+    return every;
+}
+
+TraceEstimate expected_trace_size(const LoadedCase& lc, double v0, std::int64_t every) {
+    const double dt = time_step(lc.mat, v0, lc.c.reference);
+    const double steps = std::min(2.0 * hertz_contact_time(lc.mat, v0) / dt,
+                                  static_cast<double>(lc.c.reference.max_steps));
+    return {steps, (steps / static_cast<double>(every) + 2.0) * trace_row_bytes};
+}
+
+ImpactReport simulate_with_trace(const LoadedCase& lc, double v0, const std::string& path, std::int64_t every) {
+    warn_if_large(lc, v0, every);
+    ImpactReport rep;
+    write_file_atomically(path, [&](std::ostream& out) {
+        write_provenance(out, "run (trace)", lc.path, lc.mat);
+        out << "# v0[m/s] = " << format_real(v0) << '\n';
+        if (every > 1) out << "# trace_every = " << every << " (every " << every << "-th step, step 0 and the last)\n";
+        CsvTraceWriter writer(out);
+        ThinnedTrace thinned(writer, every);
+        rep = simulate_impact(lc.mat, v0, lc.c.reference, every > 1 ? &thinned : static_cast<TraceSink*>(&writer));
+        thinned.finish();
+    });
+    return rep;
+}
+
+}  // namespace microimpact
