@@ -20,8 +20,8 @@ program microimpact_f90
   use impact, only: report_t, simulate_impact
   use sweep, only: velocity_grid, run_sweep, threshold_t, find_thresholds
   use report_io, only: write_header, write_impact_table, write_thresholds, &
-                       write_trace_columns, trace_to_file, trace_unit, trace_status
-  use output_files, only: open_output, close_output, delete_file
+                       write_trace_columns, trace_to_file, trace_out
+  use output_files, only: output_t, open_output, close_output, delete_file
   implicit none
 
   interface
@@ -104,7 +104,8 @@ contains
     type(threshold_t), allocatable :: th(:)
     real(dp), allocatable :: v(:)
     real(dp) :: v_fail
-    integer :: u, ios, n_th
+    type(output_t) :: out
+    integer :: n_th
     character(len=32) :: buf
     call check_velocity_checked('v_max', c%grid%v_max)
     allocate(v(c%grid%n_points), reps(c%grid%n_points))
@@ -119,38 +120,40 @@ contains
                   ' m/s is unfinished within max_steps')
       end if
     end if
-    call open_checked(out_path, u)
-    call write_header(u, mode, deck, mat, ios)
-    if (ios == 0) then
-      if (mode == 'sweep') then
-        call write_impact_table(u, reps, ios)
-      else
-        call write_thresholds(u, th, n_th, ios)
-      end if
+    call open_checked(out_path, out)
+    call write_header(out, mode, deck, mat)
+    if (mode == 'sweep') then
+      call write_impact_table(out, reps)
+    else
+      call write_thresholds(out, th, n_th)
     end if
-    call close_checked(u, out_path, ios)
+    call close_checked(out)
   end subroutine sweep_mode
 
-  ! run: one impact at V0 (- takes the deck's v0), its report and optionally its trace.
+  ! run: one impact at V0 (- takes the deck's v0), its report and optionally its trace; no
+  ! trace is left without its report.
   subroutine run_mode()
     type(report_t) :: reps(1)
     real(dp) :: v0
-    integer :: u, ios
+    type(output_t) :: out
     v0 = impact_velocity()
     if (len(trace_path) > 0) then
-      call open_checked(trace_path, trace_unit)
-      call write_header(trace_unit, 'trace', deck, mat, trace_status)
-      if (trace_status == 0) call write_trace_columns(trace_unit, trace_status)
+      call open_checked(trace_path, trace_out)
+      call write_header(trace_out, 'trace', deck, mat)
+      call write_trace_columns(trace_out)
       call simulate_impact(mat, v0, c%reference, reps(1), trace_to_file)
-      call close_checked(trace_unit, trace_path, trace_status)
+      call close_checked(trace_out)
     else
       call simulate_impact(mat, v0, c%reference, reps(1))
     end if
-    call open_checked(out_path, u)
-    call write_header(u, mode, deck, mat, ios)
-    if (ios == 0) call write_impact_table(u, reps, ios)
-    if (ios /= 0 .and. len(trace_path) > 0) call delete_file(trace_path)
-    call close_checked(u, out_path, ios)
+    call open_output(out_path, out, ok, msg)
+    if (ok) then
+      call write_header(out, mode, deck, mat)
+      call write_impact_table(out, reps)
+      call close_output(out, ok, msg)
+    end if
+    if (.not. ok .and. len(trace_path) > 0) call delete_file(trace_path)
+    if (.not. ok) call fail(trim(msg))
   end subroutine run_mode
 
   ! V0 from the command line as a finite number > 0, or the deck's v0 for "-"; checked.
@@ -178,17 +181,16 @@ contains
     if (n > 0) call get_command_argument(i, s)
   end function argument
 
-  subroutine open_checked(path, unit)
+  subroutine open_checked(path, out)
     character(len=*), intent(in) :: path
-    integer, intent(out) :: unit
-    call open_output(path, unit, ok, msg)
+    type(output_t), intent(inout) :: out
+    call open_output(path, out, ok, msg)
     if (.not. ok) call fail(trim(msg))
   end subroutine open_checked
 
-  subroutine close_checked(unit, path, ios_write)
-    integer, intent(in) :: unit, ios_write
-    character(len=*), intent(in) :: path
-    call close_output(unit, path, ios_write, ok, msg)
+  subroutine close_checked(out)
+    type(output_t), intent(inout) :: out
+    call close_output(out, ok, msg)
     if (.not. ok) call fail(trim(msg))
   end subroutine close_checked
 
