@@ -7,7 +7,8 @@
 #   figures  the committed figure numbers are current
 #   install    cmake --install, then an external project builds and runs against it
 #   structure  the layers point down only; functions and files fit on a screen
-foreach(dir fortran compare unit cli xval figures install structure)
+#   validity   files/: nothing left behind on signals; streamed sweeps; write errors (files.*)
+foreach(dir fortran compare unit cli xval figures install structure files)
   if(dir STREQUAL "fortran" AND NOT MICROIMPACT_WITH_FORTRAN)
     continue()
   endif()

@@ -74,5 +74,5 @@ fortran_bad_cli(v0_negative "V0: must be a finite number > 0" run ${good_deck} -
 fortran_bad_cli(v0_absent_from_deck "v0: not set in the deck" run ${good_deck} - ${OUT}/x.txt)
 fortran_bad_cli(missing_deck "no_such.nml: cannot open" sweep ${OUT}/no_such.nml ${OUT}/x.txt)
 fortran_bad_cli(unwritable_output "no_such_dir/x.txt: cannot write" sweep ${good_deck} ${OUT}/no_such_dir/x.txt)
-# Not tested: a write error after a successful open (disk full). libgfortran does not report
-# ENOSPC on /dev/full through iostat, so the reference cannot promise it; the C++ program does.
+# A write error after a successful open (/dev/full, a full disk): tests/files (files.fortran_*,
+# files.full_disk), side by side with the C++ program.

@@ -1,0 +1,110 @@
+# Nothing left behind (label `validity`, tests named files.*; issue 11): signals during a
+# long trace, the O_TMPFILE path and its named fallback, replacing outputs, streamed sweeps
+# identical to the rows written before streaming, --trace-every, and write errors (/dev/full,
+# a full tmpfs) in both programs. Inputs in data/; data/expected/stream_sweep.csv was written
+# by the program before sweeps streamed (`microimpact sweep stream_sweep.toml --out ...`).
+set(MI $<TARGET_FILE:microimpact>)
+set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+set(EXPECT_FAILURE ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
+set(HERE ${CMAKE_CURRENT_SOURCE_DIR})
+file(MAKE_DIRECTORY ${OUT})
+
+# ---- signals during `run --trace`: no trace, no temporary ---------------------------------
+# unnamed: the O_TMPFILE file, even SIGKILL leaves nothing; named: the fallback where the
+# filesystem refuses O_TMPFILE, forced by MICROIMPACT_NO_O_TMPFILE=1, removed by the handler.
+foreach(run unnamed:TERM unnamed:INT unnamed:KILL named:TERM named:INT named:HUP)
+  string(REPLACE ":" ";" run "${run}")
+  list(GET run 0 mode)
+  list(GET run 1 sig)
+  string(TOLOWER "${sig}" lower)
+  add_test(NAME files.kill_trace.${mode}_sig${lower}
+           COMMAND sh ${HERE}/kill_during_trace.sh ${MI} ${DATA}/long_trace.toml
+                     ${OUT}/kill_${mode}_${lower} ${sig} ${mode})
+endforeach()
+foreach(sig TERM INT)
+  string(TOLOWER "${sig}" lower)
+  add_test(NAME files.kill_reproduce_gnuplot.sig${lower}
+           COMMAND sh ${HERE}/kill_during_gnuplot.sh ${MI} ${DATA}/reproduce_cases ${OUT}/gnuplot_${lower} ${sig})
+endforeach()
+
+# ---- outputs replaced, links kept, a failed write leaves nothing, in both modes ------------
+foreach(mode unnamed named)
+  set(env "")
+  if(mode STREQUAL "named")
+    set(env MICROIMPACT_NO_O_TMPFILE=1)
+  endif()
+  add_test(NAME files.replace_output.${mode}
+           COMMAND ${CMAKE_COMMAND} -E env ${env} ${CMAKE_COMMAND} -DMI=${MI}
+                 -DCASE=${PROJECT_SOURCE_DIR}/tests/cli/data/tiny.toml -DDIR=${OUT}/replace_${mode}
+                 -P ${HERE}/replace_output.cmake)
+  add_test(NAME files.write_fails_halfway.${mode}
+           COMMAND ${CMAKE_COMMAND} -E env ${env} ${CMAKE_COMMAND} -DMI=${MI}
+                 -DCASE=${MICROIMPACT_CASES_DIR}/cor_elastic_d000.toml -DDIR=${OUT}/halfway_${mode}
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/write_fails_halfway.cmake)
+endforeach()
+
+# ---- streamed sweeps: the bytes written before streaming, for any --jobs -------------------
+foreach(jobs 1 3)
+  add_test(NAME files.sweep_streamed_as_before.jobs${jobs}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};sweep;stream_sweep.toml;--jobs;${jobs};--out;${OUT}/stream_${jobs}.csv"
+                 -DWORKDIR=${DATA} -DEXPECTED=${DATA}/expected/stream_sweep.csv -DOUT=${OUT}/stream_${jobs}.csv
+                 -P ${HERE}/same_as_file.cmake)
+endforeach()
+add_test(NAME files.sweep_streamed_as_before.stdout_jobs3
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};sweep;stream_sweep.toml;--jobs;3" -DWORKDIR=${DATA}
+                 -DEXPECTED=${DATA}/expected/stream_sweep.csv -P ${HERE}/same_as_file.cmake)
+
+# ---- --trace-every -------------------------------------------------------------------------
+add_test(NAME files.trace_every
+         COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${MICROIMPACT_CASES_DIR}/traj_pf500_d000_v1.toml
+                 -DDIR=${OUT}/trace_every -DN=7 -P ${HERE}/trace_every.cmake)
+add_test(NAME files.trace_every_zero
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};run;${DATA}/long_trace.toml;--trace;${OUT}/every0.csv;--trace-every;0"
+                 -DEXPECT_RC=2 "-DEXPECT_REGEX=^microimpact: error: --trace-every: must be an integer >= 1 \\(got 0\\)$"
+                 -DNO_FILES=${OUT}/every0.csv -P ${EXPECT_FAILURE})
+add_test(NAME files.trace_every_needs_trace
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};run;${DATA}/long_trace.toml;--trace-every;5" -DEXPECT_RC=2
+                   "-DEXPECT_REGEX=^microimpact: error: run: --trace-every requires --trace" -P ${EXPECT_FAILURE})
+
+# ---- write errors: exit status 2, the same one-line message in both programs ---------------
+set(full "/dev/full: cannot write: No space left on device$")
+set(tiny ${PROJECT_SOURCE_DIR}/tests/cli/data/tiny.toml)
+# fail_cleanly(<name> <program name> <no-file path or -> <command>...)
+function(fail_cleanly name program no_file)
+  if(no_file STREQUAL "-")
+    set(no_file "")
+  endif()
+  add_test(NAME files.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${ARGN}" -DEXPECT_RC=2
+                             "-DEXPECT_REGEX=^${program}: error: ${full}" -DNO_FILES=${no_file} -P ${EXPECT_FAILURE})
+endfunction()
+fail_cleanly(cpp_sweep_dev_full_streamed microimpact - ${MI} sweep ${DATA}/stream_sweep.toml --jobs 3 --out /dev/full)
+fail_cleanly(cpp_run_trace_dev_full microimpact ${OUT}/cpp_report.csv
+             ${MI} run ${tiny} --v0 1 --trace /dev/full --out ${OUT}/cpp_report.csv)
+fail_cleanly(cpp_run_report_dev_full microimpact ${OUT}/cpp_trace.csv
+             ${MI} run ${tiny} --v0 1 --trace ${OUT}/cpp_trace.csv --out /dev/full)
+set(f90_arg -)
+if(MICROIMPACT_WITH_FORTRAN)
+  set(F90 $<TARGET_FILE:microimpact_f90>)
+  set(f90_arg ${F90})
+  set(deck ${MICROIMPACT_DECKS_DIR}/cor_elastic_d000.nml)
+  set(traj ${MICROIMPACT_DECKS_DIR}/traj_pf500_d000_v1.nml)
+  fail_cleanly(fortran_sweep_dev_full microimpact_f90 - ${F90} sweep ${deck} /dev/full)
+  fail_cleanly(fortran_thresholds_dev_full microimpact_f90 - ${F90} thresholds ${deck} /dev/full)
+  fail_cleanly(fortran_run_trace_dev_full microimpact_f90 ${OUT}/f90_report.txt
+               ${F90} run ${traj} - ${OUT}/f90_report.txt /dev/full)
+  fail_cleanly(fortran_run_report_dev_full microimpact_f90 ${OUT}/f90_trace.txt
+               ${F90} run ${traj} - /dev/full ${OUT}/f90_trace.txt)
+endif()
+set(decks_dir -)
+if(DEFINED MICROIMPACT_DECKS_DIR)
+  set(decks_dir ${MICROIMPACT_DECKS_DIR})
+endif()
+add_test(NAME files.full_disk
+         COMMAND sh ${HERE}/full_disk.sh ${MI} ${f90_arg} ${MICROIMPACT_CASES_DIR} ${decks_dir}
+                             ${OUT}/full_disk)
+set_tests_properties(files.full_disk PROPERTIES SKIP_RETURN_CODE 77)
+
+get_property(_tests DIRECTORY PROPERTY TESTS)
+set_tests_properties(${_tests} PROPERTIES LABELS validity TIMEOUT 120)

@@ -1,0 +1,20 @@
+# A command run in WORKDIR must succeed and write exactly the bytes of EXPECTED: to OUT if
+# given (removed first), else to standard output.
+#   cmake -DCMD="prog;arg;..." -DWORKDIR=dir -DEXPECTED=file [-DOUT=file] -P same_as_file.cmake
+if(DEFINED OUT)
+  file(REMOVE "${OUT}")
+endif()
+execute_process(COMMAND ${CMD} WORKING_DIRECTORY ${WORKDIR} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc STREQUAL "0")
+  message(FATAL_ERROR "exit status ${rc}: ${err}")
+endif()
+if(DEFINED OUT)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUT}" "${EXPECTED}" RESULT_VARIABLE differ)
+else()
+  file(READ "${EXPECTED}" expected)
+  string(COMPARE NOTEQUAL "${out}" "${expected}" differ)
+endif()
+if(differ)
+  message(FATAL_ERROR "the output differs from ${EXPECTED}")
+endif()
+message(STATUS "same bytes as ${EXPECTED}")
