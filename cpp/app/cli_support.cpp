@@ -1,6 +1,5 @@
 #include "cli_support.hpp"
 
-#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>

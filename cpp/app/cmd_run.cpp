@@ -14,7 +14,6 @@
 #include "microimpact/core/reference_integrator.hpp"
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
-#include "microimpact/io/number_text.hpp"
 #include "microimpact/io/tables.hpp"
 
 namespace microimpact {
