@@ -7,8 +7,9 @@
 #   figures  the committed figure numbers are current
 #   install    cmake --install, then an external project builds and runs against it
 #   structure  the layers point down only; functions and files fit on a screen
-#   validity   (tests/guards) inputs that once gave impossible numbers, through both programs
-foreach(dir fortran compare unit cli xval figures install structure guards)
+#   validity   guards/: inputs that once gave impossible numbers, through both programs;
+#              files/: nothing left behind on signals; streamed sweeps; write errors
+foreach(dir fortran compare unit cli xval figures install structure guards files)
   if(dir STREQUAL "fortran" AND NOT MICROIMPACT_WITH_FORTRAN)
     continue()
   endif()

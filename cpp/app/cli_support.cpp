@@ -1,6 +1,5 @@
 #include "cli_support.hpp"
 
-#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -65,30 +64,32 @@ std::vector<double> prepare_sweep(const LoadedCase& lc) {
     return v0s;
 }
 
-std::vector<ImpactReport> sweep_with_progress(const LoadedCase& lc, const std::vector<double>& v0s, unsigned jobs,
-                                              ProgressDisplay& progress, const std::string& label) {
-    auto reports = run_sweep(lc.mat, v0s, lc.c.reference, jobs,
-                             [&](std::size_t done, std::size_t total) { progress.bar(label, done, total); });
+SweepSummary sweep_with_progress(const LoadedCase& lc, unsigned jobs, ProgressDisplay& progress,
+                                 const std::string& label, const ReportSink& sink) {
+    SweepSummary summary;
+    summary.points = static_cast<std::size_t>(lc.c.grid.n_points);
+    stream_sweep(
+        lc.mat, lc.c.grid, lc.c.reference, jobs,
+        [&](std::size_t i, const ImpactReport& r) {
+            if (r.outcome == Outcome::unfinished) ++summary.unfinished;
+            if (r.outcome == Outcome::failed && summary.failed++ == 0) summary.first_failed = r;
+            sink(i, r);
+        },
+        [&](std::size_t done, std::size_t total) { progress.bar(label, done, total); });
     progress.finish();
     // Unfinished impacts have no COR and are skipped by the threshold search: say so.
-    const auto unfinished = std::count_if(reports.begin(), reports.end(),
-                                          [](const ImpactReport& r) { return r.outcome == Outcome::unfinished; });
-    if (unfinished > 0)
-        warn(lc.path, fmt::format("{} of {} impacts unfinished within max_steps = {}", unfinished, reports.size(),
-                                  lc.c.reference.max_steps));
-    const auto failed = std::find_if(reports.begin(), reports.end(),
-                                     [](const ImpactReport& r) { return r.outcome == Outcome::failed; });
-    if (failed != reports.end())
-        warn(lc.path, fmt::format("{} of {} impacts failed (outcome failed, no COR); the first: {}",
-                                  std::count_if(failed, reports.end(),
-                                                [](const ImpactReport& r) { return r.outcome == Outcome::failed; }),
-                                  reports.size(), failure_text(*failed)));
-    return reports;
+    if (summary.unfinished > 0)
+        warn(lc.path, fmt::format("{} of {} impacts unfinished within max_steps = {}", summary.unfinished,
+                                  summary.points, lc.c.reference.max_steps));
+    if (summary.first_failed)
+        warn(lc.path, fmt::format("{} of {} impacts failed (outcome failed, no COR); the first: {}", summary.failed,
+                                  summary.points, failure_text(*summary.first_failed)));
+    return summary;
 }
 
-Thresholds locate_thresholds(const LoadedCase& lc, const std::vector<ImpactReport>& reports) {
+Thresholds locate_thresholds(const LoadedCase& lc, const std::vector<GridPoint>& points) {
     try {
-        return find_thresholds(lc.mat, lc.c.reference, reports);
+        return find_thresholds(lc.mat, lc.c.reference, points);
     } catch (const ThresholdSearchError& e) {
         if (e.impact.outcome == Outcome::failed)
             throw NumericalFailure(lc.path + ": threshold search: " + failure_text(e.impact));
@@ -101,6 +102,10 @@ void fail_on_numerical_failures(const LoadedCase& lc, const std::vector<ImpactRe
     for (const ImpactReport& r : reports)
         if (r.outcome == Outcome::failed)
             throw NumericalFailure(lc.path + ": " + failure_text(r));
+}
+
+void fail_on_numerical_failures(const LoadedCase& lc, const SweepSummary& summary) {
+    if (summary.first_failed) throw NumericalFailure(lc.path + ": " + failure_text(*summary.first_failed));
 }
 
 double parse_v0(const std::string& text) {

@@ -10,6 +10,7 @@
 #include "microimpact/core/case.hpp"
 #include "microimpact/core/impact_report.hpp"
 #include "microimpact/core/thresholds.hpp"
+#include "microimpact/core/sweep.hpp"
 #include "microimpact/kernels/material.hpp"
 #include "progress.hpp"
 
@@ -52,17 +53,25 @@ void prepare_impact(const LoadedCase& lc, double v0, std::string_view key);
 // (the guard at v_max); each kind of warning once.
 std::vector<double> prepare_sweep(const LoadedCase& lc);
 
-// The sweep over `v0s` with a progress bar named `label`; warns on stderr about unfinished
-// and failed impacts.
-std::vector<ImpactReport> sweep_with_progress(const LoadedCase& lc, const std::vector<double>& v0s, unsigned jobs,
-                                              ProgressDisplay& progress, const std::string& label);
+// What a sweep met that is not a result: unfinished and failed impacts.
+struct SweepSummary {
+    std::size_t points = 0, unfinished = 0, failed = 0;
+    std::optional<ImpactReport> first_failed;
+};
+
+// The sweep over the case's grid (checked by prepare_sweep) with a progress bar named
+// `label`, each report handed to `sink` in grid order as soon as it is ready (core
+// stream_sweep: nothing is kept here); warns on stderr about unfinished and failed impacts.
+SweepSummary sweep_with_progress(const LoadedCase& lc, unsigned jobs, ProgressDisplay& progress,
+                                 const std::string& label, const ReportSink& sink);
 
 // find_thresholds, with an impact of a bisection that ends unfinished (exit 1) or failed
 // (NumericalFailure, exit 3) named in the message.
-Thresholds locate_thresholds(const LoadedCase& lc, const std::vector<ImpactReport>& reports);
+Thresholds locate_thresholds(const LoadedCase& lc, const std::vector<GridPoint>& points);
 
-// Throws NumericalFailure when a report of `reports` failed (after the outputs are written).
+// Throws NumericalFailure when a report failed (after the outputs are written).
 void fail_on_numerical_failures(const LoadedCase& lc, const std::vector<ImpactReport>& reports);
+void fail_on_numerical_failures(const LoadedCase& lc, const SweepSummary& summary);
 
 // "microimpact: warning: PATH: TEXT" (and note) on stderr.
 void warn(const std::string& path, const std::string& text);

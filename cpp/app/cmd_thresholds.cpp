@@ -46,14 +46,18 @@ std::string human_thresholds(const Thresholds& th, const LoadedCase& lc) {
 int thresholds_command(const ThresholdsOptions& o) {
     const unsigned jobs = parse_jobs(o.jobs);
     const LoadedCase lc = load_case(o.case_path);
-    const std::vector<double> v0s = prepare_sweep(lc);
+    prepare_sweep(lc);
     ProgressDisplay progress;
     const std::string label = "thresholds " + case_name(o.case_path);
-    const std::vector<ImpactReport> reports = sweep_with_progress(lc, v0s, jobs, progress, label);
+    // What the search needs of each point, 16 bytes, not its report.
+    std::vector<GridPoint> points;
+    points.reserve(static_cast<std::size_t>(lc.c.grid.n_points));
+    const SweepSummary summary = sweep_with_progress(
+        lc, jobs, progress, label, [&](std::size_t, const ImpactReport& r) { points.push_back(grid_point(r)); });
     // A threshold never rests on a failed impact (docs/model.md section 6.2).
-    fail_on_numerical_failures(lc, reports);
+    fail_on_numerical_failures(lc, summary);
     progress.status(label + ": locating the thresholds by bisection ...");
-    const Thresholds th = locate_thresholds(lc, reports);
+    const Thresholds th = locate_thresholds(lc, points);
     progress.finish();
 
     const Provenance provenance{"thresholds", o.case_path, lc.c};

@@ -77,7 +77,7 @@ Curve compute_curve(const CaseFile& file, const Run& run) {
     });
     fail_on_numerical_failures(lc, curve.grid);  // no threshold rests on a failed impact
     run.progress.item_status(run.total, file.name + ": threshold search");
-    curve.thresholds = locate_thresholds(lc, curve.grid);
+    curve.thresholds = locate_thresholds(lc, grid_points(curve.grid));
     write_file_atomically(run.curves_dir / (file.name + ".thresholds.csv"), [&](std::ostream& out) {
         write_provenance(out, {"reproduce", lc.path, lc.c}, lc.mat);
         write_thresholds_csv(out, curve.thresholds);

@@ -1,11 +1,16 @@
 # Run a command that must fail cleanly: exit status EXPECT_RC, stderr matching EXPECT_REGEX
 # (one line), and no file left at each path of NO_FILES (a ;-list, removed before the run).
-#   cmake -DCMD="prog;arg;..." -DEXPECT_RC=2 -DEXPECT_REGEX=... -DNO_FILES=... -P expect_failure.cmake
+# ALLOW_WARNINGS: "prog: warning: ..." lines about the case may come before that line.
+#   cmake -DCMD="prog;arg;..." -DEXPECT_RC=2 -DEXPECT_REGEX=... -DNO_FILES=... [-DALLOW_WARNINGS=1] -P expect_failure.cmake
 foreach(f IN LISTS NO_FILES)
   file(REMOVE "${f}")
 endforeach()
 execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-string(STRIP "${err}" err_stripped)
+set(err_lines "${err}")
+if(ALLOW_WARNINGS)
+  string(REGEX REPLACE "[^\n]*: warning: [^\n]*\n" "" err_lines "${err}")
+endif()
+string(STRIP "${err_lines}" err_stripped)
 if(NOT rc STREQUAL "${EXPECT_RC}")
   message(FATAL_ERROR "exit status ${rc}, expected ${EXPECT_RC}\nstderr: ${err}\nstdout: ${out}")
 endif()

@@ -17,7 +17,7 @@ namespace {
 enum class Indicator { sticking, yield };
 
 // No outcome to bisect on (docs/model.md section 4.3).
-bool unknown(const ImpactReport& r) { return r.outcome == Outcome::unfinished || r.outcome == Outcome::failed; }
+bool unknown(Outcome o) { return o == Outcome::unfinished || o == Outcome::failed; }
 
 // Numbers in messages: 17 significant digits, or the shortest text that reads back.
 std::string scientific(double x) {
@@ -36,19 +36,21 @@ std::string shortest(double x) {
 struct Search {
     const ImpactFunction& impact;
     Indicator what;
-    const ImpactReport& end_a;
-    const ImpactReport& end_b;
+    const GridPoint& end_a;
+    const GridPoint& end_b;
     std::vector<std::pair<double, bool>> yielded_at;
     std::optional<ImpactReport> unknown_outcome;  // the first unfinished or failed impact
 
     double operator()(double v0) {
-        const ImpactReport rep = v0 == end_a.v0   ? end_a
-                                 : v0 == end_b.v0 ? end_b
-                                                  : impact(v0);
-        if (unknown(rep) && !unknown_outcome) unknown_outcome = rep;
-        yielded_at.emplace_back(v0, rep.hist.yielded);
-        const bool up = what == Indicator::yield ? rep.hist.yielded : rep.outcome == Outcome::rebound;
+        const GridPoint p = v0 == end_a.v0 ? end_a : v0 == end_b.v0 ? end_b : evaluate(v0);
+        yielded_at.emplace_back(v0, p.yielded);
+        const bool up = what == Indicator::yield ? p.yielded : p.outcome == Outcome::rebound;
         return up ? 1.0 : -1.0;
+    }
+    GridPoint evaluate(double v0) {
+        const ImpactReport rep = impact(v0);
+        if (unknown(rep.outcome) && !unknown_outcome) unknown_outcome = rep;
+        return grid_point(rep);
     }
     bool yielded(double v0) const {
         for (auto it = yielded_at.rbegin(); it != yielded_at.rend(); ++it)
@@ -66,7 +68,7 @@ double call_search(double v0, void* params) { return (*static_cast<Search*>(para
 
 // GSL's bisection on [a, b] until the bracket is below threshold_epsrel relative; the same
 // iteration as bisect() in legacy_fortran/core/sweep.f90.
-Bracket bisect(const ImpactFunction& impact, Indicator what, const ImpactReport& end_a, const ImpactReport& end_b) {
+Bracket bisect(const ImpactFunction& impact, Indicator what, const GridPoint& end_a, const GridPoint& end_b) {
     const double a = end_a.v0, b = end_b.v0;
     Search search{impact, what, end_a, end_b, {}, {}};
     gsl_function F{&call_search, &search};
@@ -97,28 +99,37 @@ Bracket bisect(const ImpactFunction& impact, Indicator what, const ImpactReport&
 
 }  // namespace
 
+GridPoint grid_point(const ImpactReport& report) { return {report.v0, report.outcome, report.hist.yielded}; }
+
+std::vector<GridPoint> grid_points(const std::vector<ImpactReport>& reports) {
+    std::vector<GridPoint> points;
+    points.reserve(reports.size());
+    for (const ImpactReport& r : reports) points.push_back(grid_point(r));
+    return points;
+}
+
 ThresholdSearchError::ThresholdSearchError(const ImpactReport& impact_)
     : std::runtime_error("threshold search: the impact at v0 = " + scientific(impact_.v0) + " m/s is " +
                          std::string(to_string(impact_.outcome))),
       impact(impact_) {}
 
-Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
-                           const std::vector<ImpactReport>& grid) {
+Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options, const std::vector<GridPoint>& grid) {
     return find_thresholds(mat, [&](double v0) { return simulate_impact(mat, v0, options); }, grid);
 }
 
 // Same decisions, in the same order, as find_thresholds in legacy_fortran/core/sweep.f90.
-Thresholds find_thresholds(const Material& mat, const ImpactFunction& impact, const std::vector<ImpactReport>& grid) {
+Thresholds find_thresholds(const Material& mat, const ImpactFunction& impact, const std::vector<GridPoint>& grid) {
     Thresholds th;
     if (!mat.elastic && !grid.empty()) {
         std::size_t first = 0;
-        while (first < grid.size() && !grid[first].hist.yielded) ++first;
+        while (first < grid.size() && !grid[first].yielded) ++first;
         if (first == 0) {
             const ImpactReport probe = impact(yield_probe_factor * grid[0].v0);
+            if (unknown(probe.outcome)) throw ThresholdSearchError(probe);
             if (probe.hist.yielded) {
                 th.yield_velocity = 0.0;
             } else {
-                const Bracket b = bisect(impact, Indicator::yield, probe, grid[0]);
+                const Bracket b = bisect(impact, Indicator::yield, grid_point(probe), grid[0]);
                 th.yield_velocity = 0.5 * (b.lo + b.hi);
             }
         } else if (first < grid.size()) {
@@ -128,7 +139,7 @@ Thresholds find_thresholds(const Material& mat, const ImpactFunction& impact, co
     }
     for (std::size_t i = 0; i + 1 < grid.size(); ++i) {
         const Outcome below = grid[i].outcome, above = grid[i + 1].outcome;
-        if (unknown(grid[i]) || unknown(grid[i + 1]) || below == above) continue;
+        if (unknown(below) || unknown(above) || below == above) continue;
         const Bracket b = bisect(impact, Indicator::sticking, grid[i], grid[i + 1]);
         // The yield point lies inside the final bracket: the outcome jumps with the yield
         // (the "tomas" pull-off jump), so report the yield velocity itself.

@@ -27,6 +27,16 @@ struct Thresholds {
     std::vector<StickingVelocity> sticking; // ascending
 };
 
+// What the search needs of one point of the sweep: a sweep of any size keeps these 16 bytes
+// per point, not its reports.
+struct GridPoint {
+    double v0;
+    Outcome outcome;
+    bool yielded;   // h_U > h_Y was reached
+};
+GridPoint grid_point(const ImpactReport& report);
+std::vector<GridPoint> grid_points(const std::vector<ImpactReport>& reports);
+
 // An impact of the search whose outcome is unknown (unfinished or failed): no threshold is
 // reported then.
 class ThresholdSearchError : public std::runtime_error {
@@ -35,15 +45,15 @@ public:
     ImpactReport impact;
 };
 
-// `grid` holds the reports of the sweep, in grid order; pairs of neighbours with an
+// `grid` holds the points of the sweep, in grid order; pairs of neighbours with an
 // unfinished or failed end are skipped. Throws ThresholdSearchError when an impact of a
 // bisection ends unfinished or failed (docs/model.md section 6.2).
 Thresholds find_thresholds(const Material& mat, const ReferenceOptions& options,
-                           const std::vector<ImpactReport>& grid);
+                           const std::vector<GridPoint>& grid);
 
 // The same decisions with another integrator: `impact(v0)` gives the report at v0 (e.g. the
 // adaptive mode, for the scatter of thresholds over many samples).
 using ImpactFunction = std::function<ImpactReport(double v0)>;
-Thresholds find_thresholds(const Material& mat, const ImpactFunction& impact, const std::vector<ImpactReport>& grid);
+Thresholds find_thresholds(const Material& mat, const ImpactFunction& impact, const std::vector<GridPoint>& grid);
 
 }  // namespace microimpact

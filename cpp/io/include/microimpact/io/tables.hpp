@@ -30,8 +30,11 @@ struct Provenance {
 // `# input: KEY[UNIT] = VALUE` for every key, then the derived constants.
 void write_provenance(std::ostream& out, const Provenance& p, const Material& mat);
 
-// Impact table (sweep and run), header line with units, one row per report.
+// Impact table (sweep and run), header line with units, one row per report; the header and
+// the rows also one by one, for a sweep that streams its rows.
 void write_impact_csv(std::ostream& out, const std::vector<ImpactReport>& reports);
+void write_impact_header(std::ostream& out);
+void write_impact_row(std::ostream& out, const ImpactReport& r);
 void write_thresholds_csv(std::ostream& out, const Thresholds& th);
 
 // A trace sink writing rows of the trajectory table (header written on construction).
