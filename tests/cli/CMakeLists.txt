@@ -29,22 +29,23 @@ function(cli_output)
                    ${file_args} -P ${EXPECT_OUTPUT})
 endfunction()
 
-# ---- case files that are not valid TOML case files -------------------------------------
+# ---- case files that are not in the case-file language (docs/model.md section 1.3) -----
 # name | the message (after "microimpact: error: ")
 set(bad_files
   "unknown_key|.*unknown_key.toml:2:1: radius_um: unknown key \\(expected one of: radius, mass, "
-  "wrong_type|.*wrong_type.toml:2:1: radius: expected a number, got a string$"
-  "real_for_integer|.*real_for_integer.toml:2:1: n_points: expected an integer, got a floating-point number$"
-  "syntax_error|.*syntax_error.toml:2:[0-9]+: TOML syntax error: "
-  "duplicate_key|.*duplicate_key.toml:3:[0-9]+: TOML syntax error: .*'radius'"
-  "table|.*table.toml:2:[0-9]+: particle: a table is not allowed"
-  "array|.*array.toml:1:1: yield_strength: an array is not allowed"
-  "binary_junk|.*binary_junk.toml:1:[0-9]+: non-ASCII character \\(case files are ASCII"
+  "wrong_type|.*wrong_type.toml:2:10: radius: expected a number, got a string$"
+  "real_for_integer|.*real_for_integer.toml:2:12: n_points: expected an integer, got a floating-point number$"
+  "syntax_error|.*syntax_error.toml:2:17: radius: unexpected text after the value$"
+  "duplicate_key|.*duplicate_key.toml:3:1: radius: duplicate key, first set at line 1$"
+  "table|.*table.toml:2:1: table headers are not allowed \\(a case file holds `key = value` lines only\\)$"
+  "array|.*array.toml:1:18: yield_strength: arrays are not allowed"
+  "binary_junk|.*binary_junk.toml:1:1: control character .x7f"
   # Found by fuzz/fuzz_case_reader: a debug assertion and undefined behaviour in toml++ 3.3.
-  "fuzz_bracket_equals|.*fuzz_bracket_equals.toml:1:2: TOML syntax error: "
+  # The lexer refuses them before toml++ sees them.
+  "fuzz_bracket_equals|.*fuzz_bracket_equals.toml:1:1: table headers are not allowed"
   "fuzz_non_ascii_value|.*fuzz_non_ascii_value.toml:1:10: non-ASCII character \\(case files are ASCII"
-  "fuzz_hash_in_string|.*fuzz_hash_in_string.toml:2:61: multi-line strings are not allowed"
-  "fuzz_multiline_string|.*fuzz_multiline_string.toml:1:1: multi-line strings are not allowed")
+  "fuzz_hash_in_string|.*fuzz_hash_in_string.toml:2:42: non-ASCII character \\(case files are ASCII"
+  "fuzz_multiline_string|.*fuzz_multiline_string.toml:1:23: non-ASCII character \\(case files are ASCII")
 foreach(entry IN LISTS bad_files)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
@@ -52,6 +53,7 @@ foreach(entry IN LISTS bad_files)
   cli_failure(NAME bad_file.${name} REGEX "${regex}" NO_FILE ${OUT}/bad_${name}.csv
               COMMAND sweep ${DATA}/${name}.toml --out ${OUT}/bad_${name}.csv)
 endforeach()
+
 cli_failure(NAME missing_case_file REGEX ".*no_such_case.toml: cannot open: No such file or directory$"
             NO_FILE ${OUT}/missing.csv COMMAND sweep ${DATA}/no_such_case.toml --out ${OUT}/missing.csv)
 cli_failure(NAME case_file_is_directory REGEX ".*data: cannot open: is a directory$"
@@ -175,9 +177,9 @@ cli_failure(NAME jobs_negative REGEX "--jobs: must be an integer from 0 \\(all c
 cli_failure(NAME jobs_not_a_number REGEX "sweep: .*--jobs" COMMAND sweep ${tiny} --jobs many)
 
 # ---- inputs that must not hang or crash ----------------------------------------------
-cli_failure(NAME truncated_number REGEX ".*truncated_number.toml:2:[0-9]+: TOML syntax error: .*floating-point"
+cli_failure(NAME truncated_number REGEX ".*truncated_number.toml:2:13: radius: an exponent needs digits \\(1e-6, not 1e\\)$"
             COMMAND run ${DATA}/truncated_number.toml --v0 1)
-cli_failure(NAME truncated_string REGEX ".*truncated_string.toml:3:[0-9]+: TOML syntax error: .*string"
+cli_failure(NAME truncated_string REGEX ".*truncated_string.toml:3:16: adhesion_law: unterminated string \\(the closing \" must be on the same line\\)$"
             COMMAND run ${DATA}/truncated_string.toml --v0 1)
 cli_failure(NAME case_is_dev_zero REGEX "/dev/zero: cannot read: larger than [0-9]+ bytes, not a case file$"
             COMMAND run /dev/zero --v0 1)

@@ -1,5 +1,5 @@
-// Case files: flat TOML with the keys of docs/model.md section 1.1 (cases/*.toml, or any file
-// a user writes the same way); absent keys take their defaults.
+// Case files (docs/model.md section 1.3): `key = value` lines with the keys of section 1.1
+// (cases/*.toml, or any file a user writes the same way); absent keys take their defaults.
 #pragma once
 
 #include <stdexcept>
@@ -17,11 +17,24 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-// Parse and validate TOML text; `source` names the file in messages. Throws InputError.
-Case parse_case(std::string_view toml_text, const std::string& source);
+// A case file in the language whose value breaks a rule of docs/model.md section 1.4 (or names
+// no adhesion law): the message is "FILE: KEY: description", the same as the Fortran
+// reference's. The deck converter does not check values; the Fortran does.
+class CaseValueError : public InputError {
+public:
+    using InputError::InputError;
+};
 
-// Read and validate a case file. Throws InputError (unreadable file, bad TOML, unknown key,
-// wrong type, bad value), the message naming the file and the key.
+// Parse and validate a case file's text; `source` names the file in messages. Throws
+// InputError (CaseValueError for a value), or std::logic_error if toml++ reads the text
+// otherwise than the lexer (an internal error).
+Case parse_case(std::string_view text, const std::string& source);
+
+// The text of a case file, at most 1 MiB. Throws InputError (cannot open, is a directory,
+// too large), the message naming the file.
+std::string read_case_text(const std::string& path);
+
+// Read and validate a case file: read_case_text, then parse_case.
 Case read_case_file(const std::string& path);
 
 }  // namespace microimpact

@@ -1,0 +1,16 @@
+// The Fortran reference's input: the namelist deck `&case ... /` of a case file
+// (docs/model.md section 1.3), for `microimpact deck` and the build's decks.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace microimpact {
+
+// The deck of a case file's text: the same keys and value texts, one per line, nothing
+// computed. The same checks as parse_case up to the types (case_settings), so that a file the
+// converter refuses the reader refuses with the same message; values are the Fortran's to
+// check. Throws InputError, or std::logic_error for an internal error.
+std::string case_to_deck(std::string_view text, const std::string& source);
+
+}  // namespace microimpact

@@ -1,0 +1,66 @@
+// The case-file language (docs/model.md section 1.3): the one lexer through which both the C++
+// reader (case_file.hpp) and the Fortran deck converter (case_deck.hpp) read a case file, so
+// that they accept the same files and refuse the others with the same message.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "microimpact/core/case_keys.hpp"
+#include "microimpact/io/case_file.hpp"
+
+namespace microimpact {
+
+// The longest value text, a number or a string between its quotes: the Fortran reference holds
+// strings in character(len=64) (legacy_fortran/io/case_input.f90) and would cut a longer one;
+// toml++ refuses numbers of more than 128 characters.
+inline constexpr std::size_t max_value_length = 64;
+
+enum class ValueType { integer, real, string };
+
+// One value, as written and as read.
+struct CaseValue {
+    ValueType type = ValueType::integer;
+    std::string text;          // as written; a string without its quotes
+    std::int64_t integer = 0;  // an integer's value
+    double real = 0.0;         // a real's value, or an integer's text read as a double (-0 is -0.0)
+};
+
+// One `key = value` line. Columns count bytes from 1, tabs as one.
+struct CaseEntry {
+    std::string key;
+    CaseValue value;
+    std::size_t line = 0;
+    std::size_t key_column = 0;
+    std::size_t value_column = 0;
+};
+
+// Every entry of a case file, in file order. Throws InputError "SOURCE:LINE:COLUMN: what" for
+// the first line that is not a blank line, a comment or a `key = value` line of the language,
+// and for a key set twice.
+std::vector<CaseEntry> lex_case(std::string_view text, const std::string& source);
+
+// An entry together with the key of case_keys() it sets; its value has a type the key takes.
+struct CaseSetting {
+    const CaseKey* key = nullptr;
+    CaseEntry entry;
+};
+
+// lex_case, then, in file order, each key looked up in case_keys() and its value's type checked
+// (InputError "SOURCE:LINE:COLUMN: KEY: what"). toml++ reads the same text as a second opinion:
+// it must find the same keys and values, otherwise std::logic_error (an internal error).
+std::vector<CaseSetting> case_settings(std::string_view text, const std::string& source);
+
+// toml++ as a second opinion on what lex_case accepted: it must read `text` as a table of exactly
+// these keys with the same values (NaN's sign aside: toml++ 3.3 reads -nan as +nan). Throws
+// std::logic_error, an internal error, otherwise. case_settings calls it.
+void confirm_with_toml(std::string_view text, const std::vector<CaseEntry>& entries, const std::string& source);
+
+// User text echoed in a message stays on one line and readable: control bytes and non-ASCII
+// bytes become \xNN.
+std::string printable(std::string_view text);
+
+}  // namespace microimpact

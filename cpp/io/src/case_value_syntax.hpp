@@ -1,0 +1,29 @@
+// The values of the case-file language (docs/model.md section 1.3): decimal integers, TOML
+// floats and basic strings without escapes. Internal to the lexer (case_syntax.cpp).
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include "microimpact/io/case_syntax.hpp"
+
+namespace microimpact::case_syntax {
+
+// Where a piece of text is, for messages "SOURCE:LINE:COLUMN: KEY: what".
+struct Place {
+    const std::string& source;
+    std::size_t line;
+    std::size_t column;   // of the text's first byte
+    std::string_view key; // empty before the key is known
+};
+
+// Throws InputError naming the place `offset` bytes after `at`.
+[[noreturn]] void refuse(const Place& at, std::size_t offset, std::string_view what);
+
+// The value at the start of `rest` (the rest of the line from the value's first byte) and the
+// number of bytes it takes. Throws InputError for anything that is not a value of the language.
+std::pair<CaseValue, std::size_t> lex_value(std::string_view rest, const Place& at);
+
+}  // namespace microimpact::case_syntax
