@@ -8,6 +8,8 @@ add_executable(microimpact
   cmd_sweep.cpp
   cmd_thresholds.cpp
   cmd_reproduce.cpp
+  cmd_check.cpp
+  cmd_deck.cpp
   reproduce.cpp
   thresholds_summary.cpp
   paper_figures.cpp

@@ -17,5 +17,7 @@ Command add_run_command(CLI::App& parent);
 Command add_sweep_command(CLI::App& parent);
 Command add_thresholds_command(CLI::App& parent);
 Command add_reproduce_command(CLI::App& parent);
+Command add_check_command(CLI::App& parent);
+Command add_deck_command(CLI::App& parent);
 
 }  // namespace microimpact

@@ -3,6 +3,7 @@
 !   microimpact_f90 sweep      DECK OUT          COR curve over the deck's velocity grid
 !   microimpact_f90 thresholds DECK OUT          critical sticking and yield velocities
 !   microimpact_f90 run        DECK V0 OUT [TRACE]   one impact (V0 = - takes the deck's v0)
+!   microimpact_f90 check      DECK              is the deck valid? (no simulation)
 !
 ! DECK is a namelist file with one group &case (the case keys of docs/model.md). Output is
 ! formatted text (docs/formats.md). Bad input: one line on stderr naming the problem, exit
@@ -24,8 +25,7 @@ program microimpact_f90
   use output_files, only: open_output, close_output, delete_file
   implicit none
 
-  interface
-    ! C's exit(): ends with a status and no "STOP n" banner on stderr.
+  interface  ! C's exit(): ends with a status and no "STOP n" banner on stderr.
     subroutine c_exit(status) bind(c, name='exit')
       import :: c_int
       integer(c_int), value :: status
@@ -47,12 +47,14 @@ program microimpact_f90
     call sweep_mode()
   case ('run')
     call run_mode()
+  case ('check')
+    call check_mode()
   end select
   call c_exit(0_c_int)
 
 contains
 
-  ! MODE DECK OUT, or run DECK V0 OUT [TRACE]; --help prints the usage.
+  ! MODE DECK OUT, run DECK V0 OUT [TRACE] or check DECK; --help prints the usage.
   subroutine parse_arguments()
     integer :: nargs
     deck = ''
@@ -77,8 +79,11 @@ contains
       v0_text = argument(3)
       out_path = argument(4)
       if (nargs == 5) trace_path = argument(5)
+    case ('check')
+      if (nargs /= 2) call fail('check: expected DECK; try: microimpact_f90 --help')
+      deck = argument(2)
     case default
-      call fail('unknown mode "'//mode//'" (expected sweep, thresholds or run)')
+      call fail('unknown mode "'//mode//'" (expected sweep, thresholds, run or check)')
     end select
   end subroutine parse_arguments
 
@@ -97,6 +102,12 @@ contains
     call check_velocity(mat, key, v0, err)
     if (err%failed) call fail(error_text(deck, err))
   end subroutine check_velocity_checked
+
+  subroutine check_mode()
+    call check_velocity_checked('v_max', c%grid%v_max)
+    if (c%has_v0) call check_velocity_checked('v0', c%v0)
+    write(output_unit, '(a)') 'valid'
+  end subroutine check_mode
 
   ! sweep and thresholds: the COR curve over the grid, and its thresholds.
   subroutine sweep_mode()
@@ -203,15 +214,19 @@ contains
       'usage: microimpact_f90 sweep      DECK OUT', &
       '       microimpact_f90 thresholds DECK OUT', &
       '       microimpact_f90 run        DECK V0 OUT [TRACE]', &
+      '       microimpact_f90 check      DECK', &
       '', &
       'The legacy Fortran reference of microimpact (docs/model.md). DECK is a namelist file', &
       'with one group &case holding any of the case keys of docs/model.md (absent keys', &
-      'take their defaults); cases/*.toml are turned into decks by cmake/toml_to_namelist.cmake.', &
+      'take their defaults); `microimpact deck CASE --out DECK` turns a case file into one', &
+      '(the build does it for cases/*.toml: build/decks/*.nml).', &
       '', &
       '  sweep       one impact per velocity of the grid v_min..v_max (n_points, log-spaced)', &
       '  thresholds  critical sticking velocities and the yield velocity of that curve', &
       '  run         one impact at V0 m/s (V0 = - takes v0 from the deck); TRACE, if given,', &
       '              receives every step: step t h v F F_d branch', &
+      '  check       read and validate DECK, derive the constants, apply the overlap guard to', &
+      '              v_max and v0 (if set); print valid. No simulation, no output file', &
       '', &
       'Output: formatted text, every real in ES25.17E3, null for a missing value.', &
       'Exit status: 0 success, 2 bad input or unwritable output (one line on stderr).'

@@ -110,6 +110,31 @@ if(MICROIMPACT_WITH_FORTRAN)
   endforeach()
 endif()
 
+# ---- check and deck: a verdict without simulating; the Fortran's deck of a case file ------
+cli_output(NAME check_valid REGEX "^valid\n$" COMMAND check ${MICROIMPACT_CASES_DIR}/traj_pf500_d000_v1.toml)
+cli_failure(NAME check_v0_guard REGEX ".*v0_absurd.toml: v0: an impact at 1000000\\.0000000000 m/s would overlap"
+            COMMAND check ${DATA}/v0_absurd.toml)
+cli_failure(NAME check_v_max_guard REGEX ".*v_max_absurd.toml: v_max: an impact at 1000000\\.0000000000 m/s"
+            COMMAND check ${DATA}/invalid/v_max_absurd.toml)
+cli_output(NAME deck_to_stdout
+           REGEX "^! generated from [^\n]*cor_pf500_d035.toml by microimpact deck. do not edit\n&case\n  yield_strength = 500e6\n  damping = 0\\.35\n/\n$"
+           COMMAND deck ${MICROIMPACT_CASES_DIR}/cor_pf500_d035.toml)
+# The value texts as written, nothing computed (gfortran reads each form as the C++ does).
+cli_output(NAME deck_copies_value_texts FILE ${OUT}/signs_and_exponents.nml
+           FILE_REGEX "\n&case\n  damping = \\+0\\.15\n  n_points = \\+12\n  yield_strength = \\+5E\\+08\n  radius = 6e-07\n  max_steps = 9223372036854775807\n/\n$"
+           COMMAND deck ${DATA}/language/signs_and_exponents.toml --out ${OUT}/signs_and_exponents.nml)
+cli_output(NAME deck_copies_strings FILE ${OUT}/namelist_characters.nml
+           FILE_REGEX "\n  adhesion_law = \"a/b&c!d,e.f'g\\$h\"\n/\n$"
+           COMMAND deck ${DATA}/language/namelist_characters_in_string.toml --out ${OUT}/namelist_characters.nml)
+# Values are the Fortran's to check: a negative radius makes a deck.
+cli_output(NAME deck_does_not_check_values REGEX "\n  radius = -1e-6\n/\n$"
+           COMMAND deck ${DATA}/invalid/radius_negative.toml)
+cli_failure(NAME deck_refuses_what_the_reader_refuses
+            REGEX ".*hex_integer.toml:2:12: n_points: hexadecimal integers \\(0x\\) are not allowed"
+            NO_FILE ${OUT}/hex_integer.nml COMMAND deck ${DATA}/language/hex_integer.toml --out ${OUT}/hex_integer.nml)
+cli_failure(NAME deck_out_missing_directory REGEX ".*/no_such_dir/x.nml: cannot write: directory "
+            NO_FILE ${OUT}/no_such_dir/x.nml COMMAND deck ${DATA}/tiny.toml --out ${OUT}/no_such_dir/x.nml)
+
 # ---- valid case files ----------------------------------------------------------------
 cli_output(NAME empty_case_runs REGEX "\"outcome\": \"rebound\""
            COMMAND run ${DATA}/empty.toml --v0 1 --json)
@@ -143,7 +168,7 @@ add_test(NAME cli.sweep_jobs_do_not_change_results
 # ---- the command line itself ---------------------------------------------------------
 cli_output(NAME help REGEX "Subcommands:\n +run +[^\n]+\n +sweep +[^\n]+\n +thresholds +[^\n]+\n +reproduce +.*docs/"
            COMMAND --help)
-foreach(sub run sweep thresholds reproduce)
+foreach(sub run sweep thresholds reproduce check deck)
   cli_output(NAME help_${sub} REGEX "Usage: microimpact ${sub} .*Exit status" COMMAND ${sub} --help)
 endforeach()
 cli_output(NAME version REGEX "^microimpact ${PROJECT_VERSION}\n$" COMMAND --version)

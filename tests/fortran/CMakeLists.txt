@@ -10,6 +10,9 @@ foreach(case_file IN LISTS MICROIMPACT_COR_CASES)
            COMMAND ${F90} sweep ${MICROIMPACT_DECKS_DIR}/${name}.nml ${OUT}/${name}.txt)
   set_tests_properties(fortran.sweep.${name} PROPERTIES LABELS "fortran")
 endforeach()
+# check: valid, printed, no simulation (validity.* run it on every case file's deck).
+add_test(NAME fortran.check.cor_pf500_d035 COMMAND ${F90} check ${MICROIMPACT_DECKS_DIR}/cor_pf500_d035.nml)
+set_tests_properties(fortran.check.cor_pf500_d035 PROPERTIES LABELS "fortran" PASS_REGULAR_EXPRESSION "^valid\n$")
 foreach(case_file IN LISTS MICROIMPACT_TRAJ_CASES)
   get_filename_component(name ${case_file} NAME_WE)
   add_test(NAME fortran.run.${name}
@@ -72,6 +75,7 @@ fortran_bad_cli(unknown_mode "unknown mode \"sweeep\"" sweeep ${good_deck} ${OUT
 fortran_bad_cli(v0_not_a_number "V0: not a number: \"fast\"" run ${good_deck} fast ${OUT}/x.txt)
 fortran_bad_cli(v0_negative "V0: must be a finite number > 0" run ${good_deck} -1 ${OUT}/x.txt)
 fortran_bad_cli(v0_absent_from_deck "v0: not set in the deck" run ${good_deck} - ${OUT}/x.txt)
+fortran_bad_cli(check_arguments "check: expected DECK" check ${good_deck} ${OUT}/x.txt)
 fortran_bad_cli(missing_deck "no_such.nml: cannot open" sweep ${OUT}/no_such.nml ${OUT}/x.txt)
 fortran_bad_cli(unwritable_output "no_such_dir/x.txt: cannot write" sweep ${good_deck} ${OUT}/no_such_dir/x.txt)
 # Not tested: a write error after a successful open (disk full). libgfortran does not report

@@ -1,0 +1,45 @@
+// microimpact deck: the Fortran reference's namelist deck of a case file.
+#include <memory>
+#include <string>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "microimpact/io/atomic_file.hpp"
+#include "microimpact/io/case_deck.hpp"
+#include "microimpact/io/case_file.hpp"
+
+namespace microimpact {
+namespace {
+
+struct DeckOptions {
+    std::string case_path;
+    std::string out_path;
+};
+
+int deck_command(const DeckOptions& o) {
+    const std::string deck = case_to_deck(read_case_text(o.case_path), o.case_path);
+    if (o.out_path.empty())
+        write_stdout(deck);
+    else
+        write_file_atomically(o.out_path, [&](std::ostream& out) { out << deck; });
+    return 0;
+}
+
+}  // namespace
+
+Command add_deck_command(CLI::App& parent) {
+    auto o = std::make_shared<DeckOptions>();
+    CLI::App* cmd = parent.add_subcommand("deck", "the Fortran reference's namelist deck of a case file");
+    cmd->footer(help_footer(
+        "Turns CASE into the namelist deck `&case ... /` that microimpact_f90 reads: the same keys\n"
+        "and value texts, one per line, nothing computed (docs/model.md section 1.3). The file is\n"
+        "read by the same lexer and key table as every other subcommand, and refused with the same\n"
+        "message; values are not checked here (microimpact_f90 checks them, as `check` does).\n"
+        "Example: microimpact deck cases/cor_pf500_d035.toml --out cor_pf500_d035.nml"));
+    cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
+    cmd->add_option("--out", o->out_path, "write the deck to FILE, whole or not at all (default: stdout)")
+        ->type_name("FILE");
+    return {cmd, [o] { return deck_command(*o); }};
+}
+
+}  // namespace microimpact
