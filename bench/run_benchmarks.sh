@@ -44,7 +44,7 @@ echo
 echo "## 3. C++ against Fortran, same sweep (p_f = 500 MPa, alpha_d = 0.35, 1200 points)"
 sed 's/^#.*//' "$root/cases/cor_pf500_d035.toml" > "$work/long.toml"
 echo "n_points = 1200" >> "$work/long.toml"
-cmake -DIN="$work/long.toml" -DOUT="$work/long.nml" -P "$root/cmake/toml_to_namelist.cmake"
+"$bin/microimpact" deck "$work/long.toml" --out "$work/long.nml"
 if [[ -x $bin/microimpact_f90 ]]; then
   tf=$(best_of 5 "$bin/microimpact_f90" sweep "$work/long.nml" "$work/long.txt")
   tc=$(best_of 5 "$bin/microimpact" sweep "$work/long.toml" --jobs 1 --out "$work/long.csv")

@@ -19,16 +19,19 @@ set_target_properties(microimpact_f90 PROPERTIES
   Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/modules
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-# Namelist decks generated from cases/*.toml, one per case, at build time.
+# Namelist decks generated from cases/*.toml, one per case, at build time, by the C++
+# program's converter (`microimpact deck`, docs/model.md section 1.3): the same lexer and key
+# table as the C++ reader, so a deck exists only for a file the reader accepts as far as its
+# syntax, keys and types go.
 set(MICROIMPACT_DECKS_DIR ${CMAKE_BINARY_DIR}/decks CACHE INTERNAL "")
+file(MAKE_DIRECTORY ${MICROIMPACT_DECKS_DIR})
 set(_decks "")
 foreach(case_file IN LISTS MICROIMPACT_COR_CASES MICROIMPACT_TRAJ_CASES)
   get_filename_component(name ${case_file} NAME_WE)
   set(deck ${MICROIMPACT_DECKS_DIR}/${name}.nml)
   add_custom_command(OUTPUT ${deck}
-    COMMAND ${CMAKE_COMMAND} -DIN=${case_file} -DOUT=${deck}
-            -P ${PROJECT_SOURCE_DIR}/cmake/toml_to_namelist.cmake
-    DEPENDS ${case_file} ${PROJECT_SOURCE_DIR}/cmake/toml_to_namelist.cmake
+    COMMAND $<TARGET_FILE:microimpact> deck ${case_file} --out ${deck}
+    DEPENDS ${case_file} microimpact
     COMMENT "Namelist deck ${name}.nml" VERBATIM)
   list(APPEND _decks ${deck})
 endforeach()

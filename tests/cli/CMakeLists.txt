@@ -105,7 +105,6 @@ if(MICROIMPACT_WITH_FORTRAN)
     add_test(NAME cli.same_message_as_fortran.${name}
              COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DF90=$<TARGET_FILE:microimpact_f90>
                      -DCASE=${DATA}/invalid/${name}.toml -DWORK=${OUT}/same_message
-                     -DTOML2NML=${PROJECT_SOURCE_DIR}/cmake/toml_to_namelist.cmake
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/same_message.cmake)
   endforeach()
 endif()

@@ -1,12 +1,12 @@
 # A bad case file is rejected by both programs with the same message: the C++ reads the
-# TOML file, the Fortran the namelist deck generated from it; both must exit with status 2
-# and, after "<program>: error: <file>: ", print the same text.
-#   cmake -DMI=microimpact -DF90=microimpact_f90 -DCASE=x.toml -DWORK=dir -DTOML2NML=... -P same_message.cmake
+# case file, the Fortran the namelist deck made from it by `microimpact deck`; both must exit
+# with status 2 and, after "<program>: error: <file>: ", print the same text.
+#   cmake -DMI=microimpact -DF90=microimpact_f90 -DCASE=x.toml -DWORK=dir -P same_message.cmake
 get_filename_component(name "${CASE}" NAME_WE)
 set(deck "${WORK}/${name}.nml")
-execute_process(COMMAND ${CMAKE_COMMAND} -DIN=${CASE} -DOUT=${deck} -P ${TOML2NML} RESULT_VARIABLE rc)
+execute_process(COMMAND ${MI} deck ${CASE} --out ${deck} RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc STREQUAL "0")
-  message(FATAL_ERROR "cannot make the deck ${deck}")
+  message(FATAL_ERROR "cannot make the deck ${deck}: ${err}")
 endif()
 execute_process(COMMAND ${F90} sweep ${deck} ${WORK}/${name}.txt RESULT_VARIABLE rc_f ERROR_VARIABLE err_f)
 execute_process(COMMAND ${MI} sweep ${CASE} --out ${WORK}/${name}.csv RESULT_VARIABLE rc_c ERROR_VARIABLE err_c)
