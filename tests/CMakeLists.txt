@@ -4,10 +4,12 @@
 #   unit     Boost.Test unit and physics tests of the C++ library
 #   cli      the microimpact command line: outputs, errors, exit statuses
 #   xval     cross-validation C++ against Fortran on every paper curve (strict tier)
+#   validity   every case file of the tests and cases/: the reader, the deck converter and the
+#              Fortran reference give the same verdict and message
 #   figures  the committed figure numbers are current
 #   install    cmake --install, then an external project builds and runs against it
 #   structure  the layers point down only; functions and files fit on a screen
-foreach(dir fortran compare unit cli xval figures install structure)
+foreach(dir fortran compare unit cli xval validity figures install structure)
   if(dir STREQUAL "fortran" AND NOT MICROIMPACT_WITH_FORTRAN)
     continue()
   endif()

@@ -54,6 +54,84 @@ foreach(entry IN LISTS bad_files)
               COMMAND sweep ${DATA}/${name}.toml --out ${OUT}/bad_${name}.csv)
 endforeach()
 
+# ---- the language at its edges (data/language/): every form that TOML or a Fortran namelist
+# reads and the language does not has a message of its own; values at the edges of what both
+# programs read alike are value errors with the same text (the numbers are the g0 text of the
+# double read). Each file is also a validity.* test: the reader, the converter and the Fortran
+# agree on it. (No semicolon or closing bracket in an entry: "." stands for them.)
+set(language_refused
+  "hex_integer|:2:12: n_points: hexadecimal integers \\(0x\\) are not allowed: write the number in decimal$"
+  "octal_integer|:2:12: n_points: octal integers \\(0o\\) are not allowed: write the number in decimal$"
+  "binary_integer|:2:12: n_points: binary integers \\(0b\\) are not allowed: write the number in decimal$"
+  "digit_separator|:2:13: n_points: digit separators \\(_\\) are not allowed in a number$"
+  "leading_zeros|:2:12: n_points: leading zeros are not allowed in a number$"
+  "integer_too_large|:2:13: max_steps: integer out of the 64-bit range \\(-9223372036854775808 to 9223372036854775807\\)$"
+  "integer_most_negative|: n_hertz: must be an integer >= 50 \\(got -9223372036854775808\\): fewer steps"
+  "integer_negative_zero|: mass: must be a finite number > 0 \\(got -0\\.0000000000000000\\)$"
+  "capitalised_inf|:2:18: yield_strength: infinity and NaN are written inf and nan, in lower case$"
+  "capitalised_nan|:2:11: damping: infinity and NaN are written inf and nan, in lower case$"
+  "plus_inf|: yield_strength: must be a finite number > 0 \\(got Inf\\)$"
+  "minus_nan|: damping: must be a finite number >= 0 \\(got NaN\\)$"
+  "plus_nan|: hamaker: must be a finite number >= 0 \\(got NaN\\)$"
+  "float_overflow|:2:18: yield_strength: beyond the range of a double \\(the largest is 1\\.7976931348623157e308\\)$"
+  "float_underflow|:2:11: hamaker: too small for a double: it would round to 0 \\(the smallest is 4\\.9e-324\\)$"
+  "below_half_smallest_subnormal|:2:11: hamaker: too small for a double: it would round to 0"
+  "above_half_smallest_subnormal|: hamaker: must be a finite number >= 0 \\(got -0\\.49406564584124654E-323\\)$"
+  "smallest_subnormal|: hamaker: must be a finite number >= 0 \\(got -0\\.49406564584124654E-323\\)$"
+  "subnormal|: hamaker: must be a finite number >= 0 \\(got -0\\.99998886718268301E-320\\)$"
+  "largest_double|: young: must be a finite number > 0 \\(got -0\\.17976931348623157E\\+309\\)$"
+  "long_mantissa|: radius: must be a finite number > 0 \\(got -0\\.59999999999999997E-6\\)$"
+  "mantissa_near_halfway|: radius: must be a finite number > 0 \\(got -0\\.60000000000000008E-6\\)$"
+  "number_too_long|:2:10: radius: a number of more than 64 characters$"
+  "leading_dot|:2:11: damping: a number needs a digit before the decimal point \\(0\\.5, not \\.5\\)$"
+  "trailing_dot|:2:12: damping: a number needs a digit after the decimal point \\(5\\.0, not 5\\.\\)$"
+  "fortran_d_exponent|:2:11: damping: `0\\.5d0` is not a value \\(numbers are written as 120, "
+  "escape_sequence|:3:19: adhesion_law: escape sequences \\(.\\) are not allowed in a string$"
+  "literal_string|:2:16: adhesion_law: literal strings \\('...'\\) are not allowed: write the string in double quotes$"
+  "multiline_string|:2:16: adhesion_law: multi-line strings are not allowed in a case file$"
+  "trailing_blank_string|:2:16: adhesion_law: a string may not begin or end with a blank$"
+  "leading_blank_string|:2:16: adhesion_law: a string may not begin or end with a blank$"
+  "long_string|:2:16: adhesion_law: a string of more than 64 characters$"
+  "string_of_64|: adhesion_law: unknown value \"x+\" \\(expected \"tomas\" or \"plastic-core\"\\)$"
+  "empty_string|: adhesion_law: unknown value \"\" \\(expected \"tomas\" or \"plastic-core\"\\)$"
+  "namelist_characters_in_string|: adhesion_law: unknown value \"a/b&c!d,e.f'g\\$h\" \\(expected "
+  "hash_in_string|: adhesion_law: unknown value \"tomas#x\" \\(expected "
+  "doubled_quote|:2:20: adhesion_law: unexpected text after the value$"
+  "tab_in_string|:2:22: adhesion_law: tabs are not allowed in a string$"
+  "bare_word|:2:16: adhesion_law: `tomas` is not a value \\(numbers are written as "
+  "quoted_key|:2:1: quoted keys are not allowed: write the key bare \\(radius = \\.\\.\\.\\)$"
+  "dotted_key|:2:9: particle: dotted keys are not allowed \\(a case file is flat\\)$"
+  "upper_case_key|:2:1: Radius: unknown key \\(keys are lower case: radius\\)$"
+  "keys_differing_in_case|:3:1: RADIUS: unknown key \\(keys are lower case: radius\\)$"
+  "key_without_value|:2:10: damping: missing value after `=`$"
+  "key_without_equals|:2:9: damping: expected `=` after the key$"
+  "value_without_key|:2:1: expected a key \\(a name such as radius\\), a comment \\(#\\) or a blank line$"
+  "namelist_group|:2:1: expected a key "
+  "trailing_text|:2:15: damping: unexpected text after the value$"
+  "namelist_slash|:2:15: damping: unexpected text after the value$"
+  "fortran_comment|:2:15: damping: unexpected text after the value \\(comments start with #\\)$"
+  "repeat_count|:2:12: damping: unexpected text after the value$"
+  "null_value|:2:11: damping: expected a value: a number, or a string in double quotes$"
+  "two_per_line|:2:14: damping: unexpected text after the value$"
+  "lone_cr|:2:14: control character .x0d \\(a case file holds printable text, blanks and tabs\\)$"
+  "nul_byte|:2:14: control character .x00 "
+  "byte_order_mark|:1:1: non-ASCII character \\(case files are ASCII"
+  "non_ascii_trailing_comment|:2:18: non-ASCII character \\(case files are ASCII"
+  "invalid_utf8_comment|:1:3: invalid UTF-8 in a comment$"
+  "boolean|:2:11: damping: booleans are not allowed$"
+  "date|:2:6: v0: dates and times are not allowed$"
+  "inline_table|:2:10: radius: inline tables are not allowed \\(a case file is flat\\)$")
+foreach(entry IN LISTS language_refused)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  cli_failure(NAME language.${name} REGEX ".*language/${name}.toml${regex}"
+              COMMAND check ${DATA}/language/${name}.toml)
+endforeach()
+foreach(name signs_and_exponents crlf comments_and_blanks non_ascii_comment_line)
+  cli_output(NAME language.${name} REGEX "^valid\n$" COMMAND check ${DATA}/language/${name}.toml)
+endforeach()
+
 cli_failure(NAME missing_case_file REGEX ".*no_such_case.toml: cannot open: No such file or directory$"
             NO_FILE ${OUT}/missing.csv COMMAND sweep ${DATA}/no_such_case.toml --out ${OUT}/missing.csv)
 cli_failure(NAME case_file_is_directory REGEX ".*data: cannot open: is a directory$"
