@@ -20,11 +20,15 @@ endforeach()
 
 # Long checks, kept out of the default run (the README's test command) and registered on
 # request: -DMICROIMPACT_FUZZ_TESTS=ON adds `ctest -L fuzz` (60 s of libFuzzer on the case
-# reader, in a clang build of its own); -DMICROIMPACT_SANITIZER_TESTS=ON adds
-# `ctest -L sanitize` (tests/unit/CMakeLists.txt: the unit suite under ASan and UBSan).
-option(MICROIMPACT_FUZZ_TESTS "Register the fuzz run of the case reader (label fuzz)" OFF)
+# reader and 60 s on the reader/converter agreement, in a clang build of its own);
+# -DMICROIMPACT_SANITIZER_TESTS=ON adds `ctest -L sanitize` (tests/unit/CMakeLists.txt: the
+# unit suite under ASan and UBSan).
+option(MICROIMPACT_FUZZ_TESTS "Register the fuzz runs of the case reader and the agreement (label fuzz)" OFF)
 if(MICROIMPACT_FUZZ_TESTS)
-  add_test(NAME fuzz.case_reader
-           COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh 60 ${CMAKE_BINARY_DIR}/fuzz-build)
-  set_tests_properties(fuzz.case_reader PROPERTIES LABELS "fuzz" TIMEOUT 1800)
+  foreach(target case_reader case_agreement)
+    add_test(NAME fuzz.${target}
+             COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh 60 ${CMAKE_BINARY_DIR}/fuzz-build fuzz_${target})
+    # One fuzz build directory: the runs must not configure it at the same time.
+    set_tests_properties(fuzz.${target} PROPERTIES LABELS "fuzz" TIMEOUT 1800 RESOURCE_LOCK fuzz_build)
+  endforeach()
 endif()
