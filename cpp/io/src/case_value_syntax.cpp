@@ -77,16 +77,20 @@ void refuse_other_words(std::string_view word, std::string_view body, const Plac
         refuse(at, 0, fmt::format("a number of more than {} characters", max_value_length));
 }
 
+[[noreturn]] void refuse_not_a_value(std::string_view word, const Place& at) {
+    refuse(at, 0,
+           fmt::format("`{}` is not a value (numbers are written as 120, 0.6e-6, -1.5E+3, inf or nan; strings in "
+                       "double quotes)",
+                       word));
+}
+
 // Checks `body` (a number without its sign, which takes `sign` bytes) against the grammar
 // 0|[1-9][0-9]* then optionally .[0-9]+ then optionally [eE][+-]?[0-9]+; true if it is an integer.
-bool is_integer_form(std::string_view word, std::string_view body, std::size_t sign, const Place& at) {
-    const std::string not_a_value = fmt::format(
-        "`{}` is not a value (numbers are written as 120, 0.6e-6, -1.5E+3, inf or nan; strings in double quotes)",
-        word);
+bool check_number_form(std::string_view word, std::string_view body, std::size_t sign, const Place& at) {
     const std::size_t int_digits = digits_at(body, 0);
-    if (int_digits == 0)
-        refuse(at, 0, body.starts_with('.') ? "a number needs a digit before the decimal point (0.5, not .5)"
-                                            : std::string_view(not_a_value));
+    if (int_digits == 0 && body.starts_with('.'))
+        refuse(at, 0, "a number needs a digit before the decimal point (0.5, not .5)");
+    if (int_digits == 0) refuse_not_a_value(word, at);
     if (int_digits > 1 && body[0] == '0') refuse(at, sign, "leading zeros are not allowed in a number");
     std::size_t i = int_digits;
     const bool integer = i == body.size();
@@ -102,7 +106,7 @@ bool is_integer_form(std::string_view word, std::string_view body, std::size_t s
         if (n == 0) refuse(at, sign + i, "an exponent needs digits (1e-6, not 1e)");
         i = j + n;
     }
-    if (i != body.size()) refuse(at, 0, not_a_value);
+    if (i != body.size()) refuse_not_a_value(word, at);
     return integer;
 }
 
@@ -127,7 +131,8 @@ CaseValue read_number(std::string_view word, const Place& at) {
     // from_chars takes no '+'; a '-' it reads itself.
     const std::string_view digits = word.front() == '+' ? word.substr(1) : word;
     CaseValue v{ValueType::real, std::string(word)};
-    if (body != "inf" && body != "nan" && is_integer_form(word, body, sign, at)) {
+    const bool special = body == "inf" || body == "nan";
+    if (!special && check_number_form(word, body, sign, at)) {
         v.type = ValueType::integer;
         const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), v.integer);
         if (ec != std::errc() || end != digits.data() + digits.size())
