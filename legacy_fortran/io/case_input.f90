@@ -1,7 +1,7 @@
-! Case input: the namelist deck &case (docs/model.md section 1.1), generated mechanically from
-! a cases/*.toml file, read into a case_t and checked by the core's rules (validate_case).
-! The namelist's names are module variables, so that the defaults, the read and the copy into
-! the case are three short steps.
+! Case input: the namelist deck &case (docs/model.md section 1.1), made from a case file by
+! `microimpact deck` (section 1.3), read into a case_t and checked by the core's rules
+! (validate_case). The namelist's names are module variables, so that the defaults, the read
+! and the copy into the case are three short steps.
 module case_input
   use mi_kinds, only: dp, i8
   use material, only: ADH_TOMAS, ADH_PLASTIC_CORE
