@@ -4,12 +4,14 @@
 #   unit     Boost.Test unit and physics tests of the C++ library
 #   cli      the microimpact command line: outputs, errors, exit statuses
 #   xval     cross-validation C++ against Fortran on every paper curve (strict tier)
+#   validity   validity/: every case file of the tests and cases/: the reader, the deck
+#              converter and the Fortran reference give the same verdict and message;
+#              guards/: inputs that once gave impossible numbers, through both programs;
+#              files/: nothing left behind on signals; streamed sweeps; write errors
 #   figures  the committed figure numbers are current
 #   install    cmake --install, then an external project builds and runs against it
 #   structure  the layers point down only; functions and files fit on a screen
-#   validity   guards/: inputs that once gave impossible numbers, through both programs;
-#              files/: nothing left behind on signals; streamed sweeps; write errors
-foreach(dir fortran compare unit cli xval figures install structure guards files)
+foreach(dir fortran compare unit cli xval validity figures install structure guards files)
   if(dir STREQUAL "fortran" AND NOT MICROIMPACT_WITH_FORTRAN)
     continue()
   endif()
@@ -20,11 +22,15 @@ endforeach()
 
 # Long checks, kept out of the default run (the README's test command) and registered on
 # request: -DMICROIMPACT_FUZZ_TESTS=ON adds `ctest -L fuzz` (60 s of libFuzzer on the case
-# reader, in a clang build of its own); -DMICROIMPACT_SANITIZER_TESTS=ON adds
-# `ctest -L sanitize` (tests/unit/CMakeLists.txt: the unit suite under ASan and UBSan).
-option(MICROIMPACT_FUZZ_TESTS "Register the fuzz run of the case reader (label fuzz)" OFF)
+# reader and 60 s on the reader/converter agreement, in a clang build of its own);
+# -DMICROIMPACT_SANITIZER_TESTS=ON adds `ctest -L sanitize` (tests/unit/CMakeLists.txt: the
+# unit suite under ASan and UBSan).
+option(MICROIMPACT_FUZZ_TESTS "Register the fuzz runs of the case reader and the agreement (label fuzz)" OFF)
 if(MICROIMPACT_FUZZ_TESTS)
-  add_test(NAME fuzz.case_reader
-           COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh 60 ${CMAKE_BINARY_DIR}/fuzz-build)
-  set_tests_properties(fuzz.case_reader PROPERTIES LABELS "fuzz" TIMEOUT 1800)
+  foreach(target case_reader case_agreement)
+    add_test(NAME fuzz.${target}
+             COMMAND ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.sh 60 ${CMAKE_BINARY_DIR}/fuzz-build fuzz_${target})
+    # One fuzz build directory: the runs must not configure it at the same time.
+    set_tests_properties(fuzz.${target} PROPERTIES LABELS "fuzz" TIMEOUT 1800 RESOURCE_LOCK fuzz_build)
+  endforeach()
 endif()

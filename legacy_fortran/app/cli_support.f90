@@ -1,6 +1,7 @@
 ! What the modes of microimpact_f90 share (the C++ twin: cpp/app/cli_support.cpp): ending the
-! program with a message and a status, warnings and notes on stderr, and the checks before an
-! impact or a sweep runs (docs/model.md sections 1.4 and 5.2).
+! program with a message and a status, warnings and notes on stderr, the checks before an
+! impact or a sweep runs (docs/model.md sections 1.4 and 5.2), command-line arguments and
+! output files that end the program when they cannot be opened or finished.
 module cli_support
   use, intrinsic :: iso_c_binding, only: c_int
   use, intrinsic :: iso_fortran_env, only: error_unit
@@ -10,10 +11,11 @@ module cli_support
   use impact, only: reference_options_t, report_t, OUTCOME_UNFINISHED, OUTCOME_FAILED
   use impact_checks, only: check_impact, check_sweep, warning_t, impact_warnings, sweep_warnings
   use messages, only: error_text, failure_text, warning_text, integer_text
+  use output_files, only: output_t, open_output, close_output
   implicit none
   private
   public :: c_exit, fail, fail_numerical, warn, note, prepare_impact, prepare_sweep, &
-            warn_about_sweep, EXIT_NUMERICAL_FAILURE
+            warn_about_sweep, argument, open_checked, close_checked, EXIT_NUMERICAL_FAILURE
 
   ! A result that broke a validity check (docs/model.md section 4.3).
   integer(c_int), parameter :: EXIT_NUMERICAL_FAILURE = 3_c_int
@@ -112,5 +114,32 @@ contains
                                 ' impacts failed (outcome failed, no COR); the first: '// &
                                 failure_text(reps(first_failed)))
   end subroutine warn_about_sweep
+
+  ! Command-line argument I, of its own length.
+  function argument(i) result(s)
+    integer, intent(in) :: i
+    character(len=:), allocatable :: s
+    integer :: n
+    call get_command_argument(i, length=n)
+    allocate(character(len=n) :: s)
+    if (n > 0) call get_command_argument(i, s)
+  end function argument
+
+  subroutine open_checked(path, out)
+    character(len=*), intent(in) :: path
+    type(output_t), intent(inout) :: out
+    logical :: ok
+    character(len=512) :: msg
+    call open_output(path, out, ok, msg)
+    if (.not. ok) call fail(trim(msg))
+  end subroutine open_checked
+
+  subroutine close_checked(out)
+    type(output_t), intent(inout) :: out
+    logical :: ok
+    character(len=512) :: msg
+    call close_output(out, ok, msg)
+    if (.not. ok) call fail(trim(msg))
+  end subroutine close_checked
 
 end module cli_support

@@ -3,6 +3,7 @@
 !   microimpact_f90 sweep      DECK OUT          COR curve over the deck's velocity grid
 !   microimpact_f90 thresholds DECK OUT          critical sticking and yield velocities
 !   microimpact_f90 run        DECK V0 OUT [TRACE]   one impact (V0 = - takes the deck's v0)
+!   microimpact_f90 check      DECK              is the deck valid? (no simulation)
 !
 ! DECK is a namelist file with one group &case (the case keys of docs/model.md). Output is
 ! formatted text (docs/formats.md). Bad input: one line on stderr naming the problem, exit
@@ -11,7 +12,7 @@
 program microimpact_f90
   use, intrinsic :: iso_c_binding, only: c_int
   use, intrinsic :: iso_fortran_env, only: error_unit, output_unit
-  use mi_kinds, only: dp, i8
+  use mi_kinds, only: dp
   use material, only: material_t, derive_material
   use parameter_error, only: param_error_t
   use case_data, only: case_t
@@ -20,7 +21,7 @@ program microimpact_f90
   use impact, only: report_t, simulate_impact, OUTCOME_UNFINISHED, OUTCOME_FAILED
   use sweep, only: velocity_grid, run_sweep, threshold_t, find_thresholds
   use cli_support, only: c_exit, fail, fail_numerical, warn, note, prepare_impact, prepare_sweep, &
-                         warn_about_sweep
+                         warn_about_sweep, argument, open_checked, close_checked
   use report_io, only: write_header, write_impact_table, write_thresholds, &
                        write_trace_columns, trace_to_file, trace_out
   use output_files, only: output_t, open_output, close_output, delete_file
@@ -41,12 +42,14 @@ program microimpact_f90
     call sweep_mode()
   case ('run')
     call run_mode()
+  case ('check')
+    call check_mode()
   end select
   call c_exit(0_c_int)
 
 contains
 
-  ! MODE DECK OUT, or run DECK V0 OUT [TRACE]; --help prints the usage.
+  ! MODE DECK OUT, run DECK V0 OUT [TRACE] or check DECK; --help prints the usage.
   subroutine parse_arguments()
     integer :: nargs
     deck = ''
@@ -71,8 +74,11 @@ contains
       v0_text = argument(3)
       out_path = argument(4)
       if (nargs == 5) trace_path = argument(5)
+    case ('check')
+      if (nargs /= 2) call fail('check: expected DECK; try: microimpact_f90 --help')
+      deck = argument(2)
     case default
-      call fail('unknown mode "'//mode//'" (expected sweep, thresholds or run)')
+      call fail('unknown mode "'//mode//'" (expected sweep, thresholds, run or check)')
     end select
   end subroutine parse_arguments
 
@@ -85,6 +91,16 @@ contains
     text = default_mass_note(c%material)
     if (len(text) > 0) call note(deck, text)
   end subroutine derive_checked
+
+  ! check: the pre-run checks of a sweep over the grid and of an impact at v0, no simulation.
+  subroutine check_mode()
+    real(dp), allocatable :: v(:)
+    allocate(v(c%grid%n_points))
+    call velocity_grid(c%grid, v)
+    call prepare_sweep(deck, mat, c%reference, c%grid%v_max, v)
+    if (c%has_v0) call prepare_impact(deck, mat, c%reference, 'v0', c%v0)
+    write(output_unit, '(a)') 'valid'
+  end subroutine check_mode
 
   ! sweep and thresholds: the COR curve over the grid, and its thresholds.
   subroutine sweep_mode()
@@ -176,43 +192,24 @@ contains
     call prepare_impact(deck, mat, c%reference, 'V0', v0)
   end function impact_velocity
 
-  function argument(i) result(s)
-    integer, intent(in) :: i
-    character(len=:), allocatable :: s
-    integer :: n
-    call get_command_argument(i, length=n)
-    allocate(character(len=n) :: s)
-    if (n > 0) call get_command_argument(i, s)
-  end function argument
-
-  subroutine open_checked(path, out)
-    character(len=*), intent(in) :: path
-    type(output_t), intent(inout) :: out
-    call open_output(path, out, ok, msg)
-    if (.not. ok) call fail(trim(msg))
-  end subroutine open_checked
-
-  subroutine close_checked(out)
-    type(output_t), intent(inout) :: out
-    call close_output(out, ok, msg)
-    if (.not. ok) call fail(trim(msg))
-  end subroutine close_checked
-
-
   subroutine usage()
     write(output_unit, '(a)') &
       'usage: microimpact_f90 sweep      DECK OUT', &
       '       microimpact_f90 thresholds DECK OUT', &
       '       microimpact_f90 run        DECK V0 OUT [TRACE]', &
+      '       microimpact_f90 check      DECK', &
       '', &
       'The legacy Fortran reference of microimpact (docs/model.md). DECK is a namelist file', &
       'with one group &case holding any of the case keys of docs/model.md (absent keys', &
-      'take their defaults); cases/*.toml are turned into decks by cmake/toml_to_namelist.cmake.', &
+      'take their defaults); `microimpact deck CASE --out DECK` turns a case file into one', &
+      '(the build does it for cases/*.toml: build/decks/*.nml).', &
       '', &
       '  sweep       one impact per velocity of the grid v_min..v_max (n_points, log-spaced)', &
       '  thresholds  critical sticking velocities and the yield velocity of that curve', &
       '  run         one impact at V0 m/s (V0 = - takes v0 from the deck); TRACE, if given,', &
       '              receives every step: step t h v F F_d branch', &
+      '  check       read and validate DECK, derive the constants, make the pre-run checks of', &
+      '              a sweep and of an impact at v0 (if set); print valid. No simulation', &
       '', &
       'Output: formatted text, every real in ES25.17E3, null for a missing value.', &
       'Exit status: 0 success, 2 bad input or unwritable output (one line on stderr),', &

@@ -29,22 +29,23 @@ function(cli_output)
                    ${file_args} -P ${EXPECT_OUTPUT})
 endfunction()
 
-# ---- case files that are not valid TOML case files -------------------------------------
+# ---- case files that are not in the case-file language (docs/model.md section 1.3) -----
 # name | the message (after "microimpact: error: ")
 set(bad_files
   "unknown_key|.*unknown_key.toml:2:1: radius_um: unknown key \\(expected one of: radius, mass, "
-  "wrong_type|.*wrong_type.toml:2:1: radius: expected a number, got a string$"
-  "real_for_integer|.*real_for_integer.toml:2:1: n_points: expected an integer, got a floating-point number$"
-  "syntax_error|.*syntax_error.toml:2:[0-9]+: TOML syntax error: "
-  "duplicate_key|.*duplicate_key.toml:3:[0-9]+: TOML syntax error: .*'radius'"
-  "table|.*table.toml:2:[0-9]+: particle: a table is not allowed"
-  "array|.*array.toml:1:1: yield_strength: an array is not allowed"
-  "binary_junk|.*binary_junk.toml:1:[0-9]+: non-ASCII character \\(case files are ASCII"
+  "wrong_type|.*wrong_type.toml:2:10: radius: expected a number, got a string$"
+  "real_for_integer|.*real_for_integer.toml:2:12: n_points: expected an integer, got a floating-point number$"
+  "syntax_error|.*syntax_error.toml:2:17: radius: unexpected text after the value$"
+  "duplicate_key|.*duplicate_key.toml:3:1: radius: duplicate key, first set at line 1$"
+  "table|.*table.toml:2:1: table headers are not allowed \\(a case file holds `key = value` lines only\\)$"
+  "array|.*array.toml:1:18: yield_strength: arrays are not allowed"
+  "binary_junk|.*binary_junk.toml:1:1: control character .x7f"
   # Found by fuzz/fuzz_case_reader: a debug assertion and undefined behaviour in toml++ 3.3.
-  "fuzz_bracket_equals|.*fuzz_bracket_equals.toml:1:2: TOML syntax error: "
+  # The lexer refuses them before toml++ sees them.
+  "fuzz_bracket_equals|.*fuzz_bracket_equals.toml:1:1: table headers are not allowed"
   "fuzz_non_ascii_value|.*fuzz_non_ascii_value.toml:1:10: non-ASCII character \\(case files are ASCII"
-  "fuzz_hash_in_string|.*fuzz_hash_in_string.toml:2:61: multi-line strings are not allowed"
-  "fuzz_multiline_string|.*fuzz_multiline_string.toml:1:1: multi-line strings are not allowed")
+  "fuzz_hash_in_string|.*fuzz_hash_in_string.toml:2:42: non-ASCII character \\(case files are ASCII"
+  "fuzz_multiline_string|.*fuzz_multiline_string.toml:1:23: non-ASCII character \\(case files are ASCII")
 foreach(entry IN LISTS bad_files)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
@@ -52,6 +53,85 @@ foreach(entry IN LISTS bad_files)
   cli_failure(NAME bad_file.${name} REGEX "${regex}" NO_FILE ${OUT}/bad_${name}.csv
               COMMAND sweep ${DATA}/${name}.toml --out ${OUT}/bad_${name}.csv)
 endforeach()
+
+# ---- the language at its edges (data/language/): every form that TOML or a Fortran namelist
+# reads and the language does not has a message of its own; values at the edges of what both
+# programs read alike are value errors with the same text (the numbers are the g0 text of the
+# double read). Each file is also a validity.* test: the reader, the converter and the Fortran
+# agree on it. (No semicolon or closing bracket in an entry: "." stands for them.)
+set(language_refused
+  "hex_integer|:2:12: n_points: hexadecimal integers \\(0x\\) are not allowed: write the number in decimal$"
+  "octal_integer|:2:12: n_points: octal integers \\(0o\\) are not allowed: write the number in decimal$"
+  "binary_integer|:2:12: n_points: binary integers \\(0b\\) are not allowed: write the number in decimal$"
+  "digit_separator|:2:13: n_points: digit separators \\(_\\) are not allowed in a number$"
+  "leading_zeros|:2:12: n_points: leading zeros are not allowed in a number$"
+  "integer_too_large|:2:13: max_steps: integer out of the 64-bit range \\(-9223372036854775808 to 9223372036854775807\\)$"
+  "integer_most_negative|: n_hertz: must be an integer >= 50 \\(got -9223372036854775808\\): fewer steps"
+  "integer_negative_zero|: mass: must be a finite number > 0 \\(got -0\\.0000000000000000\\)$"
+  "capitalised_inf|:2:18: yield_strength: infinity and NaN are written inf and nan, in lower case$"
+  "capitalised_nan|:2:11: damping: infinity and NaN are written inf and nan, in lower case$"
+  "plus_inf|: yield_strength: must be a finite number > 0 \\(got Inf\\)$"
+  "minus_nan|: damping: must be a finite number >= 0 \\(got NaN\\)$"
+  "plus_nan|: hamaker: must be a finite number >= 0 \\(got NaN\\)$"
+  "float_overflow|:2:18: yield_strength: beyond the range of a double \\(the largest is 1\\.7976931348623157e308\\)$"
+  "float_underflow|:2:11: hamaker: too small for a double: it would round to 0 \\(the smallest is 4\\.9e-324\\)$"
+  "below_half_smallest_subnormal|:2:11: hamaker: too small for a double: it would round to 0"
+  "above_half_smallest_subnormal|: hamaker: must be a finite number >= 0 \\(got -0\\.49406564584124654E-323\\)$"
+  "smallest_subnormal|: hamaker: must be a finite number >= 0 \\(got -0\\.49406564584124654E-323\\)$"
+  "subnormal|: hamaker: must be a finite number >= 0 \\(got -0\\.99998886718268301E-320\\)$"
+  "largest_double|: young: must be a finite number > 0 \\(got -0\\.17976931348623157E\\+309\\)$"
+  "long_mantissa|: radius: must be a finite number > 0 \\(got -0\\.59999999999999997E-6\\)$"
+  "mantissa_near_halfway|: radius: must be a finite number > 0 \\(got -0\\.60000000000000008E-6\\)$"
+  "number_too_long|:2:10: radius: a number of more than 64 characters$"
+  "leading_dot|:2:11: damping: a number needs a digit before the decimal point \\(0\\.5, not \\.5\\)$"
+  "trailing_dot|:2:12: damping: a number needs a digit after the decimal point \\(5\\.0, not 5\\.\\)$"
+  "fortran_d_exponent|:2:11: damping: `0\\.5d0` is not a value \\(numbers are written as 120, "
+  "escape_sequence|:3:19: adhesion_law: escape sequences \\(.\\) are not allowed in a string$"
+  "literal_string|:2:16: adhesion_law: literal strings \\('...'\\) are not allowed: write the string in double quotes$"
+  "multiline_string|:2:16: adhesion_law: multi-line strings are not allowed in a case file$"
+  "trailing_blank_string|:2:16: adhesion_law: a string may not begin or end with a blank$"
+  "leading_blank_string|:2:16: adhesion_law: a string may not begin or end with a blank$"
+  "long_string|:2:16: adhesion_law: a string of more than 64 characters$"
+  "string_of_64|: adhesion_law: unknown value \"x+\" \\(expected \"tomas\" or \"plastic-core\"\\)$"
+  "empty_string|: adhesion_law: unknown value \"\" \\(expected \"tomas\" or \"plastic-core\"\\)$"
+  "namelist_characters_in_string|: adhesion_law: unknown value \"a/b&c!d,e.f'g\\$h\" \\(expected "
+  "hash_in_string|: adhesion_law: unknown value \"tomas#x\" \\(expected "
+  "doubled_quote|:2:20: adhesion_law: unexpected text after the value$"
+  "tab_in_string|:2:22: adhesion_law: tabs are not allowed in a string$"
+  "bare_word|:2:16: adhesion_law: `tomas` is not a value \\(numbers are written as "
+  "quoted_key|:2:1: quoted keys are not allowed: write the key bare \\(radius = \\.\\.\\.\\)$"
+  "dotted_key|:2:9: particle: dotted keys are not allowed \\(a case file is flat\\)$"
+  "upper_case_key|:2:1: Radius: unknown key \\(keys are lower case: radius\\)$"
+  "keys_differing_in_case|:3:1: RADIUS: unknown key \\(keys are lower case: radius\\)$"
+  "key_without_value|:2:10: damping: missing value after `=`$"
+  "key_without_equals|:2:9: damping: expected `=` after the key$"
+  "value_without_key|:2:1: expected a key \\(a name such as radius\\), a comment \\(#\\) or a blank line$"
+  "namelist_group|:2:1: expected a key "
+  "trailing_text|:2:15: damping: unexpected text after the value$"
+  "namelist_slash|:2:15: damping: unexpected text after the value$"
+  "fortran_comment|:2:15: damping: unexpected text after the value \\(comments start with #\\)$"
+  "repeat_count|:2:12: damping: unexpected text after the value$"
+  "null_value|:2:11: damping: expected a value: a number, or a string in double quotes$"
+  "two_per_line|:2:14: damping: unexpected text after the value$"
+  "lone_cr|:2:14: control character .x0d \\(a case file holds printable text, blanks and tabs\\)$"
+  "nul_byte|:2:14: control character .x00 "
+  "byte_order_mark|:1:1: non-ASCII character \\(case files are ASCII"
+  "non_ascii_trailing_comment|:2:18: non-ASCII character \\(case files are ASCII"
+  "invalid_utf8_comment|:1:3: invalid UTF-8 in a comment$"
+  "boolean|:2:11: damping: booleans are not allowed$"
+  "date|:2:6: v0: dates and times are not allowed$"
+  "inline_table|:2:10: radius: inline tables are not allowed \\(a case file is flat\\)$")
+foreach(entry IN LISTS language_refused)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  cli_failure(NAME language.${name} REGEX ".*language/${name}.toml${regex}"
+              COMMAND check ${DATA}/language/${name}.toml)
+endforeach()
+foreach(name signs_and_exponents crlf comments_and_blanks non_ascii_comment_line)
+  cli_output(NAME language.${name} REGEX "^valid\n$" COMMAND check ${DATA}/language/${name}.toml)
+endforeach()
+
 cli_failure(NAME missing_case_file REGEX ".*no_such_case.toml: cannot open: No such file or directory$"
             NO_FILE ${OUT}/missing.csv COMMAND sweep ${DATA}/no_such_case.toml --out ${OUT}/missing.csv)
 cli_failure(NAME case_file_is_directory REGEX ".*data: cannot open: is a directory$"
@@ -102,6 +182,7 @@ set(invalid_cases
   "n_hertz_huge|n_hertz: must be an integer <= 100000000: finer steps only cost time \\(got 200000000\\)$"
   "n_gap_huge|n_gap: must be an integer <= 100000000: finer steps only cost time \\(got 200000000\\)$"
   "max_steps_huge|max_steps: must be an integer <= 1000000000000: a longer impact runs for days \\(got 2000000000000\\)$"
+  "max_steps_int64_max|max_steps: must be an integer <= 1000000000000: a longer impact runs for days \\(got 9223372036854775807\\)$"
   "n_points_huge|n_points: must be an integer <= 1000000: a longer sweep runs for days \\(got 2000000\\)$"
   "v_min_tiny|v_min: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles"
   "v0_tiny|v0: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles")
@@ -123,10 +204,34 @@ if(MICROIMPACT_WITH_FORTRAN)
     add_test(NAME cli.same_message_as_fortran.${name}
              COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DF90=$<TARGET_FILE:microimpact_f90>
                      -DCASE=${DATA}/invalid/${name}.toml -DWORK=${OUT}/same_message
-                     -DTOML2NML=${PROJECT_SOURCE_DIR}/cmake/toml_to_namelist.cmake
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/same_message.cmake)
   endforeach()
 endif()
+
+# ---- check and deck: a verdict without simulating; the Fortran's deck of a case file ------
+cli_output(NAME check_valid REGEX "^valid\n$" COMMAND check ${MICROIMPACT_CASES_DIR}/traj_pf500_d000_v1.toml)
+cli_failure(NAME check_v0_guard REGEX ".*v0_absurd.toml: v0: an impact at 1000000\\.0000000000 m/s would overlap"
+            COMMAND check ${DATA}/v0_absurd.toml)
+cli_failure(NAME check_v_max_guard REGEX ".*v_max_absurd.toml: v_max: an impact at 1000000\\.0000000000 m/s"
+            COMMAND check ${DATA}/invalid/v_max_absurd.toml)
+cli_output(NAME deck_to_stdout
+           REGEX "^! generated from [^\n]*cor_pf500_d035.toml by microimpact deck. do not edit\n&case\n  yield_strength = 500e6\n  damping = 0\\.35\n/\n$"
+           COMMAND deck ${MICROIMPACT_CASES_DIR}/cor_pf500_d035.toml)
+# The value texts as written, nothing computed (gfortran reads each form as the C++ does).
+cli_output(NAME deck_copies_value_texts FILE ${OUT}/signs_and_exponents.nml
+           FILE_REGEX "\n&case\n  damping = \\+0\\.15\n  n_points = \\+12\n  yield_strength = \\+5E\\+08\n  radius = 6e-07\n  max_steps = \\+1000000000000\n/\n$"
+           COMMAND deck ${DATA}/language/signs_and_exponents.toml --out ${OUT}/signs_and_exponents.nml)
+cli_output(NAME deck_copies_strings FILE ${OUT}/namelist_characters.nml
+           FILE_REGEX "\n  adhesion_law = \"a/b&c!d,e.f'g\\$h\"\n/\n$"
+           COMMAND deck ${DATA}/language/namelist_characters_in_string.toml --out ${OUT}/namelist_characters.nml)
+# Values are the Fortran's to check: a negative radius makes a deck.
+cli_output(NAME deck_does_not_check_values REGEX "\n  radius = -1e-6\n/\n$"
+           COMMAND deck ${DATA}/invalid/radius_negative.toml)
+cli_failure(NAME deck_refuses_what_the_reader_refuses
+            REGEX ".*hex_integer.toml:2:12: n_points: hexadecimal integers \\(0x\\) are not allowed"
+            NO_FILE ${OUT}/hex_integer.nml COMMAND deck ${DATA}/language/hex_integer.toml --out ${OUT}/hex_integer.nml)
+cli_failure(NAME deck_out_missing_directory REGEX ".*/no_such_dir/x.nml: cannot write: directory "
+            NO_FILE ${OUT}/no_such_dir/x.nml COMMAND deck ${DATA}/tiny.toml --out ${OUT}/no_such_dir/x.nml)
 
 # ---- valid case files ----------------------------------------------------------------
 cli_output(NAME empty_case_runs REGEX "\"outcome\": \"rebound\""
@@ -161,7 +266,7 @@ add_test(NAME cli.sweep_jobs_do_not_change_results
 # ---- the command line itself ---------------------------------------------------------
 cli_output(NAME help REGEX "Subcommands:\n +run +[^\n]+\n +sweep +[^\n]+\n +thresholds +[^\n]+\n +reproduce +.*docs/"
            COMMAND --help)
-foreach(sub run sweep thresholds reproduce)
+foreach(sub run sweep thresholds reproduce check deck)
   cli_output(NAME help_${sub} REGEX "Usage: microimpact ${sub} .*Exit status" COMMAND ${sub} --help)
 endforeach()
 cli_output(NAME version REGEX "^microimpact ${PROJECT_VERSION}\n$" COMMAND --version)
@@ -195,9 +300,9 @@ cli_failure(NAME jobs_negative REGEX "--jobs: must be an integer from 0 \\(all c
 cli_failure(NAME jobs_not_a_number REGEX "sweep: .*--jobs" COMMAND sweep ${tiny} --jobs many)
 
 # ---- inputs that must not hang or crash ----------------------------------------------
-cli_failure(NAME truncated_number REGEX ".*truncated_number.toml:2:[0-9]+: TOML syntax error: .*floating-point"
+cli_failure(NAME truncated_number REGEX ".*truncated_number.toml:2:13: radius: an exponent needs digits \\(1e-6, not 1e\\)$"
             COMMAND run ${DATA}/truncated_number.toml --v0 1)
-cli_failure(NAME truncated_string REGEX ".*truncated_string.toml:3:[0-9]+: TOML syntax error: .*string"
+cli_failure(NAME truncated_string REGEX ".*truncated_string.toml:3:16: adhesion_law: unterminated string \\(the closing \" must be on the same line\\)$"
             COMMAND run ${DATA}/truncated_string.toml --v0 1)
 cli_failure(NAME case_is_dev_zero REGEX "/dev/zero: cannot read: larger than [0-9]+ bytes, not a case file$"
             COMMAND run /dev/zero --v0 1)

@@ -23,7 +23,7 @@ function(guard)
   endif()
   add_test(NAME validity.${arg_NAME}
            COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DF90=${F90} -DCMP=${CMP}
-                   -DTOML2NML=${PROJECT_SOURCE_DIR}/cmake/toml_to_namelist.cmake -DCASE=${DATA}/${arg_CASE}.toml
+                   -DCASE=${DATA}/${arg_CASE}.toml
                    -DWORK=${WORK}/${arg_NAME} -DMODE=${arg_MODE} -DV0=${arg_V0} -DEXPECT_RC=${arg_RC} ${extra}
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/both_programs.cmake)
   set_tests_properties(validity.${arg_NAME} PROPERTIES LABELS validity TIMEOUT 120)

@@ -1,8 +1,8 @@
 # One case through both programs (the C++ from the TOML file, the Fortran from the namelist
-# deck generated from it), checking what docs/model.md sections 1.4, 4.3 and 5.2 promise:
+# deck `microimpact deck` makes from it), checking what docs/model.md sections 1.4, 4.3 and 5.2 promise:
 # the same exit status in both, the same words on stderr after the program's name and the
 # file name, and, where both wrote a table, the same numbers (microimpact-compare, strict).
-#   cmake -DMI=... -DF90=... -DCMP=... -DTOML2NML=... -DCASE=x.toml -DWORK=dir -DMODE=run|sweep|thresholds
+#   cmake -DMI=... -DF90=... -DCMP=... -DCASE=x.toml -DWORK=dir -DMODE=run|sweep|thresholds
 #         [-DV0=v] -DEXPECT_RC=n [-DEXPECT_REGEX=re] [-DEXPECT_ABSENT=re] -P both_programs.cmake
 # EXPECT_REGEX must match the C++ stderr (and the Fortran's, with microimpact_f90); EXPECT_ABSENT
 # must match neither output table.
@@ -12,9 +12,9 @@ set(deck ${WORK}/${name}.nml)
 set(out_c ${WORK}/${name}.${MODE}.csv)
 set(out_f ${WORK}/${name}.${MODE}.txt)
 file(REMOVE ${out_c} ${out_f})
-execute_process(COMMAND ${CMAKE_COMMAND} -DIN=${CASE} -DOUT=${deck} -P ${TOML2NML} RESULT_VARIABLE rc)
+execute_process(COMMAND ${MI} deck ${CASE} --out ${deck} RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc STREQUAL "0")
-  message(FATAL_ERROR "cannot make the deck ${deck}")
+  message(FATAL_ERROR "cannot make the deck ${deck}: ${err}")
 endif()
 
 set(args_c ${MODE} ${CASE} --out ${out_c})

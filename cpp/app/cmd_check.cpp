@@ -1,0 +1,37 @@
+// microimpact check: is a case file valid? Read, validate, derive the constants and make the
+// pre-run checks of a sweep over its grid and of an impact at its v0, without simulating:
+// what microimpact_f90 check does with the case's deck.
+#include <memory>
+#include <string>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+
+namespace microimpact {
+namespace {
+
+int check_command(const std::string& case_path) {
+    const LoadedCase lc = load_case(case_path);
+    prepare_sweep(lc);
+    if (lc.c.v0) prepare_impact(lc, *lc.c.v0, "v0");
+    write_stdout("valid\n");
+    return 0;
+}
+
+}  // namespace
+
+Command add_check_command(CLI::App& parent) {
+    auto case_path = std::make_shared<std::string>();
+    CLI::App* cmd = parent.add_subcommand("check", "check a case file without simulating");
+    cmd->footer(help_footer(
+        "Reads CASE, checks its syntax (docs/model.md section 1.3), keys, types and values (section\n"
+        "1.4), derives the constants and makes the pre-run checks (section 5.2) of a sweep over its\n"
+        "grid and, if the case has one, of an impact at its v0: everything sweep, thresholds and run\n"
+        "would refuse before simulating, with the same warnings. Prints \"valid\"; otherwise the\n"
+        "one-line message of those commands. `microimpact_f90 check DECK` does the same with the\n"
+        "case's deck (`microimpact deck`)."));
+    cmd->add_option("CASE", *case_path, "case file")->required()->type_name("FILE");
+    return {cmd, [case_path] { return check_command(*case_path); }};
+}
+
+}  // namespace microimpact
