@@ -11,8 +11,7 @@
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "trace_output.hpp"
-#include "microimpact/core/adaptive_integrator.hpp"
-#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/core/integrator.hpp"
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
 #include "microimpact/io/messages.hpp"
@@ -83,12 +82,9 @@ double impact_velocity(const RunOptions& o, const LoadedCase& lc) {
 }
 
 ImpactReport simulate(const RunOptions& o, const LoadedCase& lc, double v0, std::int64_t trace_every) {
-    if (o.integrator == "adaptive") {
-        AdaptiveOptions options;
-        options.max_steps = lc.c.reference.max_steps;
-        return simulate_impact_adaptive(lc.mat, v0, options);
-    }
-    if (o.trace_path.empty()) return simulate_impact(lc.mat, v0, lc.c.reference);
+    const Integrator integrator = parse_integrator(o.integrator).value();  // CLI11 checked the name
+    if (integrator == Integrator::adaptive || o.trace_path.empty())
+        return simulate_with(integrator, lc.mat, v0, lc.c.reference);
     return simulate_with_trace(lc, v0, o.trace_path, trace_every);
 }
 

@@ -5,6 +5,7 @@ add_library(microimpact_core
   src/case_keys.cpp
   src/impact_report.cpp
   src/impact_checks.cpp
+  src/integrator.cpp
   src/reference_integrator.cpp
   src/adaptive/phase_integrator.cpp
   src/adaptive_integrator.cpp
@@ -17,6 +18,7 @@ target_sources(microimpact_core PUBLIC FILE_SET HEADERS BASE_DIRS include FILES
   include/microimpact/core/case_keys.hpp
   include/microimpact/core/impact_report.hpp
   include/microimpact/core/impact_checks.hpp
+  include/microimpact/core/integrator.hpp
   include/microimpact/core/reference_integrator.hpp
   include/microimpact/core/adaptive_integrator.hpp
   include/microimpact/core/parallel.hpp

@@ -1,6 +1,8 @@
 #include "microimpact/core/case_keys.hpp"
 
 #include <array>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace microimpact {
@@ -55,6 +57,19 @@ std::optional<double> numeric_value(const Case& c, const CaseKey& key) {
             else return std::nullopt;
         },
         key.slot);
+}
+
+bool is_real_key(const CaseKey& key) {
+    return std::holds_alternative<RealSlot>(key.slot) || std::holds_alternative<OptionalRealSlot>(key.slot);
+}
+
+void set_real_value(Case& c, const CaseKey& key, double x) {
+    if (const auto* real = std::get_if<RealSlot>(&key.slot))
+        (*real)(c) = x;
+    else if (const auto* optional = std::get_if<OptionalRealSlot>(&key.slot))
+        (*optional)(c) = x;
+    else
+        throw std::invalid_argument(std::string(key.name) + ": not a real-valued key");
 }
 
 }  // namespace microimpact

@@ -34,4 +34,10 @@ const CaseKey* find_case_key(std::string_view name);
 // A real or integer key's value as a double (nothing for an absent optional key or a word).
 std::optional<double> numeric_value(const Case& c, const CaseKey& key);
 
+// Whether the key holds a real number (the keys fit and scatter may vary).
+bool is_real_key(const CaseKey& key);
+// Sets a real key (present from then on, for an optional one); throws std::invalid_argument
+// for an integer or word key. The case is not validated here (validate_case does that).
+void set_real_value(Case& c, const CaseKey& key, double x);
+
 }  // namespace microimpact

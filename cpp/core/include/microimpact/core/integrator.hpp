@@ -1,0 +1,30 @@
+// The two integration modes by name, and one impact of a case with either: what run, fit and
+// scatter choose between with --integrator.
+#pragma once
+
+#include <optional>
+#include <string_view>
+
+#include "microimpact/core/adaptive_integrator.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/core/thresholds.hpp"
+
+namespace microimpact {
+
+enum class Integrator {
+    reference,  // the fixed-step scheme of docs/model.md section 5, bit for bit the Fortran's
+    adaptive,   // GSL Runge-Kutta per contact phase (adaptive_integrator.hpp)
+};
+
+std::string_view to_string(Integrator integrator);
+// "reference" or "adaptive", else nothing.
+std::optional<Integrator> parse_integrator(std::string_view name);
+
+// One impact at v0: the reference scheme with `options`, or the adaptive mode at its default
+// tolerances with the same step budget (options.max_steps).
+ImpactReport simulate_with(Integrator integrator, const Material& mat, double v0, const ReferenceOptions& options);
+
+// The same as a function of v0 (for find_thresholds); `mat` and `options` are copied.
+ImpactFunction impact_function(Integrator integrator, const Material& mat, const ReferenceOptions& options);
+
+}  // namespace microimpact

@@ -1,0 +1,26 @@
+#include "microimpact/core/integrator.hpp"
+
+namespace microimpact {
+
+std::string_view to_string(Integrator integrator) {
+    return integrator == Integrator::adaptive ? "adaptive" : "reference";
+}
+
+std::optional<Integrator> parse_integrator(std::string_view name) {
+    if (name == "reference") return Integrator::reference;
+    if (name == "adaptive") return Integrator::adaptive;
+    return std::nullopt;
+}
+
+ImpactReport simulate_with(Integrator integrator, const Material& mat, double v0, const ReferenceOptions& options) {
+    if (integrator == Integrator::reference) return simulate_impact(mat, v0, options);
+    AdaptiveOptions adaptive;
+    adaptive.max_steps = options.max_steps;
+    return simulate_impact_adaptive(mat, v0, adaptive);
+}
+
+ImpactFunction impact_function(Integrator integrator, const Material& mat, const ReferenceOptions& options) {
+    return [integrator, mat, options](double v0) { return simulate_with(integrator, mat, v0, options); };
+}
+
+}  // namespace microimpact
