@@ -17,6 +17,7 @@
 
 #include "microimpact/core/adaptive_integrator.hpp"
 #include "microimpact/io/case_file.hpp"
+#include "microimpact/kernels/detachment_tail.hpp"
 #include "microimpact/kernels/material.hpp"
 #include "microimpact/core/reference_integrator.hpp"
 #include "microimpact/core/sweep.hpp"
@@ -285,6 +286,27 @@ BOOST_AUTO_TEST_CASE(stick_reports_zero) {
     BOOST_TEST(a.cor.value_or(-1.0) == 0.0);
     BOOST_TEST(!a.E_out.has_value());
     BOOST_TEST(a.W_damping > 0.0);
+}
+
+// Slow escapes just above the critical sticking velocity: without yield and damping the only
+// loss is the tail work, so v_c = sqrt(2 tail_work(F_H0) / m) and the COR above it is
+// sqrt(1 - (v_c/v0)^2), which goes to 0 continuously (about sqrt(2 eps) at v_c (1 + eps)).
+// Such a particle passes the tail's cut-off and would turn back within one step of the
+// tail formula continued; the adaptive mode once missed the escape there and reported a
+// stick up to 8e-5 above v_c, a jump of the COR from 0 to 0.012.
+BOOST_AUTO_TEST_CASE(slow_escape_just_above_the_critical_velocity) {
+    const Material mat = test::material_of(Case{});  // elastic, undamped, with adhesion
+    const double v_c = std::sqrt(2.0 * tail_work(mat, mat.F_H0) / mat.m);
+    for (const double e : {1e-4, 1e-6, 1e-8}) {
+        const double v0 = v_c * (1.0 + e);
+        const double expected = std::sqrt(1.0 - (v_c / v0) * (v_c / v0));
+        const ImpactReport a = simulate_impact_adaptive(mat, v0);
+        BOOST_TEST_REQUIRE((a.outcome == Outcome::rebound), "v_c (1 + " << e << "): " << outcome_name(a.outcome));
+        // The COR's error is the energy error (about 1e-12 E_in) over 2 COR^2 E_in.
+        BOOST_TEST(std::abs(*a.cor - expected) <= 1e-3 * expected, "v_c (1 + " << e << "): " << *a.cor << " vs " << expected);
+        const ImpactReport below = simulate_impact_adaptive(mat, v_c * (1.0 - e));
+        BOOST_TEST((below.outcome == Outcome::stick), "v_c (1 - " << e << "): " << outcome_name(below.outcome));
+    }
 }
 
 BOOST_AUTO_TEST_CASE(bad_arguments_throw) {

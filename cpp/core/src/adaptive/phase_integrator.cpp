@@ -155,13 +155,22 @@ PhaseIntegrator::Result PhaseIntegrator::advance(std::span<const Event> events, 
     Point first_point{};
     for (const Event e : events) {
         if (!(g(e, start.Y) < 0.0 && g(e, now_.Y) >= 0.0)) continue;
-        const Point p = locate(e, start, H);
+        const Point p = locate(e, start, now_, H);
         if (!first || p.Y[it] < first_point.Y[it]) {
             first = e;
             first_point = p;
         }
     }
     if (!first) return Result::stepped;
+    // An event can fire and unfire inside one step: a slow particle passes the tail's cut-off
+    // and turns back before the step ends, so `free` is negative at both ends and only `stick`
+    // is seen. Every other event is tested at the first one's point too; one that has fired
+    // by then fired earlier (the particle moves one way up to the first event: one crossing).
+    for (const Event e : events) {
+        if (e == *first || !(g(e, start.Y) < 0.0 && g(e, first_point.Y) >= 0.0)) continue;
+        first_point = locate(e, start, first_point, first_point.x - start.x);
+        first = e;
+    }
     now_ = first_point;
     fired = *first;
     return Result::event;
@@ -263,15 +272,15 @@ bool PhaseIntegrator::accepted_step(std::optional<double> x_end, double& H) {
     return false;
 }
 
-// The point of event e inside the accepted step of length H from `start`, whose end
-// (now_) is past the event: Newton on the fraction s of the step, kept inside the
-// bracket [lo, hi] by bisection. Ends at the first iterate with |g| within tolerance, or
-// at the closest one when the step fraction cannot be resolved further.
-Point PhaseIntegrator::locate(Event e, const Point& start, double H) {
+// The point of event e inside the step of length H from `start` to `end`, which is past the
+// event: Newton on the fraction s of the step, kept inside the bracket [lo, hi] by
+// bisection. Ends at the first iterate with |g| within tolerance, or at the closest one
+// when the step fraction cannot be resolved further.
+Point PhaseIntegrator::locate(Event e, const Point& start, const Point& end, double H) {
     double lo = 0.0, hi = 1.0;
-    Point closest = now_;
-    double g_closest = g(e, now_.Y);
-    double s = hermite_root(g(e, start.Y), H * dg(e, start.G), g_closest, H * dg(e, now_.G));
+    Point closest = end;
+    double g_closest = g(e, end.Y);
+    double s = hermite_root(g(e, start.Y), H * dg(e, start.G), g_closest, H * dg(e, end.G));
     for (int i = 0; i < max_location_iterations; ++i) {
         Point p;
         Vec err;

@@ -115,11 +115,11 @@ private:
     // Advance now_ by one accepted step, whose length goes to H.
     bool accepted_step(std::optional<double> x_end, double& H);
 
-    // The point of event e inside the accepted step of length H from `start`, whose end
-    // (now_) is past the event: Newton on the fraction s of the step, kept inside the
-    // bracket [lo, hi] by bisection. Ends at the first iterate with |g| within tolerance, or
-    // at the closest one when the step fraction cannot be resolved further.
-    Point locate(Event e, const Point& start, double H);
+    // The point of event e inside the step of length H from `start` to `end`, which is past
+    // the event: Newton on the fraction s of the step, kept inside the bracket [lo, hi] by
+    // bisection. Ends at the first iterate with |g| within tolerance, or at the closest one
+    // when the step fraction cannot be resolved further.
+    Point locate(Event e, const Point& start, const Point& end, double H);
 
     const Material& mat_;
     PhaseSystem sys_;
