@@ -195,6 +195,7 @@ ImpactReport simulate_impact_adaptive(const Material& mat, double v0, const Adap
     rep.steps = in.steps();
     rep.force_evaluations = in.evaluations();
     rep.W_damping = in.now().Y[iw];
+    rep.h_stop = in.now().Y[ih];
     finish_report(mat, in.now().Y[iv], rep);
     return rep;
 }

@@ -115,6 +115,7 @@ ImpactReport simulate_impact(const Material& mat, double v0, const ReferenceOpti
     rep.steps = n;
     rep.force_evaluations = n + 1;
     rep.W_damping = W_damping;
+    rep.h_stop = h;
     finish_report(mat, v, rep);
     return rep;
 }

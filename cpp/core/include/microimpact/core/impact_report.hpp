@@ -29,6 +29,7 @@ struct ImpactReport {
     std::optional<double> contact_time;   // null if the tail was never reached
     std::int64_t steps = 0;
     std::int64_t force_evaluations = 0;
+    double h_stop = 0.0;                  // the overlap at the stop (a stick: where it turned back)
     double dt = 0.0;                      // reference scheme; 0 for the adaptive mode
     double E_in = 0.0;
     double W_damping = 0.0;
