@@ -4,6 +4,7 @@
 ! the half whose ends differ, stop when hi - lo < epsrel * min(lo, hi)) step for step, so
 ! the C++ port, which calls GSL, finds the same doubles.
 module sweep
+  use, intrinsic :: iso_c_binding, only: c_double
   use mi_kinds, only: dp, i8
   use material, only: material_t
   use impact, only: reference_options_t, report_t, simulate_impact, OUTCOME_REBOUND, &
@@ -39,6 +40,16 @@ module sweep
   ! The grid's and the velocities' ranges (docs/model.md section 1.4).
   integer(i8), parameter :: MAX_GRID_POINTS = 1000000_i8
   real(dp), parameter :: MIN_SPEED = 1.0e-100_dp
+
+  interface
+    ! C's pow(), the one std::pow calls, as an opaque external function rather than the **
+    ! intrinsic: gfortran -O3 -march=native would vectorise a ** loop into libmvec's SIMD pow
+    ! (its driver declares pow SIMD-capable even without fast-math), which differs by ULPs.
+    pure real(c_double) function c_pow(x, y) bind(c, name='pow')
+      import :: c_double
+      real(c_double), value, intent(in) :: x, y
+    end function c_pow
+  end interface
 
 contains
 
@@ -81,7 +92,7 @@ contains
     real(dp), intent(out) :: v(:)
     integer(i8) :: i
     do i = 0_i8, g%n_points - 1_i8
-      v(i + 1) = g%v_min*(g%v_max/g%v_min)**(real(i, dp)/real(g%n_points - 1_i8, dp))
+      v(i + 1) = g%v_min*c_pow(g%v_max/g%v_min, real(i, dp)/real(g%n_points - 1_i8, dp))
     end do
     v(g%n_points) = g%v_max
   end subroutine velocity_grid
