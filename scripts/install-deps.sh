@@ -1,20 +1,26 @@
 #!/usr/bin/env bash
 # Install the Debian 12 packages microimpact builds and runs with, if any is missing
-# (fonts-dejavu-core: the font the figures name, so their text renders on a bare machine).
+# (fonts-dejavu-core: the font the figures name, so their text renders on a bare machine),
+# and the LAMMPS headers pair_style microimpact is built against (lammps/, docs/lammps.md):
+# Debian's lammps and liblammps-dev, MPI, and scripts/get-lammps-headers.sh, which enables
+# deb-src from the machine's own apt sources and unpacks the headers of the installed LAMMPS
+# version from its source package into /usr/local/src/lammps-headers. Quick when all is there.
 set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
 packages=(cmake make g++ gfortran pkg-config
           libgsl-dev libboost-test-dev libtomlplusplus-dev libcli11-dev libfmt-dev
-          libbenchmark-dev gnuplot-nox fonts-dejavu-core python3)
+          libbenchmark-dev gnuplot-nox fonts-dejavu-core python3
+          lammps liblammps-dev python3-lammps mpi-default-dev mpi-default-bin dpkg-dev xz-utils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if ((${#missing[@]} == 0)); then
-  exit 0
-fi
-echo "installing: ${missing[*]}"
 sudo=""
 if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if ((${#missing[@]} > 0)); then
+  echo "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+$sudo "$here/get-lammps-headers.sh"
