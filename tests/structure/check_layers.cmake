@@ -31,6 +31,9 @@ check("cpp/core/*" "#include[ \t]*\"microimpact/io/" "core must not use io")
 check("cpp/core/*" "#include[ \t]*${io_headers}" "no I/O, streams or processes in the core")
 check("cpp/core/*" "#include[ \t]*${io_libraries}" "no fmt, toml++ or CLI11 in the core")
 check("cpp/io/*" "#include[ \t]*(<CLI/|\"(cli_support|commands|progress|gnuplot)\\.hpp\")" "io must not use the app")
+# The LAMMPS pair style (lammps/): the kernels only, never the core or io (GSL is GPL-3.0, LAMMPS GPL-2.0).
+check("lammps/src/*" "#include[ \t]*[<\"](microimpact/(core|io)/|gsl/)" "the LAMMPS pair style uses only the kernels")
+check("lammps/CMakeLists.txt" "^[^#]*(microimpact(::|_)(core|io)|GSL)" "the LAMMPS plugin links only the kernels")
 # Fortran: kernels use no other layer; core no io; neither reads or writes anything.
 check("legacy_fortran/kernels/*.f90" "^[ \t]*use[ \t]+(case_data|impact|sweep|case_input|messages|report_io|output_files)"
       "kernels use no other layer")
@@ -41,4 +44,5 @@ check("legacy_fortran/core/*.f90" "^[ \t]*(write|read|open|close|print)[ \t]*[(*
 if(failures)
   message(FATAL_ERROR "layering broken:${failures}")
 endif()
-message(STATUS "layers: kernels use only the standard library, core no I/O, io not the app, in both languages")
+message(STATUS "layers: kernels use only the standard library, core no I/O, io not the app, in both languages; "
+               "the LAMMPS pair style only the kernels")

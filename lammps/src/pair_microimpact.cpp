@@ -1,0 +1,281 @@
+// pair_style microimpact: settings, coefficients, initialisation and restart files.
+// The force loop is in pair_microimpact_compute.cpp.
+#include "pair_microimpact.h"
+
+#include <algorithm>
+#include <cstring>
+#include <limits>
+
+#include <mpi.h>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix.h"
+#include "fix_neigh_history.h"  // not in liblammps-dev: from the source package (scripts/get-lammps-headers.sh)
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neigh_request.h"      // ditto
+#include "neighbor.h"
+#include "update.h"
+#include "utils.h"
+
+#include "contact_coeffs.hpp"
+#include "microimpact/kernels/parameter_error.hpp"
+
+using namespace LAMMPS_NS;
+
+namespace microimpact::lammps {
+
+PairMicroimpact::PairMicroimpact(LAMMPS* lmp) : Pair(lmp) {
+    single_enable = 0;                // no single(): compute pair/local cannot ask for one pair
+    no_virial_fdotr_compute = 1;      // the virial is tallied pair by pair
+    finitecutflag = 1;                // the cutoff depends on the atoms' radii
+    restartinfo = 1;                  // settings and coefficients go into restart files
+    beyond_contact = 1;               // adhesion and the tail act beyond r = Ri + Rj
+    nondefault_history_transfer = 1;  // transfer_history copies
+    nextra = n_extra;
+    pvector = new double[nextra]();
+
+    // The history fix ID: the lowest free index, not instance_me (a process-wide counter of
+    // pair styles), so that after `clear` a restart file's history finds its fix again.
+    while (modify->find_fix(fix_id()) >= 0 || modify->find_fix(dummy_id()) >= 0) hist_index++;
+    // A placeholder now, so that the history fix created in init_style sits at this place
+    // in the fix list (before the integrator), as for LAMMPS's granular styles.
+    modify->add_fix(dummy_id() + " all DUMMY");
+}
+
+PairMicroimpact::~PairMicroimpact() {
+    delete[] pvector;
+    if (copymode) return;
+    if (modify->find_fix(fix_id()) >= 0) modify->delete_fix(fix_id());
+    if (modify->find_fix(dummy_id()) >= 0) modify->delete_fix(dummy_id());
+    if (allocated) {
+        memory->destroy(setflag);
+        memory->destroy(cutsq);
+    }
+}
+
+Pair* PairMicroimpact::creator(LAMMPS* lmp) { return new PairMicroimpact(lmp); }
+
+int PairMicroimpact::atom_ntypes() const { return atom->ntypes; }
+std::string PairMicroimpact::fix_id() const { return "MICROIMPACT_HISTORY" + std::to_string(hist_index); }
+std::string PairMicroimpact::dummy_id() const { return "MICROIMPACT_HISTORY_DUMMY" + std::to_string(hist_index); }
+
+void PairMicroimpact::allocate() {
+    allocated = 1;
+    const int n = atom->ntypes;
+    memory->create(setflag, n + 1, n + 1, "pair:setflag");
+    memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+    for (int i = 0; i <= n; i++)
+        for (int j = 0; j <= n; j++) setflag[i][j] = 0;
+    params.assign((n + 1) * (n + 1), MaterialParameters{});
+    s_c.assign((n + 1) * (n + 1), 0.0);
+    cache.assign((n + 1) * (n + 1), MaterialCache{});
+    maxrad.assign(n + 1, 0.0);
+}
+
+void PairMicroimpact::require_si_units() const {
+    if (std::strcmp(update->unit_style, "si") != 0)
+        error->all(FLERR, "pair microimpact: units {}: the contact law is written in SI units; use `units si`",
+                   update->unit_style);
+}
+
+void PairMicroimpact::settings(int narg, char** arg) {
+    require_si_units();
+    damping_velocity = DampingVelocity::half_step;
+    for (int iarg = 0; iarg < narg; iarg += 2) {
+        if (std::strcmp(arg[iarg], "damping_velocity") != 0 || iarg + 1 >= narg)
+            error->all(FLERR, "pair_style microimpact: expected `damping_velocity half-step|predictor`, got `{}`",
+                       arg[iarg]);
+        if (std::strcmp(arg[iarg + 1], "half-step") == 0) damping_velocity = DampingVelocity::half_step;
+        else if (std::strcmp(arg[iarg + 1], "predictor") == 0) damping_velocity = DampingVelocity::predictor;
+        else error->all(FLERR, "pair_style microimpact: damping_velocity {}: expected half-step or predictor",
+                        arg[iarg + 1]);
+    }
+}
+
+void PairMicroimpact::set_coeffs(int i, int j, const MaterialParameters& p) {
+    for (const auto& [a, b] : {std::pair{i, j}, std::pair{j, i}}) {
+        params[pair_index(a, b)] = p;
+        s_c[pair_index(a, b)] = tail_range(p);
+        cache[pair_index(a, b)] = MaterialCache{};
+    }
+    setflag[std::min(i, j)][std::max(i, j)] = 1;
+}
+
+// pair_coeff I J key value ...: every pair of types in the ranges gets all the keys given,
+// the others at their case-file defaults (also where an earlier pair_coeff set them).
+void PairMicroimpact::coeff(int narg, char** arg) {
+    if (narg < 2) error->all(FLERR, "Incorrect args for pair coefficients");
+    if (!allocated) allocate();
+    int ilo, ihi, jlo, jhi;
+    utils::bounds(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, error);
+    utils::bounds(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, error);
+    MaterialParameters p;
+    try {
+        p = parse_contact_keys(std::vector<std::string_view>(arg + 2, arg + narg));
+        check_contact_keys(p);
+    } catch (const std::invalid_argument& e) {  // CoeffError, ParameterError: "KEY: why"
+        error->all(FLERR, "pair_coeff {} {}: {}", arg[0], arg[1], e.what());
+    }
+    for (int i = ilo; i <= ihi; i++)
+        for (int j = jlo; j <= jhi; j++) set_coeffs(i, j, p);
+}
+
+void PairMicroimpact::request_history() {
+    const int irq = neighbor->request(this, instance_me);
+    neighbor->requests[irq]->size = 1;
+    neighbor->requests[irq]->history = 1;
+    if (modify->find_fix(fix_id()) < 0)
+        modify->replace_fix(dummy_id(), fmt::format("{} all NEIGH_HISTORY {}", fix_id(), int(n_slots)), 1);
+    const int ifix = modify->find_fix(fix_id());
+    fix_history = ifix < 0 ? nullptr : dynamic_cast<FixNeighHistory*>(modify->fix[ifix]);
+    if (!fix_history) error->all(FLERR, "pair microimpact: history fix {} missing", fix_id());
+    fix_history->pair = this;
+    // FixNeighHistory picks its communication from newton_pair when it is created.
+    if (newton_at_fix < 0) newton_at_fix = force->newton_pair;
+    else if (newton_at_fix != force->newton_pair)
+        error->all(FLERR, "pair microimpact: newton pair changed after the contact histories were created");
+}
+
+void PairMicroimpact::init_style() {
+    require_si_units();
+    if (!atom->radius_flag || !atom->rmass_flag)
+        error->all(FLERR, "pair microimpact requires atom attributes radius and rmass (atom_style sphere)");
+    if (!atom->tag_enable) error->all(FLERR, "pair microimpact requires atom IDs");
+    if (comm->ghost_velocity == 0)
+        error->all(FLERR, "pair microimpact requires ghost atoms to store velocities: use `comm_modify vel yes`");
+    request_history();
+    const int ifreeze = modify->find_fix_by_style("^freeze");
+    freeze_group_bit = ifreeze < 0 ? 0 : modify->fix[ifreeze]->groupbit;
+    check_atoms();
+    maxrad = type_radii(true);
+    check_adhesion_overlap(type_radii(false));
+    check_skin();
+    std::fill(cache.begin(), cache.end(), MaterialCache{});
+}
+
+// The largest (or smallest) radius of each type over all ranks; 0 for a type without atoms.
+std::vector<double> PairMicroimpact::type_radii(bool largest) const {
+    const int n = atom->ntypes;
+    const double none = largest ? 0.0 : std::numeric_limits<double>::infinity();
+    std::vector<double> local(n + 1, none), all(n + 1, none);
+    for (int i = 0; i < atom->nlocal; i++) {
+        double& r = local[atom->type[i]];
+        r = largest ? std::max(r, atom->radius[i]) : std::min(r, atom->radius[i]);
+    }
+    MPI_Allreduce(local.data(), all.data(), n + 1, MPI_DOUBLE, largest ? MPI_MAX : MPI_MIN, world);
+    for (double& r : all)
+        if (r == none) r = 0.0;
+    return all;
+}
+
+// Every atom's radius and mass by the kernels' rules for a body (docs/model.md section 1.4).
+void PairMicroimpact::check_atoms() {
+    for (int i = 0; i < atom->nlocal; i++) {
+        MaterialParameters body;
+        body.radius = atom->radius[i];
+        body.mass = atom->rmass[i];
+        try {
+            validate_material(body);
+        } catch (const ParameterError& e) {
+            error->one(FLERR, "pair microimpact: atom {}: {}", atom->tag[i], e.what());
+        }
+    }
+}
+
+// Adhesion alone must not press a contact in beyond R/2 (derive_material's rule), checked
+// for the smallest effective radius of each pair of types present.
+void PairMicroimpact::check_adhesion_overlap(const std::vector<double>& minrad) {
+    for (int i = 1; i <= atom->ntypes; i++)
+        for (int j = i; j <= atom->ntypes; j++) {
+            if (minrad[i] == 0.0 || minrad[j] == 0.0 || !setflag[i][j]) continue;
+            MaterialParameters p = params[pair_index(i, j)];
+            p.radius = minrad[i];
+            p.radius2 = minrad[j];
+            try {
+                derive_material(p);
+            } catch (const ParameterError& e) {
+                error->all(FLERR, "pair_coeff {} {}: {} (radii {} and {} m)", i, j, e.what(), minrad[i], minrad[j]);
+            }
+        }
+}
+
+// The size neighbour lists keep a pair only while r <= Ri + Rj + skin at a rebuild: a
+// contact in its detachment tail beyond the skin would lose its force and history.
+void PairMicroimpact::check_skin() {
+    double worst = 0.0;
+    int wi = 0, wj = 0;
+    for (int i = 1; i <= atom->ntypes; i++)
+        for (int j = i; j <= atom->ntypes; j++)
+            if (setflag[i][j] && s_c[pair_index(i, j)] > worst) {
+                worst = s_c[pair_index(i, j)];
+                wi = i;
+                wj = j;
+            }
+    s_c_max = worst;
+    if (neighbor->skin < worst)
+        error->all(FLERR, "pair microimpact: neighbor skin {} m < detachment-tail range s_c = {} m of pair_coeff {} {}: "
+                   "contacts in the tail would be dropped at neighbour list rebuilds; use e.g. `neighbor {} bin`",
+                   neighbor->skin, worst, wi, wj, 2.0 * worst);
+}
+
+double PairMicroimpact::init_one(int i, int j) {
+    if (!setflag[std::min(i, j)][std::max(i, j)])
+        error->all(FLERR, "pair microimpact: no pair_coeff for types {} {}: the contact law has no mixing rule, "
+                   "give pair_coeff {} {} (or pair_coeff * *)", i, j, i, j);
+    return maxrad[i] + maxrad[j] + s_c[pair_index(i, j)];
+}
+
+double PairMicroimpact::atom2cut(int i) { return 2.0 * atom->radius[i] + s_c_max; }
+double PairMicroimpact::radii2cut(double r1, double r2) { return r1 + r2 + s_c_max; }
+
+void PairMicroimpact::transfer_history(double* source, double* target) {
+    std::copy(source, source + n_slots, target);
+}
+
+// ---- restart files: proc 0 writes and reads, everyone receives -----------------------
+
+void PairMicroimpact::write_restart_settings(FILE* fp) {
+    const int mode = damping_velocity == DampingVelocity::predictor ? 1 : 0;
+    fwrite(&mode, sizeof(int), 1, fp);
+}
+
+void PairMicroimpact::read_restart_settings(FILE* fp) {
+    int mode = 0;
+    if (comm->me == 0) utils::sfread(FLERR, &mode, sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&mode, 1, MPI_INT, 0, world);
+    damping_velocity = mode == 1 ? DampingVelocity::predictor : DampingVelocity::half_step;
+}
+
+void PairMicroimpact::write_restart(FILE* fp) {
+    write_restart_settings(fp);
+    for (int i = 1; i <= atom->ntypes; i++)
+        for (int j = i; j <= atom->ntypes; j++) {
+            fwrite(&setflag[i][j], sizeof(int), 1, fp);
+            if (!setflag[i][j]) continue;
+            double packed[packed_size];
+            pack(params[pair_index(i, j)], packed);
+            fwrite(packed, sizeof(double), packed_size, fp);
+        }
+}
+
+void PairMicroimpact::read_restart(FILE* fp) {
+    read_restart_settings(fp);
+    allocate();
+    for (int i = 1; i <= atom->ntypes; i++)
+        for (int j = i; j <= atom->ntypes; j++) {
+            int set = 0;
+            if (comm->me == 0) utils::sfread(FLERR, &set, sizeof(int), 1, fp, nullptr, error);
+            MPI_Bcast(&set, 1, MPI_INT, 0, world);
+            if (!set) continue;
+            double packed[packed_size];
+            if (comm->me == 0) utils::sfread(FLERR, packed, sizeof(double), packed_size, fp, nullptr, error);
+            MPI_Bcast(packed, packed_size, MPI_DOUBLE, 0, world);
+            set_coeffs(i, j, unpack(packed));
+        }
+}
+
+}  // namespace microimpact::lammps

@@ -1,0 +1,111 @@
+// pair_style microimpact: the normal contact of adhesive elastic-plastic micro-spheres of
+// microimpact (Hertz, Tomas's elastic-plastic contact with load-dependent pull-off, van der
+// Waals detachment tail, Tsuji damping: docs/model.md sections 2 and 3) for LAMMPS, with
+// one contact history per pair of touching atoms. The force is the kernels' own
+// (microimpact::kernels: advance_history, contact_force, is_free); nothing of the law is
+// written here. Normal force only: no tangential force, no torque. docs/lammps.md.
+//
+//   pair_style microimpact [damping_velocity half-step|predictor]
+//   pair_coeff I J [key value] ...     (the case-file keys of contact_coeffs.hpp)
+//
+// Written for the LAMMPS 29 Sep 2021 C++ API (Debian 12's lammps 20220106).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "pair.h"
+
+#include "microimpact/kernels/contact_law.hpp"
+#include "microimpact/kernels/material.hpp"
+
+namespace LAMMPS_NS {
+class FixNeighHistory;
+}
+
+namespace microimpact::lammps {
+
+// The velocity the Tsuji damping sees (docs/lammps.md, "The damping velocity"):
+//   half_step  the relative normal velocity LAMMPS's velocity Verlet holds when forces are
+//              computed, v + a dt/2 (default; what every LAMMPS granular style uses);
+//   predictor  microimpact's v* = v + a dt, with a the relative acceleration this
+//              contact's own force of the previous step gives: exactly the reference
+//              scheme for two bodies, an approximation where an atom has several contacts.
+enum class DampingVelocity { half_step, predictor };
+
+// The kernels' Material of one pair of atoms, kept while the pair of bodies stays the same.
+struct MaterialCache {
+    double R1 = -1.0, m1 = -1.0, R2 = -1.0, m2 = -1.0;  // m2 < 0: a fixed body
+    Material mat{};
+};
+
+class PairMicroimpact : public LAMMPS_NS::Pair {
+public:
+    explicit PairMicroimpact(LAMMPS_NS::LAMMPS* lmp);
+    ~PairMicroimpact() override;
+
+    void compute(int eflag, int vflag) override;
+    void settings(int narg, char** arg) override;
+    void coeff(int narg, char** arg) override;
+    void init_style() override;
+    double init_one(int i, int j) override;
+
+    void write_restart(FILE* fp) override;
+    void read_restart(FILE* fp) override;
+    void write_restart_settings(FILE* fp) override;
+    void read_restart_settings(FILE* fp) override;
+
+    // The history is symmetric in the two atoms: copied, never negated.
+    void transfer_history(double* source, double* target) override;
+    double atom2cut(int i) override;
+    double radii2cut(double r1, double r2) override;
+
+    static LAMMPS_NS::Pair* creator(LAMMPS_NS::LAMMPS* lmp);
+
+    // One contact's slots in the neighbour history: the kernels' ContactHistory, then the
+    // damping velocity and the total force of the last step (for the setup force
+    // computation of a run and for the predictor).
+    enum Slot { h_U, F_U, F_HA, h_A, yielded, v_star, F_last, n_slots };
+    // The global vector of `compute pair microimpact`.
+    enum Extra { attached, compressed, yielded_contacts, damping_work, n_extra };
+
+private:
+    DampingVelocity damping_velocity = DampingVelocity::half_step;
+    std::vector<MaterialParameters> params;  // per type pair, symmetric, (ntypes+1)^2
+    std::vector<double> s_c;                 // the tail range of each type pair [m]
+    std::vector<MaterialCache> cache;        // per type pair
+    std::vector<double> maxrad;              // largest radius of each type, all ranks
+    double s_c_max = 0.0;
+    double W_damping = 0.0;                  // this rank's Tsuji damping work [J]
+    int freeze_group_bit = 0;
+    LAMMPS_NS::FixNeighHistory* fix_history = nullptr;
+    int newton_at_fix = -1;
+    int hist_index = 0;
+
+    int pair_index(int i, int j) const { return i * (atom_ntypes() + 1) + j; }
+    int atom_ntypes() const;
+    std::string fix_id() const;
+    std::string dummy_id() const;
+    void allocate();
+    void set_coeffs(int i, int j, const MaterialParameters& p);
+    void require_si_units() const;
+    void request_history();
+    void check_atoms();
+    void check_adhesion_overlap(const std::vector<double>& minrad);
+    void check_skin();
+    std::vector<double> type_radii(bool largest) const;
+
+    // compute(): pair_microimpact_compute.cpp
+    void contact(int i, int j, int& touch, double* slots, double* stats);
+    const Material& contact_material(int i, int j, bool i_fixed, bool j_fixed);
+    double approach_velocity(int i, int j, const double* dx, double r) const;
+    double velocity_for_damping(const Material& mat, int touch, const double* slots, double v) const;
+    void check_reach(int i, int j, const Material& mat, const ContactHistory& hist) const;
+    void apply_force(int i, int j, const double* dx, double fpair);
+};
+
+// The ContactHistory in a contact's slots and back.
+ContactHistory load_history(const double* slots);
+void store_history(const ContactHistory& hist, double* slots);
+
+}  // namespace microimpact::lammps

@@ -1,0 +1,168 @@
+// pair_style microimpact: the force loop. For every pair of atoms that touches or is still
+// attached, the kernels' contact law on the overlap h = Ri + Rj - r (docs/model.md sections
+// 2 and 3, the same call order as the reference integrator: advance the history with the
+// new h, then evaluate the force).
+#include <algorithm>
+#include <cmath>
+
+#include "atom.h"
+#include "error.h"
+#include "fix_neigh_history.h"  // not in liblammps-dev: from the source package
+#include "force.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "microimpact/kernels/parameter_error.hpp"
+#include "pair_microimpact.h"
+
+using namespace LAMMPS_NS;
+
+namespace microimpact::lammps {
+
+ContactHistory load_history(const double* slots) {
+    return ContactHistory{slots[PairMicroimpact::h_U], slots[PairMicroimpact::F_U], slots[PairMicroimpact::F_HA],
+                          slots[PairMicroimpact::h_A], slots[PairMicroimpact::yielded] != 0.0};
+}
+
+void store_history(const ContactHistory& hist, double* slots) {
+    slots[PairMicroimpact::h_U] = hist.h_U;
+    slots[PairMicroimpact::F_U] = hist.F_U;
+    slots[PairMicroimpact::F_HA] = hist.F_HA;
+    slots[PairMicroimpact::h_A] = hist.h_A;
+    slots[PairMicroimpact::yielded] = hist.yielded ? 1.0 : 0.0;
+}
+
+void PairMicroimpact::compute(int eflag, int vflag) {
+    ev_init(eflag, vflag);
+    double stats[n_extra] = {0.0, 0.0, 0.0, 0.0};
+    for (int ii = 0; ii < list->inum; ii++) {
+        const int i = list->ilist[ii];
+        const int* jlist = list->firstneigh[i];
+        int* touch = fix_history->firstflag[i];
+        double* slots = fix_history->firstvalue[i];
+        for (int jj = 0; jj < list->numneigh[i]; jj++)
+            contact(i, jlist[jj] & NEIGHMASK, touch[jj], &slots[n_slots * jj], stats);
+    }
+    W_damping += stats[damping_work];
+    std::copy(stats, stats + n_extra, pvector);
+    pvector[damping_work] = W_damping;
+}
+
+// One pair (i, j) of the neighbour list with its touch flag and history slots. A pair that
+// never touched is skipped until r <= Ri + Rj; from then on it keeps its history, and the
+// force acts, until it is free (h_A - h >= s_c). Its history is reset once it is free and
+// r > Ri + Rj: a flattened pair (h_A > 0) is free while its undeformed spheres still
+// overlap, and must not jump in again there as a new contact.
+void PairMicroimpact::contact(int i, int j, int& touch, double* slots, double* stats) {
+    double** x = atom->x;
+    const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+    const double radsum = atom->radius[i] + atom->radius[j];
+    if (!touch && rsq > radsum * radsum) return;
+    const bool i_fixed = (atom->mask[i] & freeze_group_bit) != 0;
+    const bool j_fixed = (atom->mask[j] & freeze_group_bit) != 0;
+    if (i_fixed && j_fixed) return;  // two frozen bodies: nothing moves
+
+    const Material& mat = contact_material(i, j, i_fixed, j_fixed);
+    const double r = std::sqrt(rsq);
+    const double h = radsum - r;  // overlap, > 0 compresses
+    ContactHistory hist = advance_history(mat, h, touch ? load_history(slots) : initial_history(mat));
+    if (is_free(mat, h, hist)) {  // no force acts
+        if (h < 0.0) {
+            touch = 0;
+            std::fill(slots, slots + n_slots, 0.0);
+        } else {
+            store_history(hist, slots);
+        }
+        return;
+    }
+    check_reach(i, j, mat, hist);
+    const double v_star = velocity_for_damping(mat, touch, slots, approach_velocity(i, j, dx, r));
+    const ContactForce f = contact_force(mat, h, v_star, hist);
+    store_history(hist, slots);
+    slots[Slot::v_star] = v_star;
+    slots[F_last] = f.F;
+    touch = 1;
+    apply_force(i, j, dx, f.F / r);
+
+    // Each contact counted once over all ranks (with newton off a pair across ranks is in
+    // both ranks' lists).
+    const double once = (force->newton_pair || j < atom->nlocal) ? 1.0 : 0.5;
+    stats[attached] += once;
+    if (h > 0.0) stats[compressed] += once;
+    if (hist.yielded) stats[yielded_contacts] += once;
+    if (!update->setupflag) stats[damping_work] += once * f.F_d * v_star * update->dt;
+}
+
+// The kernels' Material for the two atoms: effective radius and mass of docs/model.md
+// section 7; a frozen atom (fix freeze, as for LAMMPS's granular styles) is a fixed body,
+// so the mass is the other atom's. Derived once per pair of bodies and kept.
+const Material& PairMicroimpact::contact_material(int i, int j, bool i_fixed, bool j_fixed) {
+    if (i_fixed) std::swap(i, j);  // body 1 moves
+    const double R1 = atom->radius[i], m1 = atom->rmass[i], R2 = atom->radius[j];
+    const double m2 = (i_fixed || j_fixed) ? -1.0 : atom->rmass[j];
+    MaterialCache& c = cache[pair_index(atom->type[i], atom->type[j])];
+    const bool same = (c.R1 == R1 && c.m1 == m1 && c.R2 == R2 && c.m2 == m2) ||
+                      (m2 >= 0.0 && c.R1 == R2 && c.m1 == m2 && c.R2 == R1 && c.m2 == m1);
+    if (same) return c.mat;
+    MaterialParameters p = params[pair_index(atom->type[i], atom->type[j])];
+    p.radius = R1;
+    p.mass = m1;
+    p.radius2 = R2;
+    if (m2 >= 0.0) p.mass2 = m2;
+    try {
+        c.mat = derive_material(p);
+    } catch (const ParameterError& e) {
+        error->one(FLERR, "pair microimpact: atoms {} and {}: {}", atom->tag[i], atom->tag[j], e.what());
+    }
+    c.R1 = R1;
+    c.m1 = m1;
+    c.R2 = R2;
+    c.m2 = m2;
+    return c.mat;
+}
+
+// dh/dt of the pair from the velocities LAMMPS holds now: > 0 approaching.
+double PairMicroimpact::approach_velocity(int i, int j, const double* dx, double r) const {
+    double** v = atom->v;
+    const double dv[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+    return -(dx[0] * dv[0] + dx[1] * dv[1] + dx[2] * dv[2]) / r;
+}
+
+// The velocity the Tsuji damping sees (DampingVelocity). The setup force computation of a
+// run repeats the force of the step it starts from, which was computed with the stored
+// velocity; the velocities LAMMPS holds then are a half step later. Using the stored one
+// keeps a run continued (or read from a restart file) the same as one run.
+double PairMicroimpact::velocity_for_damping(const Material& mat, int touch, const double* slots, double v) const {
+    if (touch && update->setupflag) return slots[Slot::v_star];
+    if (damping_velocity == DampingVelocity::half_step) return v;
+    // v* = v_n + a_n dt with LAMMPS's v = v_n + a_n dt/2 and a_n = -F_n/m (this contact).
+    return v - 0.5 * update->dt * slots[F_last] / mat.m;
+}
+
+// An unloading curve that reaches -F_HA in the gap (h_A < 0) extends the tail beyond s_c;
+// the neighbour skin must still cover it.
+void PairMicroimpact::check_reach(int i, int j, const Material& mat, const ContactHistory& hist) const {
+    if (hist.h_A >= 0.0 || mat.s_c - hist.h_A <= neighbor->skin) return;
+    error->one(FLERR, "pair microimpact: atoms {} and {}: the detachment tail reaches {} m beyond touching, "
+               "more than the neighbor skin {} m", atom->tag[i], atom->tag[j], mat.s_c - hist.h_A, neighbor->skin);
+}
+
+// The force F (> 0 repulsive) along the line of centres: fpair = F / r.
+void PairMicroimpact::apply_force(int i, int j, const double* dx, double fpair) {
+    double** f = atom->f;
+    const double fx = dx[0] * fpair, fy = dx[1] * fpair, fz = dx[2] * fpair;
+    f[i][0] += fx;
+    f[i][1] += fy;
+    f[i][2] += fz;
+    const int nlocal = atom->nlocal;
+    if (force->newton_pair || j < nlocal) {
+        f[j][0] -= fx;
+        f[j][1] -= fy;
+        f[j][2] -= fz;
+    }
+    if (evflag) ev_tally_xyz(i, j, nlocal, force->newton_pair, 0.0, 0.0, fx, fy, fz, dx[0], dx[1], dx[2]);
+}
+
+}  // namespace microimpact::lammps

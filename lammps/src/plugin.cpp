@@ -1,0 +1,19 @@
+// The standard LAMMPS plugin entry point: `plugin load microimpactplugin.so` of a LAMMPS
+// built with the PLUGIN package calls it; so does lmp_plugin_loader.cpp for a LAMMPS
+// without PLUGIN (Debian 12's). docs/lammps.md.
+#include "lammpsplugin.h"  // not in liblammps-dev: from the source package
+#include "version.h"       // ditto: LAMMPS_VERSION
+
+#include "pair_microimpact.h"
+
+extern "C" void lammpsplugin_init(void* lmp, void* handle, void* regfunc) {
+    lammpsplugin_t plugin;
+    plugin.version = LAMMPS_VERSION;
+    plugin.style = "pair";
+    plugin.name = "microimpact";
+    plugin.info = "microimpact adhesive elastic-plastic normal contact (Hertz, Tomas, vdW tail, Tsuji damping)";
+    plugin.author = "microimpact";
+    plugin.creator.v1 = reinterpret_cast<lammpsplugin_factory1*>(&microimpact::lammps::PairMicroimpact::creator);
+    plugin.handle = handle;
+    (*reinterpret_cast<lammpsplugin_regfunc>(regfunc))(&plugin, lmp);
+}
