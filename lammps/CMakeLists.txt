@@ -65,3 +65,4 @@ set_target_properties(lmp_microimpact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${MICR
 add_dependencies(lmp_microimpact microimpactplugin)
 
 
+add_subdirectory(tests)

@@ -1,0 +1,72 @@
+# The lammps label: pair_style microimpact in LAMMPS against `microimpact run` (head-on
+# impacts of two spheres, the same case files), on 1, 2 and 4 MPI ranks, newton on and off,
+# restart files, atoms migrating between ranks in mid-contact, every way of loading the
+# plugin, and the input errors. docs/lammps.md says what each bound is and why.
+#
+# /usr/bin/python3 first: python3-lammps (the module route) is in Debian's dist-packages,
+# which another python3 on PATH (pyenv) does not see; any python >= 3.11 (tomllib) runs the rest.
+find_program(MICROIMPACT_LAMMPS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT MICROIMPACT_LAMMPS_PYTHON)
+  find_package(Python3 3.11 COMPONENTS Interpreter)
+  set(MICROIMPACT_LAMMPS_PYTHON ${Python3_EXECUTABLE})
+endif()
+find_program(MICROIMPACT_MPIRUN NAMES mpirun)
+find_program(MICROIMPACT_STOCK_LMP NAMES lmp)
+
+set(HERE ${CMAKE_CURRENT_SOURCE_DIR})
+set(WORK ${CMAKE_CURRENT_BINARY_DIR})
+set(SPHERES ${PROJECT_SOURCE_DIR}/cases/spheres)
+set(VELOCITIES 0.01,0.1,0.3,1,5,20,50)  # the paper's range, a handful of points
+
+# headon(<test name> <check> <case file> [arguments of headon.py ...])
+function(headon name check case)
+  add_test(NAME lammps.${name}
+           COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/headon.py ${check} ${case} ${ARGN}
+                   --microimpact $<TARGET_FILE:microimpact> --lmp $<TARGET_FILE:lmp_microimpact>
+                   --work ${WORK}/${name})
+  set_tests_properties(lammps.${name} PROPERTIES LABELS "lammps" TIMEOUT 300)
+endfunction()
+
+# Agreement with `microimpact run`, per case (bounds: docs/lammps.md "Validation").
+# Undamped: the same scheme, same dt, only rounding differs: 1e-9 on the COR.
+headon(agree.silica_pair agree ${SPHERES}/cor_silica_pair.toml --v0 ${VELOCITIES} --bound 1e-9)
+headon(agree.small_on_large agree ${SPHERES}/cor_small_on_large.toml --v0 ${VELOCITIES} --bound 1e-9)
+headon(agree.small_on_frozen_large agree ${HERE}/cases/small_on_fixed_large.toml --v0 ${VELOCITIES} --bound 1e-9)
+headon(agree.silica_pair_elastic agree ${HERE}/cases/pair_elastic_d000.toml --v0 ${VELOCITIES} --bound 1e-9)
+# Damped, LAMMPS's half-step velocity in the damping: first order in dt, 1e-4.
+headon(agree.silica_pair_d035 agree ${HERE}/cases/pair_pf500_d035.toml --v0 ${VELOCITIES} --bound 1e-4)
+headon(agree.silica_pair_elastic_d015 agree ${HERE}/cases/pair_elastic_d015.toml --v0 ${VELOCITIES} --bound 1e-4)
+headon(agree.small_on_large_d035 agree ${HERE}/cases/small_on_large_d035.toml --v0 ${VELOCITIES} --bound 1e-4)
+# Damped with microimpact's predictor v* = v + a dt: the reference scheme again, 1e-9.
+headon(agree.silica_pair_d035_predictor agree ${HERE}/cases/pair_pf500_d035.toml --v0 ${VELOCITIES}
+       --bound 1e-9 --pstyle "damping_velocity predictor")
+headon(agree.silica_pair_elastic_d015_predictor agree ${HERE}/cases/pair_elastic_d015.toml --v0 ${VELOCITIES}
+       --bound 1e-9 --pstyle "damping_velocity predictor")
+headon(damping_velocity_dt dtconv ${HERE}/cases/pair_pf500_d035.toml --v0 5 --ratio 1.7)
+
+if(MICROIMPACT_MPIRUN)
+  # The same COR, to the bit, on 1, 2 and 4 ranks (the atoms on different ranks), newton on/off.
+  headon(ranks.silica_pair_d035 ranks ${HERE}/cases/pair_pf500_d035.toml --v0 1 --bound 1e-4)
+  headon(ranks.small_on_frozen_large ranks ${HERE}/cases/small_on_fixed_large.toml --v0 1 --bound 1e-9)
+  # Restart files written in mid-contact (loading, unloading, tail), read on 1 or 2 ranks.
+  headon(restart.silica_pair_d035 restart ${HERE}/cases/pair_pf500_d035.toml --v0 1 --at 0.1,0.25,0.6)
+  headon(restart.silica_pair_d035_predictor restart ${HERE}/cases/pair_pf500_d035.toml --v0 1 --at 0.25
+         --pstyle "damping_velocity predictor")
+  # A pair drifting at 256 m/s: atom 2 changes rank while unloading; its history goes with it.
+  headon(migration.silica_pair_d035 drift ${HERE}/cases/pair_pf500_d035.toml --v0 1 --at 0.3 --bound 1e-9)
+endif()
+
+if(MICROIMPACT_MPIRUN AND MICROIMPACT_STOCK_LMP)
+  # lmp_microimpact, Debian's lmp with the `python` command, the python3-lammps module.
+  headon(routes routes ${HERE}/cases/pair_pf500_d035.toml --v0 1 --bound 1e-4
+         --loader $<TARGET_FILE:lmp_plugin_loader> --plugin $<TARGET_FILE:microimpactplugin>
+         --stock-lmp ${MICROIMPACT_STOCK_LMP})
+endif()
+
+add_test(NAME lammps.errors
+         COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/lammps_errors.py $<TARGET_FILE:lmp_microimpact> ${HERE}/in.errors
+                 ${WORK}/errors)
+# The plugin exports the standard entry point of LAMMPS's `plugin load`.
+add_test(NAME lammps.plugin_entry_point
+         COMMAND ${CMAKE_COMMAND} -DPLUGIN=$<TARGET_FILE:microimpactplugin> -P ${HERE}/entry_point.cmake)
+set_tests_properties(lammps.errors lammps.plugin_entry_point PROPERTIES LABELS "lammps" TIMEOUT 300)

@@ -1,0 +1,64 @@
+#!/usr/bin/env python3
+"""Bad input to pair_style microimpact stops LAMMPS with one ERROR line that names the key
+(pair_coeff) or the setting at fault; the good input runs (docs/lammps.md, "What is checked").
+
+    lammps_errors.py LMP_MICROIMPACT in.errors WORKDIR
+"""
+import os
+import re
+import subprocess
+import sys
+
+CASES = [
+    # name, -var overrides of in.errors, regex of the ERROR line
+    ("negative modulus", {"coeffs": "pair_coeff * * young -1"},
+     r"pair_coeff \* \*: young: must be a finite number > 0 \(got -1\)"),
+    ("damping above its range", {"coeffs": "pair_coeff * * damping 3"}, r"pair_coeff \* \*: damping: must be <= 2"),
+    ("not a number", {"coeffs": "pair_coeff * * young 75GPa"},
+     r"pair_coeff \* \*: young: expected a number, got '75GPa'"),
+    ("unknown key", {"coeffs": "pair_coeff * * youngs 75e9"}, r"pair_coeff \* \*: youngs: unknown key \(expected one of: young, "),
+    ("key given twice", {"coeffs": "pair_coeff * * damping 0.1 damping 0.2"}, r"damping: given twice"),
+    ("key without value", {"coeffs": "pair_coeff * * damping"}, r"pair_coeff \* \*: damping: no value"),
+    ("a body key", {"coeffs": "pair_coeff * * radius 1e-6"}, r"radius: not a pair_coeff key: radii and masses are the atoms'"),
+    ("an integration key", {"coeffs": "pair_coeff * * n_hertz 4000"}, r"n_hertz: not a pair_coeff key: the time step"),
+    ("unknown adhesion law", {"coeffs": "pair_coeff * * adhesion_law jkr"}, r"adhesion_law: expected tomas or plastic-core"),
+    ("adhesion law undefined", {"coeffs": "pair_coeff * * yield_strength 1e6"},
+     r"pair_coeff \* \*: yield_strength: kappa_p = p_vdW/p_f = .* must be < 2/3"),
+    ("adhesion overlap", {"coeffs": "pair_coeff * * adhesion_force 1e-2"},
+     r"pair_coeff 1 1: adhesion_force: .*R/2.*\(radii 6e-07 and 6e-07 m\)"),
+    ("no mixing rule", {"coeffs": "pair_coeff 1 1 young 75e9", "coeffs2": "pair_coeff 2 2 young 70e9"}, r"no pair_coeff for types 1 2: the contact law has no mixing rule"),
+    ("units lj", {"units": "lj"}, r"units lj: the contact law is written in SI units"),
+    ("skin below the tail", {"skin": "1e-9"}, r"neighbor skin 1e-09 m < detachment-tail range s_c = 3.024e-09 m"),
+    ("no ghost velocities", {"ghostvel": "no"}, r"requires ghost atoms to store velocities: use `comm_modify vel yes`"),
+    ("atom too large", {"diameter": "4e-3"}, r"atom 1: radius: must be <= 1e-3 m"),
+    ("bad pair_style option", {"pstyle": "damping_velocity full"}, r"damping_velocity full: expected half-step or predictor"),
+]
+
+
+def run(lmp, script, work, overrides):
+    cmd = [lmp, "-in", script, "-log", "none", "-echo", "none", "-nocite"]
+    for k, v in overrides.items():
+        cmd += ["-var", k, v]
+    return subprocess.run(cmd, capture_output=True, text=True, cwd=work)
+
+
+def main():
+    lmp, script, work = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3]
+    os.makedirs(work, exist_ok=True)
+    failures = 0
+    good = run(lmp, script, work, {})
+    if good.returncode != 0 or "RESULT ran" not in good.stdout:
+        print(f"FAIL the good input does not run:\n{good.stdout[-2000:]}")
+        failures += 1
+    for name, overrides, regex in CASES:
+        r = run(lmp, script, work, overrides)
+        errors = [line for line in (r.stdout + r.stderr).splitlines() if line.startswith("ERROR")]
+        ok = r.returncode != 0 and len(errors) >= 1 and re.search(regex, errors[0]) is not None
+        failures += not ok
+        print(f"{'ok  ' if ok else 'FAIL'} {name}: {errors[0] if errors else '(no ERROR line) ' + r.stdout[-500:]}")
+    print(f"{len(CASES) + 1 - failures} passed, {failures} failed")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
