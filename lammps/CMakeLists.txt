@@ -64,5 +64,4 @@ target_link_libraries(lmp_microimpact PRIVATE lmp_plugin_loader)
 set_target_properties(lmp_microimpact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${MICROIMPACT_LAMMPS_OUT})
 add_dependencies(lmp_microimpact microimpactplugin)
 
-
 add_subdirectory(tests)
