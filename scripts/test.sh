@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Build and run every test (Fortran reference, C++ unit and physics tests, cross-validation,
-# command line, figures) on a fresh Debian 12 machine.
+# command line, figures, the LAMMPS pair style) on a fresh Debian 12 machine.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/scripts/install-deps.sh"
