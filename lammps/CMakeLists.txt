@@ -41,7 +41,10 @@ add_library(microimpact_lammps_style OBJECT
   src/contact_coeffs.cpp
   src/pair_microimpact.cpp
   src/pair_microimpact_compute.cpp)
-set_target_properties(microimpact_lammps_style PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Hidden symbols, and the kernels' too (--exclude-libs): calls inside the plugin are direct,
+# not through the PLT, and the plugin exports only lammpsplugin_init.
+set_target_properties(microimpact_lammps_style PROPERTIES POSITION_INDEPENDENT_CODE ON
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_link_libraries(microimpact_lammps_style PUBLIC microimpact_lammps_headers microimpact::kernels
                                                PRIVATE microimpact_numerics microimpact_warnings)
 
@@ -50,8 +53,9 @@ target_link_libraries(microimpact_lammps_style PUBLIC microimpact_lammps_headers
 # lmp_microimpact all use, so every symbol is checked at link time.
 add_library(microimpactplugin MODULE src/plugin.cpp)
 target_link_libraries(microimpactplugin PRIVATE microimpact_lammps_style microimpact_numerics)
-target_link_options(microimpactplugin PRIVATE "LINKER:--no-undefined")
-set_target_properties(microimpactplugin PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${MICROIMPACT_LAMMPS_OUT})
+target_link_options(microimpactplugin PRIVATE "LINKER:--no-undefined" "LINKER:--exclude-libs,ALL")
+set_target_properties(microimpactplugin PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${MICROIMPACT_LAMMPS_OUT}
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # The loader of plugins for a LAMMPS without PLUGIN (used through ctypes from Debian's lmp's
 # `python` command, and by lmp_microimpact).

@@ -105,7 +105,18 @@ private:
 };
 
 // The ContactHistory in a contact's slots and back.
-ContactHistory load_history(const double* slots);
-void store_history(const ContactHistory& hist, double* slots);
+inline ContactHistory load_history(const double* slots) {
+    using P = PairMicroimpact;
+    return ContactHistory{slots[P::h_U], slots[P::F_U], slots[P::F_HA], slots[P::h_A], slots[P::yielded] != 0.0};
+}
+
+inline void store_history(const ContactHistory& hist, double* slots) {
+    using P = PairMicroimpact;
+    slots[P::h_U] = hist.h_U;
+    slots[P::F_U] = hist.F_U;
+    slots[P::F_HA] = hist.F_HA;
+    slots[P::h_A] = hist.h_A;
+    slots[P::yielded] = hist.yielded ? 1.0 : 0.0;
+}
 
 }  // namespace microimpact::lammps

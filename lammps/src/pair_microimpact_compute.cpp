@@ -20,19 +20,6 @@ using namespace LAMMPS_NS;
 
 namespace microimpact::lammps {
 
-ContactHistory load_history(const double* slots) {
-    return ContactHistory{slots[PairMicroimpact::h_U], slots[PairMicroimpact::F_U], slots[PairMicroimpact::F_HA],
-                          slots[PairMicroimpact::h_A], slots[PairMicroimpact::yielded] != 0.0};
-}
-
-void store_history(const ContactHistory& hist, double* slots) {
-    slots[PairMicroimpact::h_U] = hist.h_U;
-    slots[PairMicroimpact::F_U] = hist.F_U;
-    slots[PairMicroimpact::F_HA] = hist.F_HA;
-    slots[PairMicroimpact::h_A] = hist.h_A;
-    slots[PairMicroimpact::yielded] = hist.yielded ? 1.0 : 0.0;
-}
-
 void PairMicroimpact::compute(int eflag, int vflag) {
     ev_init(eflag, vflag);
     double stats[n_extra] = {0.0, 0.0, 0.0, 0.0};

@@ -6,7 +6,8 @@
 
 #include "pair_microimpact.h"
 
-extern "C" void lammpsplugin_init(void* lmp, void* handle, void* regfunc) {
+// The one symbol the plugin exports (everything else is hidden: lammps/CMakeLists.txt).
+extern "C" __attribute__((visibility("default"))) void lammpsplugin_init(void* lmp, void* handle, void* regfunc) {
     lammpsplugin_t plugin;
     plugin.version = LAMMPS_VERSION;
     plugin.style = "pair";
