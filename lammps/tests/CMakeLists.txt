@@ -63,6 +63,19 @@ if(MICROIMPACT_MPIRUN AND MICROIMPACT_STOCK_LMP)
          --stock-lmp ${MICROIMPACT_STOCK_LMP})
 endif()
 
+# The standard `plugin load` needs a LAMMPS with the PLUGIN package (built as a shared
+# library), which Debian's is not: given with -DMICROIMPACT_LMP_WITH_PLUGIN=<lmp>, else SKIP.
+set(MICROIMPACT_LMP_WITH_PLUGIN "" CACHE FILEPATH "An lmp with the PLUGIN package, for the test lammps.plugin_load")
+if(MICROIMPACT_LMP_WITH_PLUGIN AND MICROIMPACT_MPIRUN)
+  headon(plugin_load routes ${HERE}/cases/pair_pf500_d035.toml --v0 1 --bound 1e-4
+         --loader $<TARGET_FILE:lmp_plugin_loader> --plugin $<TARGET_FILE:microimpactplugin>
+         --plugin-lmp ${MICROIMPACT_LMP_WITH_PLUGIN})
+else()
+  add_test(NAME lammps.plugin_load COMMAND ${CMAKE_COMMAND} -E echo
+           "SKIP: no LAMMPS with the PLUGIN package given (-DMICROIMPACT_LMP_WITH_PLUGIN=<lmp>)")
+  set_tests_properties(lammps.plugin_load PROPERTIES LABELS "lammps" SKIP_REGULAR_EXPRESSION "SKIP")
+endif()
+
 add_test(NAME lammps.errors
          COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/lammps_errors.py $<TARGET_FILE:lmp_microimpact> ${HERE}/in.errors
                  ${WORK}/errors)

@@ -193,7 +193,8 @@ def drift(args, case_path, case):
 def routes(args, case_path, case):
     """The ways to load the plugin into Debian's LAMMPS give the same COR, to the bit:
     lmp_microimpact; stock lmp with the `python` command (lammps/share/plugin_command.lmp) on 1
-    and 2 ranks; the python3-lammps module (lammps/share/load_with_python_module.py)."""
+    and 2 ranks; the python3-lammps module (lammps/share/load_with_python_module.py). With
+    --plugin-lmp instead: `plugin load` of a LAMMPS with the PLUGIN package, on 1 and 2 ranks."""
     v0 = args.v0[0]
     cor, outcome, dt, steps = reference(args, case_path, v0)
     total = lammps_steps(steps)
@@ -202,17 +203,26 @@ def routes(args, case_path, case):
     paths = ["-var", "plugin_loader", args.loader, "-var", "plugin", args.plugin, "-var", "headon", headon,
              "-var", "share", share]
     runs = [("lmp_microimpact", [args.lmp, "-in", headon], 1)]
+    if args.plugin_lmp:
+        for np in (1, 2):
+            runs.append((f"LAMMPS with PLUGIN, plugin load, {np} rank(s)",
+                         [args.plugin_lmp, "-in", os.path.join(args.input, "in.headon_plugin")] + paths, np))
+        return compare_routes(args, case, v0, cor, outcome, dt, total, runs)
     for np in (1, 2):
         runs.append((f"Debian lmp + python command, {np} rank(s)",
                      [args.stock_lmp, "-in", os.path.join(args.input, "in.headon_python")] + paths, np))
     runs.append(("python3-lammps module, 2 ranks",
                  ["/usr/bin/python3", os.path.join(share, "load_with_python_module.py"), args.loader, args.plugin,
                   headon], 2))
+    return compare_routes(args, case, v0, cor, outcome, dt, total, runs)
+
+
+def compare_routes(args, case, v0, cor, outcome, dt, total, runs):
     results = []
     for name, cmd, np in runs:
         cor_l, attached, _ = run_lammps(args, cmd + lammps_variables(args, case, v0, dt, total, np), np)
         results.append((cor_l, attached))
-        print(f"{name:42} COR={cor_l:.17g} attached={attached}")
+        print(f"{name:44} COR={cor_l:.17g} attached={attached}")
     same = all(r == results[0] for r in results)
     print(f"microimpact COR {cor:.17g} ({outcome}); every route the same: {same}")
     return 0 if same and abs(results[0][0] - cor) <= args.bound else 1
@@ -260,6 +270,7 @@ def main():
     p.add_argument("--loader", help="routes: liblmp_plugin_loader.so")
     p.add_argument("--plugin", help="routes: microimpactplugin.so")
     p.add_argument("--stock-lmp", default="lmp", help="routes: Debian's lmp")
+    p.add_argument("--plugin-lmp", help="routes: an lmp with the PLUGIN package (instead of Debian's routes)")
     p.add_argument("--work", default=".")
     args = p.parse_args()
     os.makedirs(args.work, exist_ok=True)
