@@ -61,6 +61,7 @@ void PairMicroimpact::contact(int i, int j, int& touch, double* slots, double* s
             std::fill(slots, slots + n_slots, 0.0);
         } else {
             store_history(hist, slots);
+            slots[F_last] = 0.0;
         }
         return;
     }
