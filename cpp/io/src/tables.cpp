@@ -69,8 +69,6 @@ void write_provenance(std::ostream& out, const Provenance& p, const Material& ma
     write_material_comments(out, mat);
 }
 
-namespace {
-
 std::string provenance_json(const Provenance& p) {
     std::string inputs;
     for (const CaseKey& key : case_keys())
@@ -82,8 +80,6 @@ std::string provenance_json(const Provenance& p) {
                        MICROIMPACT_VERSION, json_string(p.command), json_string(p.case_path),
                        json_string(p.integrator), inputs);
 }
-
-}  // namespace
 
 void write_material_comments(std::ostream& out, const Material& mat) {
     const auto line = [&](std::string_view name, const std::optional<double>& x) {

@@ -52,4 +52,7 @@ private:
 std::string report_json(const ImpactReport& rep, const Provenance* p = nullptr);
 std::string thresholds_json(const Thresholds& th, const Provenance* p = nullptr);
 
+// The provenance object alone (indented as a member of a top-level object).
+std::string provenance_json(const Provenance& p);
+
 }  // namespace microimpact

@@ -1,0 +1,33 @@
+// The outputs of `microimpact fit` (docs/formats.md, "fit.json" and "fit.csv"): the result as
+// JSON, the data with the model at each point as CSV.
+#pragma once
+
+#include <ostream>
+#include <string>
+
+#include "microimpact/core/fit.hpp"
+#include "microimpact/io/tables.hpp"
+
+namespace microimpact {
+
+// What the fit was asked, for the provenance of its outputs.
+struct FitRequest {
+    std::string data_path;
+    const FitOptions& options;
+};
+
+// The JSON object {parameters, chi2, chi2_reduced, ..., thresholds, points, provenance}.
+std::string fit_json(const FitResult& fit, const FittedThresholds& thresholds, const FitRequest& request,
+                     const Provenance& provenance);
+
+// `# data: PATH`, `# free: KEY = VALUE in [LO, HI] (scale)` and `# fit: ...` comment lines.
+void write_fit_comments(std::ostream& out, const FitResult& fit, const FitRequest& request);
+
+// The table v0[m/s],cor[-],sigma[-],model[-],residual[-],outcome,yielded,stuck_both,
+// near_yield_jump,at_sticking_threshold: one row per data point in the data's order.
+void write_fit_csv(std::ostream& out, const FitResult& fit);
+
+// A JSON string literal with the escapes JSON needs.
+std::string json_quoted(std::string_view s);
+
+}  // namespace microimpact
