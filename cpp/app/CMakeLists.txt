@@ -11,6 +11,9 @@ add_executable(microimpact
   cmd_reproduce.cpp
   cmd_check.cpp
   cmd_deck.cpp
+  cmd_fit.cpp
+  fit_report.cpp
+  fit_figure.cpp
   reproduce.cpp
   thresholds_summary.cpp
   paper_figures.cpp

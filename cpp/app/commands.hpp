@@ -19,5 +19,6 @@ Command add_thresholds_command(CLI::App& parent);
 Command add_reproduce_command(CLI::App& parent);
 Command add_check_command(CLI::App& parent);
 Command add_deck_command(CLI::App& parent);
+Command add_fit_command(CLI::App& parent);
 
 }  // namespace microimpact

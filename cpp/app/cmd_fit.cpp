@@ -1,0 +1,267 @@
+// microimpact fit: free keys of a case fitted to measured COR data (docs/model.md section 11).
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "fit_output.hpp"
+#include "gnuplot.hpp"
+#include "microimpact/core/case_keys.hpp"
+#include "microimpact/core/fit.hpp"
+#include "microimpact/core/impact_checks.hpp"
+#include "microimpact/io/atomic_file.hpp"
+#include "microimpact/io/cor_data.hpp"
+#include "microimpact/io/fit_tables.hpp"
+#include "microimpact/io/messages.hpp"
+#include "microimpact/io/number_text.hpp"
+#include "microimpact/io/tables.hpp"
+
+namespace microimpact {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct FitCommandOptions {
+    std::string case_path, data_path, out_dir;
+    std::vector<std::string> free, bounds;
+    std::string integrator = "adaptive";
+    bool json = false, no_figures = false;
+    int starts = 8;
+    std::uint64_t seed = 1;
+    long long jobs = 0;
+};
+
+// Parameter vectors drawn for the band, and the points of its fine grid.
+constexpr int band_samples = 200;
+constexpr int curve_points = 121;
+
+double bound_number(std::string_view text, const std::string& entry) {
+    if (text.size() > 1 && text[0] == '+' && text[1] != '-') text.remove_prefix(1);
+    double x = 0.0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), x);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+        throw InputError(fmt::format("--bounds: \"{}\": LO and HI must be numbers (KEY=LO:HI)", entry));
+    return x;
+}
+
+struct Bound {
+    std::string key;
+    double lo, hi;
+};
+
+Bound parse_bound(const std::string& entry) {
+    const std::size_t eq = entry.find('='), colon = entry.find(':', eq == std::string::npos ? 0 : eq);
+    if (eq == std::string::npos || eq == 0 || colon == std::string::npos)
+        throw InputError(fmt::format("--bounds: \"{}\": expected KEY=LO:HI", one_line(entry)));
+    return {entry.substr(0, eq), bound_number(std::string_view(entry).substr(eq + 1, colon - eq - 1), entry),
+            bound_number(std::string_view(entry).substr(colon + 1), entry)};
+}
+
+// A FitInputError as the flag or file it is about.
+InputError fit_input_error(const FitInputError& e, const std::string& data_path) {
+    const std::string key = e.key.empty() ? "" : e.key + ": ";
+    switch (e.input) {
+        case FitInputError::Input::free_keys: return InputError("--free: " + key + e.what());
+        case FitInputError::Input::bounds: return InputError("--bounds: " + key + e.what());
+        case FitInputError::Input::data: break;
+    }
+    return InputError(data_path + ": " + key + e.what());
+}
+
+// The free keys with their bounds: from --bounds, else the defaults (fit.hpp).
+std::vector<FreeKey> free_keys(const FitCommandOptions& o, const Case& c) {
+    std::vector<Bound> bounds;
+    for (const std::string& entry : o.bounds) {
+        Bound b = parse_bound(entry);
+        for (const Bound& earlier : bounds)
+            if (earlier.key == b.key) throw InputError(fmt::format("--bounds: {}: given twice", one_line(b.key)));
+        if (std::find(o.free.begin(), o.free.end(), b.key) == o.free.end())
+            throw InputError(fmt::format("--bounds: {}: not a free key (name it in --free)", one_line(b.key)));
+        bounds.push_back(std::move(b));
+    }
+    std::vector<FreeKey> keys;
+    for (const std::string& name : o.free) {
+        if (name.empty()) throw InputError("--free: an empty key name (KEY[,KEY...])");
+        const auto b = std::find_if(bounds.begin(), bounds.end(), [&](const Bound& x) { return x.key == name; });
+        if (b == bounds.end()) keys.push_back(default_free_key(c, name));
+        else keys.push_back({name, b->lo, b->hi, fit_scale(name).value_or(KeyScale::linear)});
+    }
+    validate_free_keys(c, keys);
+    return keys;
+}
+
+FitOptions fit_options(const FitCommandOptions& o, ProgressDisplay& progress, const std::string& label) {
+    FitOptions f;
+    const std::optional<Integrator> integrator = parse_integrator(o.integrator);
+    if (!integrator)
+        throw InputError(fmt::format("--integrator: \"{}\": expected reference or adaptive", one_line(o.integrator)));
+    if (o.starts < 1 || o.starts > 1000)
+        throw InputError(fmt::format("--starts: must be an integer from 1 to 1000 (got {})", o.starts));
+    f.integrator = *integrator;
+    f.starts = o.starts;
+    f.seed = o.seed;
+    f.jobs = parse_jobs(o.jobs);
+    f.progress = [&progress, label](const FitProgress& p) {
+        static constexpr const char* stage[] = {"screening", "probe", "start"};
+        progress.status(fmt::format("{}: {} {}/{}, iteration {}, chi2 = {:.6g}", label,
+                                    stage[static_cast<int>(p.stage)], p.index, p.count, p.iteration, p.chi2));
+    };
+    return f;
+}
+
+// Every data velocity is one the case can run (the physical-range guard), before the search.
+void check_data_velocities(const LoadedCase& lc, const CorData& data, const std::string& data_path) {
+    for (const double v0 : data.v0) try {
+            check_velocity(lc.mat, v0, "v0");
+        } catch (const ParameterError& e) {
+            throw input_error(e, data_path);
+        }
+}
+
+// The fine grid of the curve: from half the smallest data velocity to twice the largest, or
+// the data's range when the fitted case refuses those ends.
+FitBand curve_band(const FitResult& fit, const CorData& data, const FitOptions& f) {
+    const auto [lo, hi] = std::minmax_element(data.v0.begin(), data.v0.end());
+    for (const double widen : {2.0, 1.0}) {
+        std::vector<double> v0s;
+        const double a = std::log(*lo / widen), b = std::log(*hi * widen);
+        for (int k = 0; k < curve_points; ++k) v0s.push_back(std::exp(a + (b - a) * k / (curve_points - 1)));
+        try {
+            return fit_band(fit, v0s, band_samples, f.seed, f.integrator, f.jobs);
+        } catch (const std::invalid_argument&) {
+            if (widen == 1.0) throw;
+        }
+    }
+    throw std::logic_error("curve_band: unreachable");
+}
+
+void make_directory(const fs::path& dir) {
+    std::error_code ec;
+    fs::create_directories(dir, ec);
+    if (ec || !fs::is_directory(dir))
+        throw OutputError(fmt::format("{}: cannot create the directory: {}", dir.string(),
+                                      ec ? ec.message() : "a file of that name exists"));
+}
+
+struct FitRun {
+    const FitCommandOptions& o;
+    const LoadedCase& lc;
+    const CorData& data;
+    const FitOptions& f;
+    const FitResult& fit;
+    const FittedThresholds& th;
+};
+
+void write_outputs(const FitRun& run) {
+    const fs::path dir = run.o.out_dir;
+    make_directory(dir);
+    const Provenance provenance{"fit", run.o.case_path, run.lc.c, to_string(run.f.integrator)};
+    const FitRequest request{run.o.data_path, run.f};
+    write_file_atomically(dir / "fit.json", [&](std::ostream& out) {
+        out << fit_json(run.fit, run.th, request, provenance) << '\n';
+    });
+    write_file_atomically(dir / "fit.csv", [&](std::ostream& out) {
+        write_provenance(out, provenance, run.lc.mat);
+        write_fit_comments(out, run.fit, request);
+        write_fit_csv(out, run.fit);
+    });
+    const FitBand band = curve_band(run.fit, run.data, run.f);
+    for (const FigureFile& file : fit_figure_files(run.fit, band, run.th, run.o.case_path, run.o.data_path))
+        write_file_atomically(dir / file.name, [&](std::ostream& out) { out << file.text; });
+    if (!run.o.no_figures)
+        for (const std::string& w : run_gnuplot(require_gnuplot(), dir, "fit"))
+            std::cerr << fmt::format("microimpact: fit: gnuplot {}\n", w);
+}
+
+int fit_command(const FitCommandOptions& o) {
+    const LoadedCase lc = load_case(o.case_path);
+    const CorData data = read_cor_data(o.data_path);
+    ProgressDisplay progress;
+    const FitOptions f = fit_options(o, progress, "fit " + case_name(o.case_path));
+    std::vector<FreeKey> keys;
+    FitResult fit;
+    try {
+        keys = free_keys(o, lc.c);
+        if (data.v0.size() <= keys.size())
+            throw FitInputError(FitInputError::Input::data, "",
+                                fmt::format("{} data points for {} free keys: at least {} are needed", data.v0.size(),
+                                            keys.size(), keys.size() + 1));
+        check_data_velocities(lc, data, o.data_path);
+        if (!o.out_dir.empty() && !o.no_figures) require_gnuplot();  // before the work, not after it
+        fit = fit_cor(lc.c, data, keys, f);
+    } catch (const FitInputError& e) {
+        throw fit_input_error(e, o.data_path);
+    } catch (const FitStartError& e) {
+        throw InputError(fmt::format("{}: {}", o.data_path, e.what()));
+    }
+    progress.status("fit " + case_name(o.case_path) + ": the thresholds of the fitted curve ...");
+    const FittedThresholds th = fitted_thresholds(fit.fitted, f.integrator, f.jobs);
+    if (!o.out_dir.empty()) {
+        progress.status("fit " + case_name(o.case_path) + ": the band of the fitted curve and the figure ...");
+        write_outputs({o, lc, data, f, fit, th});
+    }
+    progress.finish();
+    const Provenance provenance{"fit", o.case_path, lc.c, to_string(f.integrator)};
+    write_stdout(o.json ? fit_json(fit, th, {o.data_path, f}, provenance) + "\n"
+                        : fit_text_report(fit, th, o.case_path, o.data_path, f.integrator));
+    return 0;
+}
+
+}  // namespace
+
+Command add_fit_command(CLI::App& parent) {
+    auto o = std::make_shared<FitCommandOptions>();
+    CLI::App* cmd = parent.add_subcommand("fit", "fit free keys of a case to measured COR data");
+    cmd->footer(help_footer(
+        "Fits the free keys of CASE (the others keep their values) to the data by weighted least\n"
+        "squares: GSL's trust-region solver (Levenberg-Marquardt) from several starts, the keys\n"
+        "bounded (log scale for keys that span decades), a stick (COR 0) met by the model counted\n"
+        "as a constraint met (docs/model.md section 11).\n"
+        "Data (--data): CSV with the columns v0 (or v0[m/s]) and cor (or cor[-]), optionally sigma\n"
+        "(or sigma[-], one standard deviation of the COR per point); other columns are ignored, `#`\n"
+        "lines are comments; v0 > 0 [m/s], cor in [0, 1] (0 = stuck), sigma > 0; repeated v0 are\n"
+        "allowed. Without sigma the points weigh alike and the scatter is estimated from the\n"
+        "residuals (chi2_reduced = residual variance; Student's t intervals).\n"
+        "Free keys (--free): real material keys, e.g. yield_strength [Pa], damping [-],\n"
+        "adhesion_force [N], radius [m], hamaker [J]. Default bounds: a factor 10 either side of\n"
+        "the case's value (log-scaled keys), damping 0 to 2, poisson ratios 0 to 0.49, narrowed to\n"
+        "where the case stays valid; --bounds KEY=LO:HI in the key's unit replaces them.\n"
+        "Output: a readable report on stdout (values, standard errors, 95 % intervals, correlations,\n"
+        "chi-square, degeneracy, thresholds of the fitted curve); --json: the JSON object of\n"
+        "docs/formats.md instead. --out DIR also writes DIR/fit.json, DIR/fit.csv (data, model,\n"
+        "residuals), and the figure: fit.png, fit.svg, fit_points.csv, fit_curve.csv (curve and 95 %\n"
+        "band on a fine grid) and fit.gp. The result does not depend on --jobs."));
+    cmd->add_option("CASE", o->case_path, "case file: the fixed keys and the starting values")
+        ->required()
+        ->type_name("FILE");
+    cmd->add_option("--data", o->data_path, "measured COR data (CSV)")->required()->type_name("FILE");
+    cmd->add_option("--free", o->free, "the keys to fit, comma-separated")->required()->delimiter(',')->type_name("KEY");
+    cmd->add_option("--bounds", o->bounds, "bounds of a free key in its unit (repeat per key)")
+        ->type_name("KEY=LO:HI");
+    cmd->add_flag("--json", o->json, "JSON on stdout instead of the report");
+    cmd->add_option("--out", o->out_dir, "write fit.json, fit.csv and the figure into DIR")->type_name("DIR");
+    cmd->add_flag("--no-figures", o->no_figures, "with --out: the figure's tables and script, not gnuplot's drawing");
+    cmd->add_option("--integrator", o->integrator, "adaptive (smooth, fast) or reference (the fixed-step scheme)")
+        ->type_name("NAME")
+        ->capture_default_str();
+    cmd->add_option("--starts", o->starts, "solver runs to convergence from the best probes")
+        ->type_name("N")
+        ->capture_default_str();
+    cmd->add_option("--seed", o->seed, "seed of the start design and of the band's draws")
+        ->type_name("S")
+        ->capture_default_str();
+    cmd->add_option("--jobs", o->jobs, "worker threads for the impacts, 0 = all cores")
+        ->type_name("N")
+        ->capture_default_str();
+    return {cmd, [o] { return fit_command(*o); }};
+}
+
+}  // namespace microimpact

@@ -1,0 +1,113 @@
+// The readable report of `microimpact fit` (the same numbers as fit.json, fewer digits).
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "fit_output.hpp"
+
+namespace microimpact {
+namespace {
+
+std::string g(const std::optional<double>& x, int digits = 6) {
+    return x ? fmt::format("{:.{}g}", *x, digits) : std::string("-");
+}
+
+std::string keys_table(const FitResult& fit) {
+    std::string s = fmt::format("  {:<18}{:<15}{:<13}{:<29}{}\n", "key", "value", "stderr", "95 % interval", "bounds");
+    for (const FittedKey& k : fit.keys) {
+        const std::string ci = k.ci95 ? fmt::format("[{}, {}]", g((*k.ci95)[0]), g((*k.ci95)[1]))
+                                      : std::string(k.determined ? "-" : "- (not determined)");
+        std::string row = fmt::format("  {:<18}{:<15}{:<13}{:<29}[{}, {}] {}{}", k.free.key, g(k.value, 8),
+                                      g(k.stderr_value, 4), ci, g(k.free.lo, 4), g(k.free.hi, 4),
+                                      to_string(k.free.scale), k.at_bound ? ", AT A BOUND" : "");
+        s += row + '\n';
+    }
+    return s;
+}
+
+std::string chi2_text(const FitResult& fit) {
+    std::string s = fmt::format("chi-square: {} over {} points ({} sticks met, no residual), {} free keys, {} "
+                                "degrees of freedom; reduced: {}\n",
+                                g(fit.chi2), fit.n, fit.n_stuck_both, fit.p, fit.dof, g(fit.chi2_reduced));
+    if (fit.sigma_given)
+        return s + fmt::format("  sigma given per point: intervals from the covariance as it is, normal quantile {}\n",
+                               g(fit.quantile, 4));
+    if (!fit.chi2_reduced) return s + "  no sigma and no degree of freedom: no scatter estimate, no intervals\n";
+    return s + fmt::format("  no sigma given: the scatter of the data estimated as sqrt(chi2_reduced) = {}; "
+                           "intervals with Student's t quantile {}\n",
+                           g(std::sqrt(*fit.chi2_reduced), 4), g(fit.quantile, 4));
+}
+
+std::string correlation_text(const FitResult& fit) {
+    if (fit.p < 2 || fit.correlation.empty()) return "";
+    std::string s = fmt::format("correlation:\n  {:<18}", "");
+    for (const FittedKey& k : fit.keys) s += fmt::format("{:<18}", k.free.key);
+    while (s.back() == ' ') s.pop_back();
+    s += '\n';
+    for (std::size_t j = 0; j < fit.p; ++j) {
+        std::string row = fmt::format("  {:<18}", fit.keys[j].free.key);
+        for (std::size_t l = 0; l < fit.p; ++l)
+            row += fmt::format("{:<18}", fit.correlation[j][l] ? fmt::format("{:.4f}", *fit.correlation[j][l]) : "-");
+        while (row.back() == ' ') row.pop_back();
+        s += row + '\n';
+    }
+    return s;
+}
+
+std::string degenerate_text(const FitResult& fit) {
+    if (!fit.degenerate) return "degenerate: no (every free key is determined by the data)\n";
+    std::string keys;
+    for (const std::string& k : fit.undetermined) keys += (keys.empty() ? "" : ", ") + k;
+    return fmt::format("degenerate: YES: the data do not determine {} (no standard error, no interval; the value is "
+                       "where the solver stopped, not a measurement)\n",
+                       keys);
+}
+
+std::string thresholds_text(const FittedThresholds& th) {
+    if (!th.thresholds) return "thresholds of the fitted curve: not available (" + th.reason + ")\n";
+    const Thresholds& t = *th.thresholds;
+    std::string vc;
+    for (const StickingVelocity& s : t.sticking) vc += (vc.empty() ? "" : ", ") + g(s.v0, 8);
+    const std::string vy = t.yield_velocity ? g(t.yield_velocity, 8) + " m/s" : std::string("none on the grid");
+    return fmt::format("thresholds of the fitted curve: v_Y = {}; v_c = {}\n", vy,
+                       vc.empty() ? std::string("none on the grid") : vc + " m/s");
+}
+
+std::string flagged_points(const FitResult& fit) {
+    std::string jump, threshold;
+    for (const PointFit& p : fit.points) {
+        if (p.near_yield_jump) jump += (jump.empty() ? "" : ", ") + g(p.v0, 5);
+        if (p.at_sticking_threshold) threshold += (threshold.empty() ? "" : ", ") + g(p.v0, 5);
+    }
+    std::string s;
+    if (!jump.empty()) s += "points within the 95 % region of the yield jump (v0 [m/s]): " + jump + '\n';
+    if (!threshold.empty()) s += "points at a sticking threshold of the model (v0 [m/s], not in the covariance): " + threshold + '\n';
+    return s;
+}
+
+}  // namespace
+
+std::optional<double> drawn_error(const FitResult& fit, const PointFit& point) {
+    if (fit.sigma_given) return point.sigma;
+    if (fit.chi2_reduced) return std::sqrt(*fit.chi2_reduced);
+    return std::nullopt;
+}
+
+std::string fit_text_report(const FitResult& fit, const FittedThresholds& th, const std::string& case_path,
+                            const std::string& data_path, Integrator integrator) {
+    std::string s = fmt::format("fit of {} to {}: {} points, {} free keys, {} integrator\n", case_path, data_path,
+                                fit.n, fit.p, to_string(integrator));
+    s += keys_table(fit);
+    s += chi2_text(fit);
+    s += correlation_text(fit);
+    s += degenerate_text(fit);
+    s += thresholds_text(th);
+    s += flagged_points(fit);
+    s += fmt::format("solver: {} ({}) after {} iterations of the best start; {} starts to convergence from {} probes "
+                     "of {} screened points ({} invalid), {} iterations and {} impacts in all\n",
+                     fit.converged ? "converged" : "NOT CONVERGED", fit.stop_reason, fit.iterations, fit.starts,
+                     fit.probes, fit.screened, fit.invalid_points, fit.total_iterations, fit.impacts);
+    return s;
+}
+
+}  // namespace microimpact
