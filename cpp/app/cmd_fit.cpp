@@ -35,7 +35,7 @@ struct FitCommandOptions {
     std::string integrator = "adaptive";
     bool json = false, no_figures = false;
     int starts = 8;
-    std::uint64_t seed = 1;
+    long long seed = 1;
     long long jobs = 0;
 };
 
@@ -107,7 +107,8 @@ FitOptions fit_options(const FitCommandOptions& o, ProgressDisplay& progress, co
         throw InputError(fmt::format("--starts: must be an integer from 1 to 1000 (got {})", o.starts));
     f.integrator = *integrator;
     f.starts = o.starts;
-    f.seed = o.seed;
+    if (o.seed < 0) throw InputError(fmt::format("--seed: must be an integer >= 0 (got {})", o.seed));
+    f.seed = static_cast<std::uint64_t>(o.seed);
     f.jobs = parse_jobs(o.jobs);
     f.progress = [&progress, label](const FitProgress& p) {
         static constexpr const char* stage[] = {"screening", "probe", "start"};

@@ -266,7 +266,7 @@ add_test(NAME cli.sweep_jobs_do_not_change_results
 # ---- the command line itself ---------------------------------------------------------
 cli_output(NAME help REGEX "Subcommands:\n +run +[^\n]+\n +sweep +[^\n]+\n +thresholds +[^\n]+\n +reproduce +.*docs/"
            COMMAND --help)
-foreach(sub run sweep thresholds reproduce check deck)
+foreach(sub run sweep thresholds reproduce check deck fit)
   cli_output(NAME help_${sub} REGEX "Usage: microimpact ${sub} .*Exit status" COMMAND ${sub} --help)
 endforeach()
 cli_output(NAME version REGEX "^microimpact ${PROJECT_VERSION}\n$" COMMAND --version)
@@ -333,6 +333,94 @@ add_test(NAME cli.stdout_dev_full
 add_test(NAME cli.write_fails_halfway
          COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${MICROIMPACT_CASES_DIR}/cor_elastic_d000.toml
                  -DDIR=${OUT}/halfway -P ${CMAKE_CURRENT_SOURCE_DIR}/write_fails_halfway.cmake)
+
+# ---- microimpact fit (docs/model.md section 11): data files in data/fit/ -------------------
+set(FIT ${DATA}/fit)
+set(fit_start ${FIT}/start.toml)
+# Bad data files: name | the message after "microimpact: error: .../NAME.csv"
+set(fit_bad_data
+  "missing_cor|:1: cor: missing column \\(the header needs cor or cor\\[-\\]. found \"v0,sigma\"\\)$"
+  "missing_v0|:1: v0: missing column \\(the header needs v0 or v0\\[m/s\\]"
+  "not_number|:2: cor: not a number: \"abc\"$"
+  "v0_zero|:4: v0: must be a finite number > 0 \\(got 0\\)$"
+  "cor_above_one|:2: cor: must be in \\[0, 1\\] \\(got 1\\.2\\): 0 is a stick. above 1 the particle would leave faster than it came$"
+  "cor_negative|:2: cor: must be in \\[0, 1\\] \\(got -0\\.1\\)"
+  "cor_nan|:2: cor: must be in \\[0, 1\\] \\(got nan\\)"
+  "sigma_negative|:3: sigma: must be a finite number > 0 \\(got -0\\.01\\)$"
+  "sigma_zero|:2: sigma: must be a finite number > 0 \\(got 0\\)$"
+  "empty|: no header and no data \\(empty, or comments only\\)$"
+  "comments_only|: no header and no data \\(empty, or comments only\\)$"
+  "header_only|: no data rows after the header$"
+  "duplicate_column|:1: v0: column given twice$"
+  "short_row|:2: v0: missing field \\(the row has 1 fields\\)$"
+  "two_points|: 2 data points for 2 free keys: at least 3 are needed$"
+  "v0_too_fast|: v0: an impact at 1000000\\.0000000000 m/s would overlap by about .* > R/2"
+  "no_such_file|: cannot open: No such file or directory$")
+foreach(entry IN LISTS fit_bad_data)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  cli_failure(NAME fit_data.${name} REGEX ".*${name}\\.csv${regex}" NO_FILE ${OUT}/fit_bad_${name}/fit.json
+              COMMAND fit ${fit_start} --data ${FIT}/${name}.csv --free yield_strength,damping
+                      --out ${OUT}/fit_bad_${name})
+endforeach()
+# Bad flags: name | the message | the flags after CASE --data good.csv (blank-separated)
+set(fit_bad_flags
+  "unknown_key|--free: radius_um: unknown key \\(the keys that can be fitted: radius, |--free radius_um"
+  "integer_key|--free: n_points: not a real-valued key: only real material keys can be fitted$|--free n_points"
+  "law_key|--free: adhesion_law: not a real-valued key|--free adhesion_law"
+  "grid_key|--free: v_max: a velocity of the grid or of one impact, not of the material|--free v_max"
+  "key_twice|--free: yield_strength: given twice$|--free yield_strength,yield_strength"
+  "bounds_reversed|--bounds: damping: LO must be below HI \\(LO = 1, HI = 0\\.5\\)$|--free damping --bounds damping=1:0.5"
+  "bounds_equal|--bounds: damping: LO must be below HI \\(LO = 0\\.5, HI = 0\\.5\\)$|--free damping --bounds damping=0.5:0.5"
+  "bounds_invalid|--bounds: damping: LO = -1 is outside the key's valid range: damping: must be a finite number >= 0|--free damping --bounds damping=-1:1"
+  "bounds_too_high|--bounds: damping: HI = 3 is outside the key's valid range: damping: must be <= 2|--free damping --bounds damping=0:3"
+  "bounds_log_zero|--bounds: yield_strength: must be > 0: the key is fitted on a log scale|--free yield_strength --bounds yield_strength=0:1e9"
+  "bounds_infinite|--bounds: yield_strength: must be finite numbers \\(LO = 1e\\+08, HI = inf\\)$|--free yield_strength --bounds yield_strength=1e8:inf"
+  "bounds_not_free|--bounds: damping: not a free key \\(name it in --free\\)$|--free yield_strength --bounds damping=0:1"
+  "bounds_form|--bounds: \"yield_strength=1e8\": expected KEY=LO:HI$|--free yield_strength --bounds yield_strength=1e8"
+  "bounds_not_number|--bounds: \"yield_strength=a:1e9\": LO and HI must be numbers \\(KEY=LO:HI\\)$|--free yield_strength --bounds yield_strength=a:1e9"
+  "bounds_twice|--bounds: yield_strength: given twice$|--free yield_strength --bounds yield_strength=1e8:1e9 --bounds yield_strength=1e8:2e9"
+  "integrator|--integrator: \"rk4\": expected reference or adaptive$|--free damping --integrator rk4"
+  "starts_zero|--starts: must be an integer from 1 to 1000 \\(got 0\\)$|--free damping --starts 0"
+  "seed_negative|--seed: must be an integer >= 0 \\(got -3\\)$|--free damping --seed -3"
+  "jobs_negative|--jobs: must be an integer from 0 \\(all cores\\) to [0-9]+ \\(got -1\\)$|--free damping --jobs -1"
+  "free_missing|fit: --free is required|--bounds damping=0:1")
+foreach(entry IN LISTS fit_bad_flags)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  list(GET parts 2 flags_text)
+  separate_arguments(flags UNIX_COMMAND "${flags_text}")
+  cli_failure(NAME fit_flag.${name} REGEX "${regex}" NO_FILE ${OUT}/fit_flag_${name}/fit.json
+              COMMAND fit ${fit_start} --data ${FIT}/good.csv ${flags} --out ${OUT}/fit_flag_${name})
+endforeach()
+# A key the case does not set (an elastic case has no yield_strength) needs its bounds.
+cli_failure(NAME fit_flag.no_value REGEX "--free: yield_strength: has no value in the case: give it there, or give its bounds$"
+            COMMAND fit ${tiny} --data ${FIT}/good.csv --free yield_strength)
+cli_failure(NAME fit_data_missing REGEX "fit: --data is required" COMMAND fit ${fit_start} --free damping)
+cli_failure(NAME fit_out_under_a_file REGEX ".*start.toml/x: cannot create the directory: Not a directory$"
+            COMMAND fit ${fit_start} --data ${FIT}/good.csv --free damping --out ${fit_start}/x)
+# Good fits: the truth of good.csv is p_f = 300 MPa, alpha_d = 0.15 (data/fit/truth.toml).
+cli_output(NAME fit_report REGEX "yield_strength +3\\.[0-9]+e\\+08 .*damping +0\\.1[0-9]+ .*degenerate: no .*solver: "
+           COMMAND fit ${fit_start} --data ${FIT}/good.csv --free yield_strength,damping --jobs 2)
+cli_output(NAME fit_json REGEX "^{\n  \"parameters\": {\n    \"yield_strength\": {\"value\": [0-9.e+]+, \"stderr\": [0-9.e+]+, \"ci95\": \\[[0-9.e+]+, [0-9.e+]+\\].*\"degenerate\": false,.*\"provenance\": {"
+           COMMAND fit ${fit_start} --data ${FIT}/good.csv --free yield_strength --json --jobs 2)
+cli_output(NAME fit_reference REGEX "reference integrator\n.*yield_strength +3\\.[0-9]+e\\+08 .*damping +0\\.1[0-9]+ "
+           COMMAND fit ${fit_start} --data ${FIT}/good.csv --free yield_strength,damping --integrator reference --jobs 2)
+# Only sticks: nothing in the data sees the damping; it is reported as such, not as a number.
+cli_output(NAME fit_degenerate REGEX "\"damping\": {\"value\": [0-9.e+-]+, \"stderr\": null, \"ci95\": null, \"determined\": false.*\"degenerate\": true,\n  \"undetermined\": \\[\"damping\"\\]"
+           COMMAND fit ${fit_start} --data ${FIT}/sticks.csv --free damping --json)
+cli_output(NAME fit_out FILE ${OUT}/fit_out/fit.csv
+           FILE_REGEX "^# microimpact fit\n.*# data: [^\n]*good.csv\n# free: yield_strength = [^\n]+\n.*\nv0\\[m/s\\],cor\\[-\\],sigma\\[-\\],model\\[-\\],residual\\[-\\],outcome,yielded,stuck_both,near_yield_jump,at_sticking_threshold\n(2\\.99999999999999989e-01,[^\n]+\n)"
+           COMMAND fit ${fit_start} --data ${FIT}/good.csv --free yield_strength --out ${OUT}/fit_out --jobs 2)
+add_test(NAME cli.fit_out_files
+         COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${fit_start} -DDATA=${FIT}/good.csv -DDIR=${OUT}/fit_files
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/fit_out_files.cmake)
+add_test(NAME cli.fit_jobs_do_not_change_results
+         COMMAND ${CMAKE_COMMAND} "-DCMD_A=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--json;--jobs;1"
+                 "-DCMD_B=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--json;--jobs;2"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
 
 get_property(_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_tests} PROPERTIES LABELS cli)

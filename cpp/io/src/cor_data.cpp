@@ -102,7 +102,7 @@ double number_field(const std::vector<std::string_view>& row, const Column& c, c
 
 CorData parse_cor_data(std::string_view text, const std::string& source) {
     const std::vector<Line> lines = content_lines(text);
-    if (lines.empty()) throw InputError(fmt::format("{}: no header and no data (an empty file)", source));
+    if (lines.empty()) throw InputError(fmt::format("{}: no header and no data (empty, or comments only)", source));
     const std::array<Column, 3> cols = header_columns(lines.front(), source);
     if (lines.size() == 1) throw InputError(fmt::format("{}: no data rows after the header", source));
     CorData d;
