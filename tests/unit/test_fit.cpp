@@ -1,0 +1,201 @@
+// The fit (docs/model.md section 11): synthetic round trips (data from known parameters plus
+// seeded noise, fitted from another start: the truth inside its 95 % interval), a degenerate
+// fit reported as such, results independent of the worker threads, the continuity of the
+// continued COR at a critical sticking velocity, the flag of a point at the yield jump, and
+// the rules for the inputs. The coverage of the intervals over many replicas is a separate
+// program (tools/fit_coverage.cpp, its result in docs/model.md section 11.9).
+#define BOOST_TEST_MODULE fit
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <vector>
+
+#include "../../cpp/core/src/fit/fit_detail.hpp"  // continued_cor: internal to the core
+#include "microimpact/core/fit.hpp"
+#include "microimpact/core/integrator.hpp"
+#include "microimpact/core/sweep.hpp"
+#include "microimpact/core/thresholds.hpp"
+#include "microimpact/kernels/material.hpp"
+
+using namespace microimpact;
+
+namespace {
+
+Case material_case(double p_f, double damping) {
+    Case c;
+    c.material.yield_strength = p_f;
+    c.material.damping = damping;
+    c.grid.n_points = 30;
+    return c;
+}
+
+std::vector<double> log_grid(double lo, double hi, int n) {
+    std::vector<double> v;
+    for (int k = 0; k < n; ++k) v.push_back(lo * std::pow(hi / lo, static_cast<double>(k) / (n - 1)));
+    return v;
+}
+
+FitOptions two_jobs() {
+    FitOptions o;
+    o.jobs = 2;
+    return o;
+}
+
+const Case truth = material_case(300e6, 0.15);
+const Case start = material_case(500e6, 0.3);
+
+std::vector<FreeKey> free_keys(const Case& c, std::initializer_list<const char*> names) {
+    std::vector<FreeKey> keys;
+    for (const char* n : names) keys.push_back(default_free_key(c, n));
+    return keys;
+}
+
+void check_truth_inside(const FitResult& r, const Case& t) {
+    for (const FittedKey& k : r.keys) {
+        const double x = *numeric_value(t, *find_case_key(k.free.key));
+        BOOST_TEST_MESSAGE(k.free.key << " = " << k.value << " +- " << k.stderr_value.value_or(-1) << ", truth " << x);
+        BOOST_TEST_REQUIRE(k.ci95.has_value());
+        BOOST_TEST((*k.ci95)[0] <= x);
+        BOOST_TEST(x <= (*k.ci95)[1]);
+        BOOST_TEST(k.determined);
+    }
+}
+
+}  // namespace
+
+// 25 velocities across the sticking threshold and the rebounds, noise 0.02 given as sigma.
+BOOST_AUTO_TEST_CASE(round_trip_with_sigma) {
+    const SyntheticData syn = synthetic_cor_data(truth, log_grid(0.1, 20.0, 25), 0.02, 11, Integrator::adaptive, true);
+    const FitResult r = fit_cor(start, syn.data, free_keys(start, {"yield_strength", "damping"}), two_jobs());
+    check_truth_inside(r, truth);
+    BOOST_TEST(!r.degenerate);
+    BOOST_TEST(r.sigma_given);
+    // chi2 of n - p degrees of freedom: its 99.9 % quantile for ~20 dof is about 45.
+    BOOST_TEST(r.chi2 < 45.0);
+    BOOST_TEST(std::abs(*r.quantile - 1.959963984540054) < 1e-12);
+}
+
+// The same without sigma: equal weights, the scatter from the residuals, Student's t.
+BOOST_AUTO_TEST_CASE(round_trip_without_sigma) {
+    const SyntheticData syn = synthetic_cor_data(truth, log_grid(0.1, 20.0, 25), 0.02, 12, Integrator::adaptive, false);
+    const FitResult r = fit_cor(start, syn.data, free_keys(start, {"yield_strength", "damping"}), two_jobs());
+    check_truth_inside(r, truth);
+    BOOST_TEST(!r.sigma_given);
+    BOOST_TEST_REQUIRE(r.chi2_reduced.has_value());
+    // The residual variance estimates the noise's 0.02^2 (within a factor 2 for ~20 dof).
+    BOOST_TEST(std::sqrt(*r.chi2_reduced) > 0.01);
+    BOOST_TEST(std::sqrt(*r.chi2_reduced) < 0.04);
+    BOOST_TEST(*r.quantile > 2.0);  // t quantile, above the normal 1.96
+}
+
+// The reference scheme, with its noisier COR and larger difference steps, recovers it too.
+BOOST_AUTO_TEST_CASE(round_trip_reference_integrator) {
+    const SyntheticData syn = synthetic_cor_data(truth, log_grid(0.3, 10.0, 12), 0.01, 13, Integrator::reference, true);
+    FitOptions o = two_jobs();
+    o.integrator = Integrator::reference;
+    const FitResult r = fit_cor(start, syn.data, free_keys(start, {"damping"}), o);
+    // With yield_strength held at the start's 500 MPa the damping compensates: fit from the
+    // truth's yield strength instead.
+    Case from = start;
+    from.material.yield_strength = 300e6;
+    const FitResult rt = fit_cor(from, syn.data, free_keys(from, {"damping"}), o);
+    check_truth_inside(rt, truth);
+    BOOST_TEST(r.keys[0].value > rt.keys[0].value);
+}
+
+// Only sticks: every damping in its bounds sticks there too, nothing sees it.
+BOOST_AUTO_TEST_CASE(degenerate_damping_from_sticks_only) {
+    const SyntheticData syn = synthetic_cor_data(truth, log_grid(0.01, 0.03, 6), 0.02, 14, Integrator::adaptive, false);
+    for (const double cor : syn.data.cor) BOOST_TEST_REQUIRE(cor == 0.0);
+    const FitResult r = fit_cor(start, syn.data, free_keys(start, {"damping"}), two_jobs());
+    BOOST_TEST(r.degenerate);
+    BOOST_TEST(r.undetermined == std::vector<std::string>{"damping"});
+    BOOST_TEST(!r.keys[0].determined);
+    BOOST_TEST(!r.keys[0].stderr_value.has_value());
+    BOOST_TEST(!r.keys[0].ci95.has_value());
+    BOOST_TEST(r.n_stuck_both == syn.data.v0.size());
+}
+
+// One key seen, one not: with the yield strength bounded to where v_Y lies far above the
+// data (1e10 Pa and more: v_Y > 100 m/s), every impact is elastic and nothing depends on it;
+// the damping is determined, the yield strength reported as not determined.
+BOOST_AUTO_TEST_CASE(degenerate_one_of_two) {
+    const Case hard = material_case(2e10, 0.15);
+    const SyntheticData syn = synthetic_cor_data(hard, log_grid(0.5, 10.0, 12), 0.02, 15, Integrator::adaptive, true);
+    Case from = hard;
+    from.material.damping = 0.3;
+    const std::vector<FreeKey> keys = {default_free_key(from, "damping"), {"yield_strength", 1e10, 1e11, KeyScale::log}};
+    const FitResult r = fit_cor(from, syn.data, keys, two_jobs());
+    for (const PointFit& p : r.points) BOOST_TEST_REQUIRE(!p.yielded);
+    BOOST_TEST(r.keys[0].determined);
+    BOOST_TEST(r.keys[0].ci95.has_value());
+    BOOST_TEST(!r.keys[1].determined);
+    BOOST_TEST(!r.keys[1].stderr_value.has_value());
+    BOOST_TEST(r.degenerate);
+    BOOST_TEST(r.undetermined == std::vector<std::string>{"yield_strength"});
+    BOOST_TEST(!r.correlation[0][1].has_value());
+}
+
+// The worker threads share the impacts, never the arithmetic: the same bits with 1 and 3.
+BOOST_AUTO_TEST_CASE(jobs_do_not_change_the_result) {
+    const SyntheticData syn = synthetic_cor_data(truth, log_grid(0.3, 10.0, 10), 0.02, 16, Integrator::adaptive, true);
+    FitOptions one, three;
+    one.jobs = 1;
+    three.jobs = 3;
+    const std::vector<FreeKey> keys = free_keys(start, {"yield_strength", "damping"});
+    const FitResult a = fit_cor(start, syn.data, keys, one), b = fit_cor(start, syn.data, keys, three);
+    for (std::size_t j = 0; j < keys.size(); ++j) {
+        BOOST_TEST(a.keys[j].value == b.keys[j].value);
+        BOOST_TEST(*a.keys[j].stderr_value == *b.keys[j].stderr_value);
+    }
+    BOOST_TEST(a.chi2 == b.chi2);
+    BOOST_TEST(a.impacts == b.impacts);
+}
+
+// The residual of a measured rebound uses the COR continued below 0 where the model sticks:
+// it must pass 0 continuously at the critical sticking velocity v_c, as the COR does
+// (docs/model.md section 11.4). Either side of v_c at 1e-4 relative, both are small, and they
+// shrink like sqrt(|v0 - v_c|).
+BOOST_AUTO_TEST_CASE(continued_cor_is_continuous_at_v_c) {
+    const Material mat = derive_material(truth.material);
+    const ImpactFunction impact = impact_function(Integrator::adaptive, mat, truth.reference);
+    std::vector<GridPoint> grid;
+    for (const double v0 : velocity_grid(truth.grid)) grid.push_back(grid_point(impact(v0)));
+    const Thresholds th = find_thresholds(mat, impact, grid);
+    BOOST_TEST_REQUIRE(!th.sticking.empty());
+    const double v_c = th.sticking.front().v0;
+    for (const double d : {1e-2, 1e-3, 1e-4}) {
+        const ImpactReport below = impact(v_c * (1.0 - d)), above = impact(v_c * (1.0 + d));
+        BOOST_TEST_REQUIRE((below.outcome == Outcome::stick && above.outcome == Outcome::rebound));
+        const double c_below = fit_detail::continued_cor(mat, below), c_above = fit_detail::continued_cor(mat, above);
+        BOOST_TEST_MESSAGE("v_c (1 -+ " << d << "): continued COR " << c_below << ", COR " << c_above);
+        BOOST_TEST(c_below <= 0.0);
+        BOOST_TEST(c_above > 0.0);
+        // sqrt(d) scaling with a modest constant (the COR rises like sqrt(v0 - v_c)).
+        BOOST_TEST(std::abs(c_below) < 5.0 * std::sqrt(d));
+        BOOST_TEST(c_above < 5.0 * std::sqrt(d));
+    }
+}
+
+// Inputs the fit refuses, each naming the key or the point.
+BOOST_AUTO_TEST_CASE(inputs_are_checked) {
+    const CorData ok{{0.5, 1.0, 2.0}, {0.3, 0.3, 0.3}, {}};
+    const auto input_of = [](auto&& f) {
+        try {
+            f();
+        } catch (const FitInputError& e) {
+            return std::pair{e.input, e.key};
+        }
+        return std::pair{FitInputError::Input::data, std::string("no error")};
+    };
+    using In = FitInputError::Input;
+    BOOST_TEST((input_of([&] { fit_cor(start, {{1.0}, {1.5}, {}}, free_keys(start, {"damping"})); }) ==
+                std::pair{In::data, std::string("cor")}));
+    BOOST_TEST((input_of([&] { fit_cor(start, {{1.0, 2.0}, {0.3, 0.3}, {}}, free_keys(start, {"damping", "radius"})); }) ==
+                std::pair{In::data, std::string()}));
+    BOOST_TEST((input_of([&] { fit_cor(start, ok, {{"damping", 1.0, 0.5, KeyScale::linear}}); }) ==
+                std::pair{In::bounds, std::string("damping")}));
+    BOOST_TEST((input_of([&] { default_free_key(start, "n_points"); }) == std::pair{In::free_keys, std::string("n_points")}));
+    BOOST_TEST((input_of([&] { fit_cor(start, ok, {default_free_key(start, "damping"), default_free_key(start, "damping")}); }) ==
+                std::pair{In::free_keys, std::string("damping")}));
+}
