@@ -4,7 +4,8 @@
 #     p_f = 500 MPa (Google Benchmark, reference scheme and adaptive mode);
 #  2. the wall time of the whole `microimpact reproduce` (with and without figures);
 #  3. the C++ reference scheme against the Fortran reference on the same sweep, serial, as a
-#     ratio of wall times (best of 5), and the C++ sweep on all cores.
+#     ratio of wall times (best of 5), and the C++ sweep on all cores;
+#  4. a 3-parameter fit to 30 points (tools/fit_timing), CPU and wall time.
 #   bench/run_benchmarks.sh [BUILD_DIR]     (default: build/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -58,3 +59,8 @@ if [[ -x $bin/microimpact_f90 ]]; then
 else
   echo "no Fortran build: ratio not measured"
 fi
+
+echo
+echo "## 4. fit: 3 free keys (yield_strength, damping, adhesion_force) to 30 points (tools/fit_timing.cpp)"
+"$bin/fit_timing" --jobs 1,2
+"$bin/fit_timing" --integrator reference --jobs 2
