@@ -64,7 +64,6 @@ if(MICROIMPACT_WITH_FORTRAN)
   add_subdirectory(legacy_fortran)
 endif()
 add_subdirectory(cpp)
-add_subdirectory(tools)
 add_subdirectory(compare)
 add_subdirectory(tests)
 add_subdirectory(lammps)  # builds only where LAMMPS is found; otherwise its tests report SKIP

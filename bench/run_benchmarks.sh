@@ -5,7 +5,7 @@
 #  2. the wall time of the whole `microimpact reproduce` (with and without figures);
 #  3. the C++ reference scheme against the Fortran reference on the same sweep, serial, as a
 #     ratio of wall times (best of 5), and the C++ sweep on all cores;
-#  4. a 3-parameter fit to 30 points (tools/fit_timing), CPU and wall time.
+#  4. a 3-parameter fit to 30 points (microimpact-fit-timing), CPU and wall time.
 #   bench/run_benchmarks.sh [BUILD_DIR]     (default: build/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -61,6 +61,6 @@ else
 fi
 
 echo
-echo "## 4. fit: 3 free keys (yield_strength, damping, adhesion_force) to 30 points (tools/fit_timing.cpp)"
-"$bin/fit_timing" --jobs 1,2
-"$bin/fit_timing" --integrator reference --jobs 2
+echo "## 4. fit: 3 free keys (yield_strength, damping, adhesion_force) to 30 points (cpp/tools/fit_timing.cpp)"
+"$bin/microimpact-fit-timing" --jobs 1,2
+"$bin/microimpact-fit-timing" --integrator reference --jobs 2

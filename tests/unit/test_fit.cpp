@@ -3,7 +3,7 @@
 // fit reported as such, results independent of the worker threads, the continuity of the
 // continued COR at a critical sticking velocity, the flag of a point at the yield jump, and
 // the rules for the inputs. The coverage of the intervals over many replicas is a separate
-// program (tools/fit_coverage.cpp, its result in docs/model.md section 11.9).
+// program (cpp/tools/fit_coverage.cpp, its result in docs/model.md section 11.9).
 #define BOOST_TEST_MODULE fit
 #include <boost/test/unit_test.hpp>
 

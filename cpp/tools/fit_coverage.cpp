@@ -1,11 +1,11 @@
-// fit_coverage: how often the fit's 95 % intervals contain the truth, over seeded replicas
+// microimpact-fit-coverage: how often the fit's 95 % intervals contain the truth, over seeded replicas
 // of synthetic data (docs/model.md section 11.9). Each replica: data from the truth
 // (p_f = 300 MPa, alpha_d = 0.15) at N log-spaced velocities plus Gaussian noise (seed
 // SEED0 + replica), fitted from p_f = 500 MPa, alpha_d = 0.3 with yield_strength and damping
 // free. Prints the coverage of each key and of both at once; exit status 1 when a key's
 // coverage is below --min (default 0.85: for 60 replicas at a true 95 % the count is
 // binomial with mean 57 and sd 1.7, and fewer than 51 happen with probability < 0.1 %).
-//   fit_coverage [--replicas 60] [--points 25] [--noise 0.02] [--seed0 1000] [--no-sigma]
+//   microimpact-fit-coverage [--replicas 60] [--points 25] [--noise 0.02] [--seed0 1000] [--no-sigma]
 //                [--integrator adaptive] [--jobs 2] [--min 0.85]
 #include <chrono>
 #include <cmath>
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     CLI11_PARSE(app, argc, argv);
     const auto integrator = mi::parse_integrator(integrator_name);
     if (!integrator || replicas < 1 || points < 3) {
-        std::cerr << "fit_coverage: error: bad arguments\n";
+        std::cerr << "microimpact-fit-coverage: error: bad arguments\n";
         return 2;
     }
     const mi::Case truth = material_case(300e6, 0.15), start = material_case(500e6, 0.3);
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
         fmt::print("  {:<16} inside its 95 % interval: {}/{} = {:.3f}\n", names[j], t.inside[j], replicas, f);
         pass = pass && f >= min_coverage;
     }
-    fmt::print("  both at once: {}/{}; converged: {}; degenerate: {}; mean chi2_reduced: {:.3f}\n", t.both, replicas,
+    fmt::print("  both at once: {}/{}; converged: {}; degenerate: {}; mean chi2_reduced: {:.4g}\n", t.both, replicas,
                t.converged, t.degenerate, t.chi2_reduced_sum / replicas);
     fmt::print("  CPU time {:.1f} s, wall {:.1f} s ({} jobs)\n", cpu, wall, jobs);
     fmt::print("{} (each key >= {})\n", pass ? "PASS" : "FAIL", min_coverage);

@@ -1,9 +1,9 @@
-// fit_timing: the benchmark of a 3-parameter fit to 30 points (issue 14's target: under 10 s),
+// microimpact-fit-timing: the benchmark of a 3-parameter fit to 30 points (issue 14's target: under 10 s),
 // run by bench/run_benchmarks.sh for docs/performance.md. Data: p_f = 300 MPa,
 // alpha_d = 0.15 and the default adhesion_force at 30 velocities from 0.1 to 20 m/s, noise
 // 0.02 (seed 2026, sigma given); fitted from p_f = 500 MPa, alpha_d = 0.3 with
 // yield_strength, damping and adhesion_force free. Prints CPU and wall time per --jobs.
-//   fit_timing [--integrator adaptive|reference] [--jobs 1,2]
+//   microimpact-fit-timing [--integrator adaptive|reference] [--jobs 1,2]
 #include <chrono>
 #include <cmath>
 #include <ctime>

@@ -1,7 +1,7 @@
-// synthetic_cor_data: COR "measurements" from known parameters plus seeded Gaussian noise,
+// microimpact-synthetic-data: COR "measurements" from known parameters plus seeded Gaussian noise,
 // as a data file for `microimpact fit` (docs/formats.md, "COR data"). The truth, the noise and
 // the seed are written into its comment lines, so the file says how it was made.
-//   synthetic_cor_data CASE [--set KEY=VALUE ...] --v0 MIN:MAX:N --noise SIGMA --seed S
+//   microimpact-synthetic-data CASE [--set KEY=VALUE ...] --v0 MIN:MAX:N --noise SIGMA --seed S
 //                      [--with-sigma] [--integrator adaptive|reference]
 #include <cmath>
 #include <iostream>
@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
         const auto integrator = mi::parse_integrator(integrator_name);
         if (!integrator) throw std::invalid_argument("--integrator: adaptive or reference");
         const mi::SyntheticData syn = mi::synthetic_cor_data(truth, v0s, noise, seed, *integrator, with_sigma);
-        std::string out = fmt::format("# synthetic COR data (not measured): tools/synthetic_cor_data {}", case_path);
+        std::string out = fmt::format("# synthetic COR data (not measured): microimpact-synthetic-data {}", case_path);
         for (const std::string& s : sets) out += " --set " + s;
         out += fmt::format(" --v0 {} --noise {} --seed {}{} --integrator {}\n", grid_text, noise, seed,
                            with_sigma ? " --with-sigma" : "", integrator_name);
@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
         std::cout << out << std::flush;
         return std::cout ? 0 : 1;
     } catch (const std::exception& e) {
-        std::cerr << "synthetic_cor_data: error: " << e.what() << '\n';
+        std::cerr << "microimpact-synthetic-data: error: " << e.what() << '\n';
         return 2;
     }
 }
