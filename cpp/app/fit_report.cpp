@@ -26,9 +26,10 @@ std::string keys_table(const FitResult& fit) {
 }
 
 std::string chi2_text(const FitResult& fit) {
-    std::string s = fmt::format("chi-square: {} over {} points ({} sticks met, no residual), {} free keys, {} "
+    std::string s = fmt::format("chi-square: {} over {} points ({} sticks met, no residual), {} free key{}, {} "
                                 "degrees of freedom; reduced: {}\n",
-                                g(fit.chi2), fit.n, fit.n_stuck_both, fit.p, fit.dof, g(fit.chi2_reduced));
+                                g(fit.chi2), fit.n, fit.n_stuck_both, fit.p, fit.p == 1 ? "" : "s", fit.dof,
+                                g(fit.chi2_reduced));
     if (fit.sigma_given)
         return s + fmt::format("  sigma given per point: intervals from the covariance as it is, normal quantile {}\n",
                                g(fit.quantile, 4));
@@ -95,8 +96,8 @@ std::optional<double> drawn_error(const FitResult& fit, const PointFit& point) {
 
 std::string fit_text_report(const FitResult& fit, const FittedThresholds& th, const std::string& case_path,
                             const std::string& data_path, Integrator integrator) {
-    std::string s = fmt::format("fit of {} to {}: {} points, {} free keys, {} integrator\n", case_path, data_path,
-                                fit.n, fit.p, to_string(integrator));
+    std::string s = fmt::format("fit of {} to {}: {} points, {} free key{}, {} integrator\n", case_path, data_path,
+                                fit.n, fit.p, fit.p == 1 ? "" : "s", to_string(integrator));
     s += keys_table(fit);
     s += chi2_text(fit);
     s += correlation_text(fit);

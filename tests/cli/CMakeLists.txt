@@ -398,6 +398,11 @@ endforeach()
 # A key the case does not set (an elastic case has no yield_strength) needs its bounds.
 cli_failure(NAME fit_flag.no_value REGEX "--free: yield_strength: has no value in the case: give it there, or give its bounds$"
             COMMAND fit ${tiny} --data ${FIT}/good.csv --free yield_strength)
+# Every start invalid (the reference scheme cannot finish an impact in 1500 steps).
+cli_failure(NAME fit_no_valid_start REGEX ".*good.csv: no start gives a valid model. the case's values: the impact at v0 = 0\\.3 m/s is unfinished$"
+            NO_FILE ${OUT}/fit_no_start/fit.json
+            COMMAND fit ${DATA}/tiny_budget.toml --data ${FIT}/good.csv --free damping --integrator reference
+                    --out ${OUT}/fit_no_start)
 cli_failure(NAME fit_data_missing REGEX "fit: --data is required" COMMAND fit ${fit_start} --free damping)
 cli_failure(NAME fit_out_under_a_file REGEX ".*start.toml/x: cannot create the directory: Not a directory$"
             COMMAND fit ${fit_start} --data ${FIT}/good.csv --free damping --out ${fit_start}/x)
