@@ -70,6 +70,9 @@ BOOST_AUTO_TEST_CASE(round_trip_with_sigma) {
     check_truth_inside(r, truth);
     BOOST_TEST(!r.degenerate);
     BOOST_TEST(r.sigma_given);
+    BOOST_TEST_MESSAGE("stop: " << r.stop_reason << ", predicted decrease " << r.predicted_decrease);
+    BOOST_TEST(r.converged);
+    BOOST_TEST(r.predicted_decrease < 1e-6);
     // chi2 of n - p degrees of freedom: its 99.9 % quantile for ~20 dof is about 45.
     BOOST_TEST(r.chi2 < 45.0);
     BOOST_TEST(std::abs(*r.quantile - 1.959963984540054) < 1e-12);
@@ -81,6 +84,7 @@ BOOST_AUTO_TEST_CASE(round_trip_without_sigma) {
     const FitResult r = fit_cor(start, syn.data, free_keys(start, {"yield_strength", "damping"}), two_jobs());
     check_truth_inside(r, truth);
     BOOST_TEST(!r.sigma_given);
+    BOOST_TEST(r.converged);
     BOOST_TEST_REQUIRE(r.chi2_reduced.has_value());
     // The residual variance estimates the noise's 0.02^2 (within a factor 2 for ~20 dof).
     BOOST_TEST(std::sqrt(*r.chi2_reduced) > 0.01);

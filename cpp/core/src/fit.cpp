@@ -25,6 +25,10 @@ namespace {
 // below gtol (gsl_multifit_nlinear_test): far below any standard error of a key.
 constexpr double xtol = 1e-8, gtol = 1e-8;
 
+// A Gauss-Newton step predicting a chi2 decrease below this (in units of the scatter) is no
+// progress worth making: the step it predicts is 1e-3 standard errors long (Mahalanobis).
+constexpr double negligible_decrease = 1e-6;
+
 // What the GSL callbacks need: the space of the run, the steps, and the last evaluation
 // (GSL asks for the Jacobian at the point whose residuals it has just had).
 struct Problem {
@@ -213,6 +217,14 @@ FitResult fit_cor(const Case& c, const CorData& data, const std::vector<FreeKey>
     r.invalid_points = invalid;
     r.converged = best.converged;
     r.stop_reason = best.stop;
+    // GSL finds no step that lowers chi2 where the difference Jacobian's error dominates the
+    // gradient; at the optimum the predicted decrease is then negligible against the change
+    // of chi2 by 1 that defines a standard error.
+    const double unit = r.sigma_given ? 1.0 : r.chi2_reduced.value_or(0.0);
+    if (best.stop == "no_progress" && r.predicted_decrease <= negligible_decrease * unit) {
+        r.converged = true;
+        r.stop_reason = "small_decrease";
+    }
     r.yield_cells = search.cells;
     r.impacts = model.impacts();
     return r;

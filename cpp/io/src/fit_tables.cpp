@@ -118,6 +118,7 @@ std::string fit_json(const FitResult& fit, const FittedThresholds& th, const Fit
     s += fmt::format("  \"degenerate\": {},\n  \"undetermined\": {},\n", boolean(fit.degenerate),
                      strings_json(fit.undetermined));
     s += "  \"thresholds\": " + thresholds_member(th) + ",\n";
+    s += fmt::format("  \"predicted_decrease\": {},\n", number(fit.predicted_decrease));
     s += fmt::format("  \"converged\": {},\n  \"stop_reason\": {},\n  \"iterations\": {},\n"
                      "  \"total_iterations\": {},\n  \"starts\": {},\n  \"probes\": {},\n  \"screened\": {},\n"
                      "  \"invalid_points\": {},\n  \"yield_cells\": {},\n  \"impacts\": {},\n",

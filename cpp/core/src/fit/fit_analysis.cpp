@@ -121,6 +121,19 @@ void mark_yield_jump(FitModel& model, const std::vector<double>& s, const Evalua
     }
 }
 
+// The decrease of chi2 that a Gauss-Newton step from s predicts, g^T (J^T J)^+ g with the
+// gradient g = J^T r, over the determined keys (section 11.3).
+double predicted_decrease(const FitModel& model, const Evaluation& e, const Jacobian& jac, const Covariance& cov) {
+    const std::size_t p = model.p();
+    std::vector<double> g(p, 0.0);
+    for (std::size_t j = 0; j < p; ++j)
+        for (std::size_t i = 0; i < model.n() && cov.determined[j]; ++i) g[j] += jac.at(i, j) * model.residual(e, i);
+    double d = 0.0;
+    for (std::size_t j = 0; j < p; ++j)
+        for (std::size_t l = 0; l < p; ++l) d += g[j] * cov.at(j, l) * g[l];
+    return d;
+}
+
 }  // namespace
 
 FitResult analyse_optimum(FitModel& model, const FdSteps& steps, const std::vector<double>& s) {
@@ -155,6 +168,7 @@ FitResult analyse_optimum(FitModel& model, const FdSteps& steps, const std::vect
         r.quantile = gsl_cdf_tdist_Pinv(0.975, static_cast<double>(r.dof));
     }
     fill_keys(model, s, cov, scale, r);
+    r.predicted_decrease = predicted_decrease(model, e, jac, cov);
     mark_yield_jump(model, s, e, jac, r);
     return r;
 }

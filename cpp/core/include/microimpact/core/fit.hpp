@@ -136,8 +136,13 @@ struct FitResult {
     int screened = 0, probes = 0, starts = 0;     // points of the hypercube, probes, starts run
     int invalid_points = 0;                       // screened points and probes with an invalid model
     int yield_cells = 0;                          // cells of the yield velocity searched (0: none)
+    // The decrease of chi2 a Gauss-Newton step from the optimum predicts (docs/model.md
+    // section 11.3): far below 1 (in units of chi2_reduced without sigma) at a true optimum.
+    double predicted_decrease = 0.0;
     bool converged = false;
-    std::string stop_reason;                      // small_step, small_gradient, no_progress, iteration_limit
+    // small_step, small_gradient, small_decrease (no_progress at an optimum), no_progress,
+    // iteration_limit
+    std::string stop_reason;
     std::size_t impacts = 0;                      // simulated in all
 };
 
