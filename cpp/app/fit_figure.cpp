@@ -79,15 +79,21 @@ std::string axes(const FitBand& band, const std::string& title) {
                        quote(title), num(*lo), num(*hi));
 }
 
-// v_Y as a dotted line, each v_c as a triangle on COR = 0 (as on the paper's figures).
-std::string markers(const FittedThresholds& th, std::vector<std::string>& items) {
+// v_Y as a dotted line, each v_c as a triangle on COR = 0 (as on the paper's figures); a v_Y
+// outside the plotted velocities is named in the legend instead (an arrow is not clipped).
+std::string markers(const FittedThresholds& th, const FitBand& band, std::vector<std::string>& items) {
     if (!th.thresholds) return "";
     std::string s;
     const Thresholds& t = *th.thresholds;
-    if (t.yield_velocity && *t.yield_velocity > 0.0) {
+    const auto [lo, hi] = std::minmax_element(band.v0.begin(), band.v0.end());
+    if (t.yield_velocity && *t.yield_velocity >= *lo && *t.yield_velocity <= *hi) {
         s += fmt::format("set arrow 1 from {}, graph 0 to {}, graph 1 nohead dt 3 lw 2 lc rgb \"{}\"\n",
                          num(*t.yield_velocity), num(*t.yield_velocity), colour(0));
         items.emplace_back("NaN with lines dt 3 lw 2 lc rgb \"#333333\" title \"v_Y of the fitted curve\"");
+    } else if (t.yield_velocity && *t.yield_velocity > 0.0) {
+        items.push_back(fmt::format("NaN with lines dt 3 lw 2 lc rgb \"#333333\" title \"v_Y = {:.3g} m/s (not in the "
+                                    "plotted range)\"",
+                                    *t.yield_velocity));
     }
     if (!t.sticking.empty()) {
         s += "$v_c << EOD\nv_c[m/s],cor[-]\n";
@@ -116,7 +122,7 @@ std::string script(const FitResult& fit, const FitBand& band, const FittedThresh
     const std::string error = fit.sigma_given ? "±σ" : "±√χ²_{red}";
     items.push_back(fmt::format("points using 1:2:3 with yerrorbars pt 7 ps 0.8 lc rgb \"{}\" title \"data ({})\"",
                                 colour(1), error));
-    s += markers(th, items);
+    s += markers(th, band, items);
     s += terminal_loop_open(fit_spec, 12);
     s += "  plot ";
     for (std::size_t k = 0; k < items.size(); ++k) s += (k ? ", \\\n       " : "") + items[k];

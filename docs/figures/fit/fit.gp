@@ -20,7 +20,6 @@ set xlabel "impact velocity v_0 [m/s]"
 set ylabel "coefficient of restitution e [-]"
 set grid xtics ytics mxtics lc rgb "#e4e4e4" lw 1
 set key outside below center horizontal maxcols 3 reverse Left spacing 1.2
-set arrow 1 from 0.031020513333805608, graph 0 to 0.031020513333805608, graph 1 nohead dt 3 lw 2 lc rgb "#1f77b4"
 $v_c << EOD
 v_c[m/s],cor[-]
 0.2419204451497744,0
@@ -36,7 +35,7 @@ do for [term = 1:2] {
   plot curve using 1:3:4 with filledcurves fc rgb "#aec7e8" fs solid 0.6 noborder title "95 % band of the fit", \
        curve using 1:2 with lines lw 2 lc rgb "#1f77b4" title "fitted curve", \
        points using 1:2:3 with yerrorbars pt 7 ps 0.8 lc rgb "#d62728" title "data (±σ)", \
-       NaN with lines dt 3 lw 2 lc rgb "#333333" title "v_Y of the fitted curve", \
+       NaN with lines dt 3 lw 2 lc rgb "#333333" title "v_Y = 0.031 m/s (not in the plotted range)", \
        $v_c using 1:2 with points pt 9 ps 1.7 lc rgb "#1f77b4" title "v_c of the fitted curve"
   unset output
 }
