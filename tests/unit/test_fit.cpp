@@ -140,6 +140,30 @@ BOOST_AUTO_TEST_CASE(degenerate_one_of_two) {
     BOOST_TEST(!r.correlation[0][1].has_value());
 }
 
+// The `tomas` yield jump among the data (v_Y about 4 m/s for p_f = 2 GPa): the search in
+// cells of the yield velocity finds the truth's cell, the truth is inside its interval, and
+// the points whose yield state the interval can change are flagged (docs/model.md 11.5).
+// Seeds 17 to 36 put the truth inside 18 of 20 times (section 11.9); 19 is one of them.
+BOOST_AUTO_TEST_CASE(yield_jump_among_the_data) {
+    const Case hard = material_case(2e9, 0.1);
+    const SyntheticData syn = synthetic_cor_data(hard, log_grid(0.5, 20.0, 16), 0.01, 19, Integrator::adaptive, true);
+    Case from = hard;
+    from.material.yield_strength = 4e9;
+    from.material.damping = 0.2;
+    const FitResult r = fit_cor(from, syn.data, free_keys(from, {"yield_strength", "damping"}), two_jobs());
+    check_truth_inside(r, hard);
+    BOOST_TEST(r.yield_cells > 10);
+    std::size_t yielded = 0, flagged = 0;
+    for (const PointFit& p : r.points) {
+        yielded += p.yielded ? 1 : 0;
+        flagged += p.near_yield_jump ? 1 : 0;
+    }
+    BOOST_TEST_MESSAGE("yielded " << yielded << " of " << r.points.size() << ", flagged " << flagged);
+    BOOST_TEST(yielded > 0u);
+    BOOST_TEST(yielded < r.points.size());
+    BOOST_TEST(flagged >= 1u);
+}
+
 // The worker threads share the impacts, never the arithmetic: the same bits with 1 and 3.
 BOOST_AUTO_TEST_CASE(jobs_do_not_change_the_result) {
     const SyntheticData syn = synthetic_cor_data(truth, log_grid(0.3, 10.0, 10), 0.02, 16, Integrator::adaptive, true);
