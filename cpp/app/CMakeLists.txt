@@ -8,6 +8,8 @@ add_executable(microimpact
   trace_output.cpp
   cmd_sweep.cpp
   cmd_thresholds.cpp
+  cmd_scatter.cpp
+  scatter_summary.cpp
   cmd_reproduce.cpp
   cmd_check.cpp
   cmd_deck.cpp
@@ -16,6 +18,7 @@ add_executable(microimpact
   paper_figures.cpp
   gnuplot_text.cpp
   cor_figure.cpp
+  scatter_figure.cpp
   trajectory_figure.cpp
   gnuplot.cpp)
 target_link_libraries(microimpact PRIVATE microimpact_io CLI11::CLI11 fmt::fmt

@@ -126,6 +126,14 @@ unsigned parse_jobs(long long jobs) {
     return static_cast<unsigned>(jobs);
 }
 
+void make_output_directory(const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw OutputError(fmt::format("{}: cannot create the directory: {}", dir.string(),
+                                      ec ? ec.message() : "a file of that name exists"));
+}
+
 void write_stdout(const std::string& text) {
     errno = 0;
     std::cout << text << std::flush;

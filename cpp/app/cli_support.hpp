@@ -1,6 +1,7 @@
 // What the subcommands of `microimpact` share: loading a case, flags, standard output, help.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -82,6 +83,9 @@ double parse_v0(const std::string& text);
 
 // --jobs: 0 = all cores, at most max_jobs.
 unsigned parse_jobs(long long jobs);
+
+// A directory for outputs, created with its parents if needed; an OutputError otherwise.
+void make_output_directory(const std::filesystem::path& dir);
 
 // Standard output is an output like any other: a failed write is an OutputError.
 void write_stdout(const std::string& text);

@@ -16,6 +16,7 @@ struct Command {
 Command add_run_command(CLI::App& parent);
 Command add_sweep_command(CLI::App& parent);
 Command add_thresholds_command(CLI::App& parent);
+Command add_scatter_command(CLI::App& parent);
 Command add_reproduce_command(CLI::App& parent);
 Command add_check_command(CLI::App& parent);
 Command add_deck_command(CLI::App& parent);

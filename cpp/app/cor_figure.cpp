@@ -63,22 +63,12 @@ std::string cor_marks_table(const FigureSpec& fig, const std::vector<CorCurveDat
 }
 
 // Title, axes and, for fig5, the shaded window of the experiments.
-std::string cor_axes(const FigureSpec& fig) {
+std::string cor_figure_axes(const FigureSpec& fig) {
     std::string s = fmt::format("data = datadir.{}\n", quote("/" + fig.name + ".csv"));
     // fig5's caption says what the shading is, and that no measurement is shown.
     s += fmt::format("set title {}\n",
                      quote(fig.poppe_window ? fig.title + "\n{/=10 shaded: " + poppe_caption + "}" : fig.title));
-    s += "set logscale x\n"
-         "set xrange [0.01:50]\n"
-         "set format x \"%g\"\n"
-         "set mxtics 10\n"
-         // 0 and 1 stay inside the frame, so that stick points (COR 0) are not hidden by it.
-         "set yrange [-0.05:1.05]\n"
-         "set ytics 0, 0.2, 1\n"
-         "set xlabel \"impact velocity v_0 [m/s]\"\n"
-         "set ylabel \"coefficient of restitution e [-]\"\n"
-         "set grid xtics ytics mxtics lc rgb \"#e4e4e4\" lw 1\n"
-         "set key outside below center horizontal maxcols 3 reverse Left spacing 1.2\n";
+    s += cor_axes(0.01, 50.0);
     if (fig.poppe_window) {
         s += fmt::format("set object 1 rect from {}, graph 0 to {}, graph 1 behind fc rgb \"#e6e6e6\" "
                          "fs solid 1.0 noborder\n",
@@ -140,13 +130,10 @@ std::vector<std::string> cor_plot_items(const std::vector<CorCurveData>& curves)
 std::string cor_script(const FigureSpec& fig, const std::vector<CorCurveData>& curves) {
     std::string s = script_head(fig, fig.name + ".csv beside it; the velocities it marks (" + fig.name +
                                          ".marks.csv) are written into it");
-    s += cor_axes(fig);
+    s += cor_figure_axes(fig);
     s += cor_markers(curves);
     s += terminal_loop_open(fig, 12);
-    const std::vector<std::string> items = cor_plot_items(curves);
-    s += "  plot ";
-    for (std::size_t k = 0; k < items.size(); ++k) s += (k ? ", \\\n       " : "") + items[k];
-    s += "\n";
+    s += plot_command(cor_plot_items(curves));
     s += terminal_loop_close;
     return s;
 }

@@ -11,6 +11,7 @@
 
 #include "microimpact/core/impact_report.hpp"
 #include "microimpact/core/reference_integrator.hpp"
+#include "microimpact/core/scatter.hpp"
 #include "microimpact/core/thresholds.hpp"
 #include "microimpact/kernels/material.hpp"
 #include "paper_figures.hpp"
@@ -44,6 +45,17 @@ struct FigureFile {
 std::vector<FigureFile> cor_figure_files(const FigureSpec& fig, const std::vector<CorCurveData>& curves);
 std::vector<FigureFile> trajectory_figure_files(const FigureSpec& fig,
                                                 const std::vector<TrajectoryData>& trajectories);
+
+// The figure of `microimpact scatter`: the bands of bands.csv (the file beside it) over v0,
+// the nominal case's curve on top with its rebound onset and yield velocity marked.
+struct ScatterFigure {
+    std::string title;               // plain text, two lines: the case, what was varied
+    double v_min, v_max;             // the grid
+    SampleThresholds nominal;
+};
+inline constexpr const char* scatter_figure_name = "scatter";
+inline constexpr const char* scatter_bands_file = "bands.csv";
+std::string scatter_script(const ScatterFigure& fig);
 
 // The marked points of a trajectory (fig1, fig2), as steps of its trace.
 struct TrajectoryPoints {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "paper_figures.hpp"
 
@@ -28,15 +29,22 @@ std::string num(double x);
 // Our enhanced-text titles without the markup, for the comment lines of the tables.
 std::string plain(std::string_view s);
 
-// Head of every script: where it reads and writes, the CSV settings.
-std::string script_head(const FigureSpec& fig, std::string_view what);
+// Head of every script: where it reads and writes, the CSV settings; `command` made it.
+std::string script_head(const FigureSpec& fig, std::string_view what, std::string_view command = "reproduce");
+
+// The axes of a COR figure: v0 on a log scale from v_min to v_max, COR from 0 to 1 (with a
+// margin), grid and legend below, as in the paper's figures.
+std::string cor_axes(double v_min, double v_max);
 
 // The terminal loop that draws the same plot as PNG and SVG; the plot goes between them.
 std::string terminal_loop_open(const FigureSpec& fig, int font_size);
 inline constexpr std::string_view terminal_loop_close = "  unset output\n}\n";
 
+// `  plot A, \` ... one item per line, inside the terminal loop.
+std::string plot_command(const std::vector<std::string>& items);
+
 // Comment lines of a figure's table: the figure, and one per curve with its case file.
-std::string table_comment(const FigureSpec& fig);
+std::string table_comment(const FigureSpec& fig, std::string_view command = "reproduce");
 std::string curve_comment(const FigureCurve& c);
 
 // A table's real, empty for null.

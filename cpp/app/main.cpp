@@ -1,5 +1,5 @@
 // microimpact: the command line of the C++ port (run, sweep, thresholds, reproduce, check,
-// deck), one file per subcommand (cmd_*.cpp). Exit status: 0 success; 2 bad input or
+// deck, scatter), one file per subcommand (cmd_*.cpp). Exit status: 0 success; 2 bad input or
 // unwritable output (one line on stderr); 3 a numerical failure (docs/model.md section 4.3);
 // 1 any other failure. Never an uncaught exception.
 #include <exception>
@@ -40,7 +40,8 @@ int run_cli(int argc, char** argv) {
     app.footer(mi::help_footer("Run `microimpact SUBCOMMAND --help` for its options and outputs."));
     const std::vector<mi::Command> commands = {mi::add_run_command(app),        mi::add_sweep_command(app),
                                                mi::add_thresholds_command(app), mi::add_reproduce_command(app),
-                                               mi::add_check_command(app),      mi::add_deck_command(app)};
+                                               mi::add_check_command(app),      mi::add_deck_command(app),
+                                               mi::add_scatter_command(app)};
 
     // CLI11 would call a misspelled subcommand "a subcommand is required"; name it instead.
     const auto known = [&](std::string_view name) {
@@ -49,8 +50,11 @@ int run_cli(int argc, char** argv) {
         return false;
     };
     if (argc >= 2 && argv[1][0] != '-' && !known(argv[1])) {
-        std::cerr << "microimpact: error: unknown subcommand \"" << mi::one_line(argv[1])
-                  << "\" (expected run, sweep, thresholds, reproduce, check or deck; try --help)\n";
+        std::string names;
+        for (std::size_t i = 0; i < commands.size(); ++i)
+            names += (i == 0 ? "" : i + 1 < commands.size() ? ", " : " or ") + commands[i].app->get_name();
+        std::cerr << "microimpact: error: unknown subcommand \"" << mi::one_line(argv[1]) << "\" (expected " << names
+                  << "; try --help)\n";
         return 2;
     }
     try {

@@ -44,14 +44,6 @@ std::vector<CaseFile> list_cases(const fs::path& dir, std::string_view prefix) {
     return files;
 }
 
-void make_directory(const fs::path& dir) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir))
-        throw OutputError(fmt::format("{}: cannot create the directory: {}", dir.string(),
-                                      ec ? ec.message() : "a file of that name exists"));
-}
-
 double seconds_since(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
@@ -170,7 +162,7 @@ void reproduce(const ReproduceOptions& options) {
     ProgressDisplay progress(options.progress, one_at_a_time);
     const Run run{options, cases_dir, out_dir / "curves", out_dir / "trajectories", out_dir / "figures",
                   cor_files.size() + traj_files.size(), progress};
-    for (const fs::path& d : {run.curves_dir, run.traj_dir, run.figures_dir}) make_directory(d);
+    for (const fs::path& d : {run.curves_dir, run.traj_dir, run.figures_dir}) make_output_directory(d);
 
     const std::map<std::string, Curve> curves = compute_curves(cor_files, run);
     std::map<std::string, Trajectory> trajectories;

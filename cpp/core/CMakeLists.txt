@@ -10,6 +10,8 @@ add_library(microimpact_core
   src/adaptive/phase_integrator.cpp
   src/adaptive_integrator.cpp
   src/parallel.cpp
+  src/scatter.cpp
+  src/scatter_sampling.cpp
   src/sweep.cpp
   src/thresholds.cpp)
 add_library(microimpact::core ALIAS microimpact_core)
@@ -22,6 +24,7 @@ target_sources(microimpact_core PUBLIC FILE_SET HEADERS BASE_DIRS include FILES
   include/microimpact/core/reference_integrator.hpp
   include/microimpact/core/adaptive_integrator.hpp
   include/microimpact/core/parallel.hpp
+  include/microimpact/core/scatter.hpp
   include/microimpact/core/sweep.hpp
   include/microimpact/core/thresholds.hpp)
 target_link_libraries(microimpact_core

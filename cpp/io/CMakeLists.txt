@@ -11,6 +11,7 @@ add_library(microimpact_io STATIC
   src/messages.cpp
   src/number_text.cpp
   src/tables.cpp
+  src/scatter_tables.cpp
   src/atomic_file.cpp
   src/pending_file.cpp
   src/fd_streambuf.cpp

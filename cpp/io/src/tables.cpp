@@ -13,20 +13,20 @@
 #include "microimpact/io/number_text.hpp"
 
 namespace microimpact {
-namespace {
 
-// A number that is not finite is never written (docs/model.md section 4.3): empty, as null.
-std::string field(double x) { return std::isfinite(x) ? format_real(x) : std::string(); }
-std::string field(const std::optional<double>& x) { return x ? field(*x) : std::string(); }
-
-// JSON numbers: the shortest text that reads back as the same double; JSON has no NaN or
-// infinity, so those (and a missing value) are null.
+// JSON has no NaN or infinity, so those (and a missing value) are null.
 std::string json_number(const std::optional<double>& x) {
     if (!x || !std::isfinite(*x)) return "null";
     return fmt::format("{}", *x);
 }
 
 std::string json_string(std::string_view s) { return fmt::format("\"{}\"", s); }
+
+namespace {
+
+// A number that is not finite is never written (docs/model.md section 4.3): empty, as null.
+std::string field(double x) { return std::isfinite(x) ? format_real(x) : std::string(); }
+std::string field(const std::optional<double>& x) { return x ? field(*x) : std::string(); }
 
 std::string_view json_bool(bool b) { return b ? "true" : "false"; }
 
@@ -63,27 +63,25 @@ void write_provenance(std::ostream& out, const Provenance& p, const Material& ma
     out << "# microimpact " << p.command << '\n'
         << "# program: microimpact " << MICROIMPACT_VERSION << ", C++ port, " << p.integrator << " integrator\n"
         << "# case: " << p.case_path << '\n';
+    for (const ProvenanceItem& item : p.extra) out << "# " << item.name << ": " << item.text << '\n';
     for (const CaseKey& key : case_keys())
         out << "# input: " << key.name << unit_suffix(key) << " = " << key_value(p.c, key, false).value_or("null")
             << '\n';
     write_material_comments(out, mat);
 }
 
-namespace {
-
 std::string provenance_json(const Provenance& p) {
-    std::string inputs;
+    std::string inputs, extra;
+    for (const ProvenanceItem& item : p.extra) extra += fmt::format("    \"{}\": {},\n", item.name, item.json);
     for (const CaseKey& key : case_keys())
         inputs += fmt::format("{}\n      \"{}\": {}", inputs.empty() ? "" : ",", key.name,
                               key_value(p.c, key, true).value_or("null"));
     return fmt::format("{{\n    \"program\": \"microimpact\",\n    \"version\": \"{}\",\n"
                        "    \"implementation\": \"C++ port\",\n    \"command\": {},\n    \"case\": {},\n"
-                       "    \"integrator\": {},\n    \"inputs\": {{{}\n    }}\n  }}",
+                       "    \"integrator\": {},\n{}    \"inputs\": {{{}\n    }}\n  }}",
                        MICROIMPACT_VERSION, json_string(p.command), json_string(p.case_path),
-                       json_string(p.integrator), inputs);
+                       json_string(p.integrator), extra, inputs);
 }
-
-}  // namespace
 
 void write_material_comments(std::ostream& out, const Material& mat) {
     const auto line = [&](std::string_view name, const std::optional<double>& x) {

@@ -1,6 +1,7 @@
 // The CSV tables of docs/formats.md and the JSON reports.
 #pragma once
 
+#include <optional>
 #include <ostream>
 #include <string>
 #include <string_view>
@@ -17,6 +18,12 @@ namespace microimpact {
 // `# name = value` comment lines with the derived constants (docs/formats.md).
 void write_material_comments(std::ostream& out, const Material& mat);
 
+// What a command adds to the provenance (scatter: the sampling): `# NAME: TEXT` in a table's
+// head, "NAME": JSON in the provenance object.
+struct ProvenanceItem {
+    std::string name, text, json;
+};
+
 // Where a table or a report comes from: the program and its version, the command, the case
 // file and every input value of it (absent keys as null), the integrator.
 struct Provenance {
@@ -24,10 +31,11 @@ struct Provenance {
     std::string case_path;
     const Case& c;
     std::string_view integrator = "reference";
+    std::vector<ProvenanceItem> extra = {};
 };
 
-// The head of every table: `# microimpact COMMAND`, `# program: ...`, `# case: PATH`,
-// `# input: KEY[UNIT] = VALUE` for every key, then the derived constants.
+// The head of every table: `# microimpact COMMAND`, `# program: ...`, `# case: PATH`, the
+// extra items, `# input: KEY[UNIT] = VALUE` for every key, then the derived constants.
 void write_provenance(std::ostream& out, const Provenance& p, const Material& mat);
 
 // Impact table (sweep and run), header line with units, one row per report; the header and
@@ -51,5 +59,13 @@ private:
 // when one is given.
 std::string report_json(const ImpactReport& rep, const Provenance* p = nullptr);
 std::string thresholds_json(const Thresholds& th, const Provenance* p = nullptr);
+
+// The provenance object alone, indented as a member of a top-level object.
+std::string provenance_json(const Provenance& p);
+
+// JSON numbers: the shortest text that reads back as the same double; null for nothing, NaN
+// or infinity. JSON strings (the text is taken as it is: no quotes or control characters).
+std::string json_number(const std::optional<double>& x);
+std::string json_string(std::string_view s);
 
 }  // namespace microimpact

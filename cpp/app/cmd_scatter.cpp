@@ -1,0 +1,202 @@
+// microimpact scatter: real keys of a case drawn from distributions, one COR curve and one
+// threshold search per sample, the bands over the samples (core scatter.hpp).
+#include <charconv>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "cli_support.hpp"
+#include "commands.hpp"
+#include "figure_scripts.hpp"
+#include "gnuplot.hpp"
+#include "scatter_summary.hpp"
+#include "microimpact/core/scatter.hpp"
+#include "microimpact/io/atomic_file.hpp"
+#include "microimpact/io/case_file.hpp"
+#include "microimpact/io/scatter_tables.hpp"
+#include "microimpact/io/tables.hpp"
+
+namespace microimpact {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ScatterFlags {
+    std::string case_path;
+    std::vector<std::string> vary;
+    long long samples = 0;
+    std::string seed;
+    std::string out_dir;
+    long long jobs = 0;
+    std::string integrator = "adaptive";
+    bool json = false;
+    bool no_figures = false;
+};
+
+// A ScatterError of the core as an InputError naming the flag.
+template <typename F>
+void as_flag_error(std::string_view flag, F&& check) {
+    try {
+        check();
+    } catch (const ScatterError& e) {
+        throw InputError(fmt::format("{}: {}", flag, e.what()));
+    }
+}
+
+std::vector<Variation> parse_vary(const std::vector<std::string>& texts) {
+    std::vector<Variation> vary;
+    for (const std::string& text : texts) {
+        as_flag_error("--vary " + one_line(text), [&] { vary.push_back(parse_variation(text)); });
+        for (std::size_t j = 0; j + 1 < vary.size(); ++j)
+            if (vary[j].key == vary.back().key)
+                throw InputError(fmt::format("--vary {}: {} is varied twice", one_line(text), vary.back().key));
+    }
+    return vary;
+}
+
+std::uint64_t parse_seed(const std::string& text) {
+    std::uint64_t seed = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+        throw InputError(fmt::format("--seed: must be an integer from 1 to {} (got \"{}\")", max_seed, one_line(text)));
+    as_flag_error("--seed", [&] { validate_seed(seed); });
+    return seed;
+}
+
+// The request, checked flag by flag before the case is read; --samples again with its grid.
+ScatterRequest parse_request(const ScatterFlags& f) {
+    ScatterRequest req;
+    req.integrator = parse_integrator(f.integrator).value();  // CLI11 checked the name
+    req.vary = parse_vary(f.vary);
+    as_flag_error("--samples", [&] { validate_samples(f.samples, 1); });
+    req.samples = f.samples;
+    req.seed = parse_seed(f.seed);
+    return req;
+}
+
+Draws draw(const LoadedCase& lc, const ScatterRequest& req) {
+    as_flag_error("--samples", [&] { validate_samples(req.samples, lc.c.grid.n_points); });
+    try {
+        return draw_samples(lc.c, req.vary, req.samples, req.seed);
+    } catch (const ScatterError& e) {
+        throw InputError(fmt::format("{}: --vary: {}", lc.path, e.what()));
+    }
+}
+
+// Unfinished and failed impacts: counted per velocity in the outputs, said here once.
+std::int64_t warn_unknown_outcomes(const LoadedCase& lc, const ScatterResult& r) {
+    std::int64_t unfinished = 0, failed = 0;
+    for (const CorBand& b : r.bands) {
+        unfinished += b.unfinished;
+        failed += b.failed;
+    }
+    const std::size_t impacts = r.samples.size() * r.velocities.size();
+    if (unfinished > 0)
+        warn(lc.path, fmt::format("{} of {} impacts of the samples unfinished within max_steps = {}: left out of the "
+                                  "bands at their velocities (counted there)",
+                                  unfinished, impacts, lc.c.reference.max_steps));
+    if (failed > 0)
+        warn(lc.path, fmt::format("{} of {} impacts of the samples failed (a numerical failure, docs/model.md section "
+                                  "4.3): left out of the bands at their velocities (counted there)",
+                                  failed, impacts));
+    const std::int64_t undetermined = r.rebound_onset.undetermined;
+    if (undetermined > 0)
+        warn(lc.path, fmt::format("{} of {} samples without thresholds (an impact of the curve or of the search "
+                                  "unfinished or failed): counted as undetermined",
+                                  undetermined, r.samples.size()));
+    return failed;
+}
+
+std::string figure_title(const LoadedCase& lc, const ScatterRequest& req) {
+    std::string varied;
+    for (const Variation& v : req.vary) varied += (varied.empty() ? "" : ", ") + to_string(v);
+    return fmt::format("COR scatter of {}: {} samples, {} integrator\nvaried: {}", case_name(lc.path), req.samples,
+                       to_string(req.integrator), varied);
+}
+
+void write_outputs(const fs::path& dir, const LoadedCase& lc, const ScatterRequest& req, const Draws& draws,
+                   const ScatterResult& r, const Provenance& prov) {
+    const auto table = [&](const std::string& name, const auto& body) {
+        write_file_atomically(dir / name, [&](std::ostream& out) {
+            write_provenance(out, prov, lc.mat);
+            body(out);
+        });
+    };
+    table(scatter_bands_file, [&](std::ostream& out) { write_bands_csv(out, r); });
+    table("thresholds.csv", [&](std::ostream& out) { write_scatter_thresholds_csv(out, r); });
+    table("samples.csv", [&](std::ostream& out) { write_samples_csv(out, req, draws, r); });
+    write_file_atomically(dir / "scatter.json", [&](std::ostream& out) { out << scatter_json(r, prov) << '\n'; });
+    const ScatterFigure fig{figure_title(lc, req), lc.c.grid.v_min, lc.c.grid.v_max, r.nominal.thresholds};
+    write_file_atomically(dir / (std::string(scatter_figure_name) + ".gp"),
+                          [&](std::ostream& out) { out << scatter_script(fig); });
+}
+
+int scatter_command(const ScatterFlags& f) {
+    const unsigned jobs = parse_jobs(f.jobs);
+    const ScatterRequest req = parse_request(f);
+    const LoadedCase lc = load_case(f.case_path);
+    prepare_sweep(lc);
+    const bool figure = !f.out_dir.empty() && !f.no_figures;
+    const fs::path gnuplot = figure ? require_gnuplot() : fs::path();
+    const Draws draws = draw(lc, req);
+    if (!f.out_dir.empty()) make_output_directory(f.out_dir);
+    ProgressDisplay progress;
+    const std::string label = "scatter " + case_name(lc.path);
+    const ScatterResult r = run_scatter(lc.c, req.vary, draws, {req.integrator, jobs},
+                                        [&](std::size_t done, std::size_t total) { progress.bar(label, done, total); });
+    progress.finish();
+    const std::int64_t failed = warn_unknown_outcomes(lc, r);
+    const Provenance prov{"scatter", lc.path, lc.c, to_string(req.integrator), scatter_provenance(req, draws)};
+    if (!f.out_dir.empty()) {
+        write_outputs(f.out_dir, lc, req, draws, r, prov);
+        if (figure) draw_figures(gnuplot, f.out_dir, {scatter_figure_name}, 1, false);
+    }
+    write_stdout(f.json ? scatter_json(r, prov) + "\n" : human_summary(lc, req, draws, r));
+    if (failed > 0) throw NumericalFailure(fmt::format("{}: {} impacts of the samples failed", lc.path, failed));
+    return 0;
+}
+
+}  // namespace
+
+Command add_scatter_command(CLI::App& parent) {
+    auto f = std::make_shared<ScatterFlags>();
+    CLI::App* cmd = parent.add_subcommand("scatter", "COR bands over samples of a material's scatter");
+    cmd->footer(help_footer(
+        "Draws --samples cases from the case file, each --vary KEY=DIST setting one real key (any key of\n"
+        "docs/model.md section 1.1 but v_min, v_max, v0; SI units), DIST one of normal:MEAN:SD,\n"
+        "lognormal:MEDIAN:SIGMA (SIGMA of ln KEY), uniform:LO:HI, with GSL's gsl_rng_mt19937 seeded by\n"
+        "--seed: the same seed gives the same samples and results for any --jobs. A draw outside the\n"
+        "key's valid range is drawn again (truncation); more than 1 % of such draws refuse the run.\n"
+        "Each sample: a COR curve over the case's grid (v_min, v_max, n_points) and its thresholds.\n"
+        "Output on stdout: per grid velocity the COR percentiles 5, 25, 50, 75, 95 (sticks count as\n"
+        "COR 0), the probability of sticking with its standard error and the nominal case's COR; the\n"
+        "distribution of the rebound onset v_c and of the yield velocity v_Y [m/s] (--json: the same\n"
+        "as scatter.json). --out DIR writes bands.csv, thresholds.csv, samples.csv, scatter.json and\n"
+        "the figure scatter.png, scatter.svg with its gnuplot script scatter.gp (docs/formats.md).\n"
+        "Unfinished and failed impacts are left out of the bands and counted. A progress bar goes to\n"
+        "stderr when it is a terminal. docs/model.md section 11 says how everything is computed."));
+    cmd->add_option("CASE", f->case_path, "case file")->required()->type_name("FILE");
+    // One value per --vary, so that the case file after it is not taken for a second one.
+    cmd->add_option("--vary", f->vary, "KEY=DIST, one --vary per varied key")
+        ->required()
+        ->allow_extra_args(false)
+        ->type_name("KEY=DIST");
+    cmd->add_option("--samples", f->samples, "samples to draw, 1 to 1000000")->required()->type_name("N");
+    cmd->add_option("--seed", f->seed, "seed of the generator, 1 to 4294967295")->required()->type_name("S");
+    cmd->add_option("--out", f->out_dir, "write the tables, the JSON and the figure into DIR")->type_name("DIR");
+    cmd->add_option("--jobs", f->jobs, "worker threads, 0 = all cores")->type_name("N")->capture_default_str();
+    cmd->add_option("--integrator", f->integrator,
+                    "adaptive: GSL Runge-Kutta with located branch switches\n"
+                    "(docs/model.md section 8); reference: the fixed-step scheme")
+        ->check(CLI::IsMember({"reference", "adaptive"}))
+        ->type_name("NAME")
+        ->capture_default_str();
+    cmd->add_flag("--json", f->json, "print the JSON report instead of the readable summary");
+    cmd->add_flag("--no-figures", f->no_figures, "with --out: write the numbers only, do not run gnuplot");
+    return {cmd, [f] { return scatter_command(*f); }};
+}
+
+}  // namespace microimpact

@@ -1,0 +1,40 @@
+// The outputs of a scatter (docs/formats.md, "Scatter"): the COR bands per grid velocity, the
+// distributions of the thresholds, one row per sample, and the JSON report.
+#pragma once
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "microimpact/core/scatter.hpp"
+#include "microimpact/io/tables.hpp"
+
+namespace microimpact {
+
+// What a scatter was asked for, for the provenance and the tables.
+struct ScatterRequest {
+    std::vector<Variation> vary;
+    std::int64_t samples = 0;
+    std::uint64_t seed = 0;
+    Integrator integrator = Integrator::adaptive;
+};
+
+// The provenance items of a scatter: vary, seed, generator, samples, draws.
+std::vector<ProvenanceItem> scatter_provenance(const ScatterRequest& request, const Draws& draws);
+
+// bands.csv: v0[m/s],samples_used,unfinished,failed,cor_p05[-],...,cor_p95[-],p_stick[-],
+// p_stick_se[-],nominal_cor[-].
+void write_bands_csv(std::ostream& out, const ScatterResult& r);
+
+// thresholds.csv: one row for v_c (the rebound onset) and one for v_Y.
+void write_scatter_thresholds_csv(std::ostream& out, const ScatterResult& r);
+
+// samples.csv: sample, the drawn value of each varied key, the sample's thresholds and the
+// count of its unfinished and failed impacts.
+void write_samples_csv(std::ostream& out, const ScatterRequest& request, const Draws& draws, const ScatterResult& r);
+
+// scatter.json: {"bands": [...], "thresholds": {"v_c": ..., "v_Y": ...}, "provenance": ...}
+// (the provenance with the items of scatter_provenance).
+std::string scatter_json(const ScatterResult& r, const Provenance& p);
+
+}  // namespace microimpact
