@@ -86,28 +86,35 @@ Draws draw(const LoadedCase& lc, const ScatterRequest& req) {
     }
 }
 
-// Unfinished and failed impacts: counted per velocity in the outputs, said here once.
+// Unfinished and failed impacts: counted per velocity in the outputs, said here once; returns
+// the failed ones (the samples' and the nominal case's).
 std::int64_t warn_unknown_outcomes(const LoadedCase& lc, const ScatterResult& r) {
-    std::int64_t unfinished = 0, failed = 0;
+    std::int64_t unfinished = 0, failed = 0, nominal_unfinished = 0, nominal_failed = 0;
     for (const CorBand& b : r.bands) {
         unfinished += b.unfinished;
         failed += b.failed;
     }
+    for (const SampleImpact& imp : r.nominal.impacts) {
+        nominal_unfinished += imp.outcome == Outcome::unfinished;
+        nominal_failed += imp.outcome == Outcome::failed;
+    }
     const std::size_t impacts = r.samples.size() * r.velocities.size();
+    const std::string left_out = "left out of the bands at their velocities (counted there)";
     if (unfinished > 0)
-        warn(lc.path, fmt::format("{} of {} impacts of the samples unfinished within max_steps = {}: left out of the "
-                                  "bands at their velocities (counted there)",
-                                  unfinished, impacts, lc.c.reference.max_steps));
+        warn(lc.path, fmt::format("{} of {} impacts of the samples unfinished within max_steps = {}: {}", unfinished,
+                                  impacts, lc.c.reference.max_steps, left_out));
     if (failed > 0)
-        warn(lc.path, fmt::format("{} of {} impacts of the samples failed (a numerical failure, docs/model.md section "
-                                  "4.3): left out of the bands at their velocities (counted there)",
-                                  failed, impacts));
-    const std::int64_t undetermined = r.rebound_onset.undetermined;
-    if (undetermined > 0)
+        warn(lc.path, fmt::format("{} of {} impacts of the samples failed (numerical failures, docs/model.md section "
+                                  "4.3): {}",
+                                  failed, impacts, left_out));
+    if (nominal_unfinished + nominal_failed > 0)
+        warn(lc.path, fmt::format("the nominal case: {} unfinished and {} failed impacts of {}, no nominal COR there",
+                                  nominal_unfinished, nominal_failed, r.velocities.size()));
+    if (r.rebound_onset.undetermined > 0)
         warn(lc.path, fmt::format("{} of {} samples without thresholds (an impact of the curve or of the search "
                                   "unfinished or failed): counted as undetermined",
-                                  undetermined, r.samples.size()));
-    return failed;
+                                  r.rebound_onset.undetermined, r.samples.size()));
+    return failed + nominal_failed;
 }
 
 std::string figure_title(const LoadedCase& lc, const ScatterRequest& req) {
@@ -155,7 +162,10 @@ int scatter_command(const ScatterFlags& f) {
         if (figure) draw_figures(gnuplot, f.out_dir, {scatter_figure_name}, 1, false);
     }
     write_stdout(f.json ? scatter_json(r, prov) + "\n" : human_summary(lc, req, draws, r));
-    if (failed > 0) throw NumericalFailure(fmt::format("{}: {} impacts of the samples failed", lc.path, failed));
+    if (failed > 0)
+        throw NumericalFailure(fmt::format("{}: {} impacts failed (numerical failures, docs/model.md section 4.3; the "
+                                           "outputs count them)",
+                                           lc.path, failed));
     return 0;
 }
 

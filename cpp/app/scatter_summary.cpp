@@ -13,7 +13,7 @@ std::string band_row(const CorBand& b) {
     std::string row = fmt::format("  {:<12.6g}{:<8}", b.v0, b.used);
     for (std::size_t i = 0; i < percentile_levels.size(); ++i)
         row += fmt::format("{:<9}", b.cor ? g((*b.cor)[i]) : std::string("n/a"));
-    row += fmt::format("{:<16}{:<9}", b.p_stick ? g(b.p_stick) + " +- " + g(b.p_stick_se) : std::string("n/a"),
+    row += fmt::format("{:<20}{:<9}", b.p_stick ? g(b.p_stick) + " +- " + g(b.p_stick_se) : std::string("n/a"),
                        g(b.nominal_cor));
     if (b.unfinished + b.failed > 0) row += fmt::format("{} unfinished, {} failed", b.unfinished, b.failed);
     while (!row.empty() && row.back() == ' ') row.pop_back();
@@ -44,7 +44,7 @@ std::string human_summary(const LoadedCase& lc, const ScatterRequest& req, const
     s += "varied:";
     for (const Variation& v : req.vary) s += " " + to_string(v);
     s += "\nCOR over the samples (percentiles, sticks count as 0) and the probability of sticking:\n";
-    s += fmt::format("  {:<12}{:<8}{:<9}{:<9}{:<9}{:<9}{:<9}{:<16}{}\n", "v0 [m/s]", "used", "p05", "p25", "p50",
+    s += fmt::format("  {:<12}{:<8}{:<9}{:<9}{:<9}{:<9}{:<9}{:<20}{}\n", "v0 [m/s]", "used", "p05", "p25", "p50",
                      "p75", "p95", "P(stick)", "nominal");
     for (const CorBand& b : r.bands) s += band_row(b);
     s += "thresholds over the samples [m/s] (percentiles of the located ones):\n";

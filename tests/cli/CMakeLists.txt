@@ -266,7 +266,7 @@ add_test(NAME cli.sweep_jobs_do_not_change_results
 # ---- the command line itself ---------------------------------------------------------
 cli_output(NAME help REGEX "Subcommands:\n +run +[^\n]+\n +sweep +[^\n]+\n +thresholds +[^\n]+\n +reproduce +.*docs/"
            COMMAND --help)
-foreach(sub run sweep thresholds reproduce check deck)
+foreach(sub run sweep thresholds reproduce check deck scatter)
   cli_output(NAME help_${sub} REGEX "Usage: microimpact ${sub} .*Exit status" COMMAND ${sub} --help)
 endforeach()
 cli_output(NAME version REGEX "^microimpact ${PROJECT_VERSION}\n$" COMMAND --version)
@@ -333,6 +333,8 @@ add_test(NAME cli.stdout_dev_full
 add_test(NAME cli.write_fails_halfway
          COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${MICROIMPACT_CASES_DIR}/cor_elastic_d000.toml
                  -DDIR=${OUT}/halfway -P ${CMAKE_CURRENT_SOURCE_DIR}/write_fails_halfway.cmake)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/scatter_tests.cmake)
 
 get_property(_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_tests} PROPERTIES LABELS cli)

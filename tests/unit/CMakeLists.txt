@@ -10,7 +10,9 @@ foreach(source IN LISTS unit_sources)
   get_filename_component(stem ${source} NAME_WE)
   string(REGEX REPLACE "^test_" "" name ${stem})
   add_executable(unit_${name} ${source})
-  target_link_libraries(unit_${name} PRIVATE microimpact_io Boost::unit_test_framework microimpact_numerics microimpact_warnings)
+  # GSL too: the scatter tests compare with its quantile and normal distribution.
+  target_link_libraries(unit_${name} PRIVATE microimpact_io Boost::unit_test_framework GSL::gsl microimpact_numerics
+                                             microimpact_warnings)
   target_compile_definitions(unit_${name} PRIVATE BOOST_TEST_DYN_LINK
                              MICROIMPACT_CASES_DIR="${MICROIMPACT_CASES_DIR}")
   target_include_directories(unit_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

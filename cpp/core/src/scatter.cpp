@@ -8,8 +8,6 @@
 #include <limits>
 #include <mutex>
 
-#include <gsl/gsl_statistics_double.h>
-
 #include "microimpact/core/parallel.hpp"
 #include "microimpact/core/thresholds.hpp"
 
@@ -59,12 +57,19 @@ SampleResult simulate_sample(const Case& c, const std::vector<double>& velocitie
     return r;
 }
 
+double quantile_from_sorted(const std::vector<double>& x, double f) {
+    const double index = f * static_cast<double>(x.size() - 1);
+    const auto i = static_cast<std::size_t>(index);
+    const double delta = index - static_cast<double>(i);
+    if (i + 1 >= x.size()) return x[i];
+    return x[i] + delta * (x[i + 1] - x[i]);
+}
+
 std::optional<Percentiles> percentiles(std::vector<double>& values) {
     if (values.empty()) return std::nullopt;
     std::sort(values.begin(), values.end());
     Percentiles p{};
-    for (std::size_t i = 0; i < p.size(); ++i)
-        p[i] = gsl_stats_quantile_from_sorted_data(values.data(), 1, values.size(), percentile_levels[i]);
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = quantile_from_sorted(values, percentile_levels[i]);
     return p;
 }
 

@@ -131,9 +131,13 @@ SampleResult simulate_sample(const Case& c, const std::vector<double>& velocitie
 inline constexpr std::array<double, 5> percentile_levels{0.05, 0.25, 0.50, 0.75, 0.95};
 using Percentiles = std::array<double, 5>;
 
-// gsl_stats_quantile_from_sorted_data at each level: for n sorted values x_0 .. x_{n-1} and
-// level f, i = floor(f (n - 1)), delta = f (n - 1) - i, x_i + delta (x_{i+1} - x_i).
-// `values` is sorted here; nothing for no values.
+// The definition of gsl_stats_quantile_from_sorted_data (Hyndman and Fan's type 7): for n
+// sorted values x_0 .. x_{n-1} and level f, i = floor(f (n - 1)), delta = f (n - 1) - i, the
+// value x_i + delta (x_{i+1} - x_i) (x_{n-1} for i = n - 1). Evaluated in this form, equal
+// neighbours give their value exactly, where GSL's (1 - delta) x_i + delta x_{i+1} can be an
+// ulp off. x must be sorted and not empty.
+double quantile_from_sorted(const std::vector<double>& x, double f);
+// The percentile_levels of `values`, which are sorted here; nothing for no values.
 std::optional<Percentiles> percentiles(std::vector<double>& values);
 
 // The COR over the samples at one grid velocity: sticks count as COR 0, unfinished and

@@ -1,0 +1,38 @@
+# microimpact scatter is reproducible by seed and independent of --jobs: the runs of RUNS (a
+# ;-list of name:jobs:seed) write OUT/<name>/, and every output file of the runs with the
+# seed of the first must be byte-identical to the first's, every file of a run with another
+# seed must differ from it (except thresholds.csv, whose percentiles may coincide).
+#   cmake -DMI=... -DCASE=... -DOUT=... "-DARGS=--vary;...;--samples;N" "-DRUNS=a:1:3;b:3:3;c:1:4" -P scatter_reproducible.cmake
+set(files bands.csv thresholds.csv samples.csv scatter.json)
+set(first "")
+foreach(run IN LISTS RUNS)
+  string(REPLACE ":" ";" parts "${run}")
+  list(GET parts 0 name)
+  list(GET parts 1 jobs)
+  list(GET parts 2 seed)
+  file(REMOVE_RECURSE "${OUT}/${name}")
+  execute_process(COMMAND ${MI} scatter ${CASE} ${ARGS} --seed ${seed} --jobs ${jobs} --out ${OUT}/${name}
+                          --no-figures RESULT_VARIABLE rc OUTPUT_VARIABLE stdout_${name} ERROR_VARIABLE err)
+  if(NOT rc STREQUAL "0")
+    message(FATAL_ERROR "${name} (--jobs ${jobs} --seed ${seed}): exit status ${rc}\n${err}")
+  endif()
+  if(first STREQUAL "")
+    set(first ${name})
+    set(first_seed ${seed})
+    continue()
+  endif()
+  foreach(f IN LISTS files)
+    file(READ "${OUT}/${first}/${f}" a)
+    file(READ "${OUT}/${name}/${f}" b)
+    if(seed STREQUAL first_seed AND NOT a STREQUAL b)
+      message(FATAL_ERROR "${f}: --jobs ${jobs} differs from ${first} with the same seed ${seed}")
+    endif()
+    if(NOT seed STREQUAL first_seed AND a STREQUAL b AND NOT f STREQUAL "thresholds.csv")
+      message(FATAL_ERROR "${f}: seed ${seed} gives the same file as seed ${first_seed}")
+    endif()
+  endforeach()
+  if(seed STREQUAL first_seed AND NOT stdout_${first} STREQUAL stdout_${name})
+    message(FATAL_ERROR "standard output differs between ${first} and ${name}")
+  endif()
+  message(STATUS "${name} (--jobs ${jobs}, --seed ${seed}): as expected against ${first}")
+endforeach()
