@@ -11,6 +11,7 @@ add_library(microimpact_core
   src/adaptive_integrator.cpp
   src/parallel.cpp
   src/scatter.cpp
+  src/scatter_comparison.cpp
   src/scatter_sampling.cpp
   src/sweep.cpp
   src/thresholds.cpp)
