@@ -131,9 +131,11 @@ BOOST_AUTO_TEST_CASE(percentiles_interpolate_between_order_statistics) {
     std::vector<double> none;
     BOOST_TEST(!percentiles(none).has_value());
     std::vector<double> one = {0.25};
-    for (const double v : percentiles(one).value()) BOOST_TEST(v == 0.25);
+    const Percentiles p_one = percentiles(one).value();
+    for (const double v : p_one) BOOST_TEST(v == 0.25);
     std::vector<double> equal(7, 0.4130845129436094);
-    for (const double v : percentiles(equal).value()) BOOST_TEST(v == equal[0]);
+    const Percentiles p_equal = percentiles(equal).value();
+    for (const double v : p_equal) BOOST_TEST(v == equal[0]);
     // Against GSL on 1000 values from 0 to 1 (a fixed quasi-random sequence).
     std::vector<double> y;
     for (int k = 1; k <= 1000; ++k) y.push_back(std::fmod(k * 0.6180339887498949, 1.0));
