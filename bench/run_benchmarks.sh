@@ -4,7 +4,10 @@
 #     p_f = 500 MPa (Google Benchmark, reference scheme and adaptive mode);
 #  2. the wall time of the whole `microimpact reproduce` (with and without figures);
 #  3. the C++ reference scheme against the Fortran reference on the same sweep, serial, as a
-#     ratio of wall times (best of 5), and the C++ sweep on all cores.
+#     ratio of wall times (best of 5), and the C++ sweep on all cores;
+#  4. `microimpact scatter` of 10 000 samples x 60 velocities on 2 cores with the adaptive
+#     integrator (issue 14's target: under 60 s), wall and CPU (user) time, and the load.
+#  (1. includes whole paper curves per integrator and scatter samples: bench_curves.cpp.)
 #   bench/run_benchmarks.sh [BUILD_DIR]     (default: build/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -58,3 +61,14 @@ if [[ -x $bin/microimpact_f90 ]]; then
 else
   echo "no Fortran build: ratio not measured"
 fi
+
+echo
+echo "## 4. scatter: 10 000 samples x 60 velocities, adaptive integrator, --jobs 2"
+sed 's/^#.*//; s/^n_points.*//' "$root/cases/cor_pf500_d035.toml" > "$work/scatter.toml"
+echo "n_points = 60" >> "$work/scatter.toml"
+echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
+TIMEFORMAT='%R s wall, %U s user CPU, %S s system'
+{ time "$bin/microimpact" scatter "$work/scatter.toml" --vary yield_strength=lognormal:500e6:0.3 \
+    --vary damping=uniform:0.25:0.45 --samples 10000 --seed 1 --jobs 2 --out "$work/scatter" --no-figures \
+    >/dev/null 2>&1; } 2>&1
+echo "load average after:  $(cut -d' ' -f1-3 /proc/loadavg)"
