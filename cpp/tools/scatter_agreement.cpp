@@ -5,7 +5,8 @@
 //   2. independent: another seed for the adaptive run; the differences are sampling error,
 //      so about 95 % of the |z| should be below 2 (z: the difference in units of its
 //      binomial standard error, percentiles compared in levels; docs/model.md 11.4);
-//   3. the same statistic between two adaptive runs of different seeds: sampling alone.
+//   3. the same statistic between two adaptive runs of different seeds: sampling alone, and
+//      over the 45 pairs of 10 seeds, the statistic's calibration (about 95 % within 2).
 // Usage: microimpact-scatter-agreement [CASE [SAMPLES [N_POINTS]]]
 //        (default: cases/cor_pf500_d035.toml, 300 samples, 60 velocities; yield_strength
 //        lognormal:500e6:0.3 and damping uniform:0.25:0.45, as in the README's example)
@@ -53,24 +54,36 @@ struct Tally {
     }
 };
 
+struct Tallies {
+    Tally cor, stick, thresholds;
+};
+
 // Only levels where a band is not 0 on both sides (all sticking) count, and P(stick) where one
 // side is neither 0 nor 1.
-void summarise(const std::string& title, const mi::ScatterResult& a, const mi::ScatterResult& b) {
+void tally(const mi::ScatterResult& a, const mi::ScatterResult& b, Tallies& t) {
     const mi::ScatterComparison c = mi::compare_scatters(a, b);
-    Tally cor, stick, thresholds;
     for (std::size_t j = 0; j < c.bands.size(); ++j) {
         const mi::CorBand &ba = a.bands[j], &bb = b.bands[j];
         if (!ba.cor || !bb.cor) continue;
         for (std::size_t i = 0; i < c.bands[j].z_cor.size(); ++i)
-            if ((*ba.cor)[i] != 0.0 || (*bb.cor)[i] != 0.0) cor.add(c.bands[j].z_cor[i]);
+            if ((*ba.cor)[i] != 0.0 || (*bb.cor)[i] != 0.0) t.cor.add(c.bands[j].z_cor[i]);
         const auto uncertain = [](const mi::CorBand& x) { return *x.p_stick > 0.0 && *x.p_stick < 1.0; };
-        if (uncertain(ba) || uncertain(bb)) stick.add(c.bands[j].z_stick);
+        if (uncertain(ba) || uncertain(bb)) t.stick.add(c.bands[j].z_stick);
     }
-    for (const double z : c.z_rebound_onset) thresholds.add(z);
-    for (const double z : c.z_yield_velocity) thresholds.add(z);
+    for (const double z : c.z_rebound_onset) t.thresholds.add(z);
+    for (const double z : c.z_yield_velocity) t.thresholds.add(z);
+}
+
+void print(const std::string& title, const Tallies& t) {
     fmt::print("\n### {}\n\n| quantity | compared | within 2 standard errors | largest z |\n|---|---|---|---|\n", title);
-    fmt::print("{}{}{}", cor.row("COR percentiles (5, 25, 50, 75, 95 %), not where both are 0"),
-               stick.row("P(stick), where one is in (0, 1)"), thresholds.row("v_c and v_Y percentiles"));
+    fmt::print("{}{}{}", t.cor.row("COR percentiles (5, 25, 50, 75, 95 %), not where both are 0"),
+               t.stick.row("P(stick), where one is in (0, 1)"), t.thresholds.row("v_c and v_Y percentiles"));
+}
+
+void summarise(const std::string& title, const mi::ScatterResult& a, const mi::ScatterResult& b) {
+    Tallies t;
+    tally(a, b, t);
+    print(title, t);
 }
 
 }  // namespace
@@ -92,6 +105,14 @@ int main(int argc, char** argv) {
         summarise("Paired: the same seed (the same samples)", same, ref);
         summarise("Independent: seed 2 (adaptive) against seed 1 (reference)", other, ref);
         summarise("Sampling alone: seed 2 against seed 1, both adaptive", other, same);
+        // The statistic's calibration: every pair of 10 seeds, adaptive (95 % expected).
+        std::vector<mi::ScatterResult> seeds;
+        for (std::uint64_t seed = 1; seed <= 10; ++seed)
+            seeds.push_back(mi::run_scatter(c, vary, mi::draw_samples(c, vary, samples, seed), {mi::Integrator::adaptive, 0}));
+        Tallies pairs;
+        for (std::size_t i = 0; i < seeds.size(); ++i)
+            for (std::size_t j = i + 1; j < seeds.size(); ++j) tally(seeds[i], seeds[j], pairs);
+        print("Calibration: the 45 pairs of seeds 1 to 10, adaptive", pairs);
         return 0;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "microimpact-scatter-agreement: %s\n", e.what());
