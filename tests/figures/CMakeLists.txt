@@ -48,3 +48,16 @@ add_test(NAME figures.no_gnuplot_is_a_clear_error
                  $<TARGET_FILE:microimpact> reproduce --cases ${MICROIMPACT_CASES_DIR}
                  --out ${CMAKE_CURRENT_BINARY_DIR}/no_gnuplot)
 set_tests_properties(figures.no_gnuplot_is_a_clear_error PROPERTIES LABELS "figures")
+
+# The scatter example of the README (docs/figures/scatter/, docs/figures/README.md) is current:
+# the same command, tables within 2 ULP, the same script.
+add_test(NAME figures.scatter_example_numbers
+         COMMAND $<TARGET_FILE:microimpact> scatter cases/cor_pf500_d035.toml
+                 --vary yield_strength=lognormal:500e6:0.3 --vary damping=uniform:0.25:0.45
+                 --samples 1000 --seed 1 --jobs 2 --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/scatter
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(figures.scatter_example_numbers PROPERTIES FIXTURES_SETUP scatter_fresh LABELS "figures")
+add_test(NAME figures.scatter_example_current
+         COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:microimpact-compare> -DCOMMITTED=${_committed}/scatter
+                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/scatter -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scatter_example.cmake)
+set_tests_properties(figures.scatter_example_current PROPERTIES FIXTURES_REQUIRED scatter_fresh LABELS "figures")
