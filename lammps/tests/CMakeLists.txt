@@ -63,23 +63,32 @@ if(MICROIMPACT_MPIRUN AND MICROIMPACT_STOCK_LMP)
          --stock-lmp ${MICROIMPACT_STOCK_LMP})
 endif()
 
-# The standard `plugin load` needs a LAMMPS with the PLUGIN package (built as a shared
-# library), which Debian's is not: given with -DMICROIMPACT_LMP_WITH_PLUGIN=<lmp>, else SKIP.
+# The standard `plugin load` needs a LAMMPS with the PLUGIN package, built as a shared library,
+# which Debian's is not. scripts/test-lammps-plugin.sh builds one from Debian's source package
+# (9 minutes of CPU, 28 minutes on 2 busy cores: too long for the default run) and runs this test with it. Without one
+# given, the test is not registered at all, so the default run skips nothing.
 set(MICROIMPACT_LMP_WITH_PLUGIN "" CACHE FILEPATH "An lmp with the PLUGIN package, for the test lammps.plugin_load")
-if(MICROIMPACT_LMP_WITH_PLUGIN AND MICROIMPACT_MPIRUN)
+if(MICROIMPACT_LMP_WITH_PLUGIN)
+  if(NOT EXISTS ${MICROIMPACT_LMP_WITH_PLUGIN})
+    message(FATAL_ERROR "MICROIMPACT_LMP_WITH_PLUGIN: no such file: ${MICROIMPACT_LMP_WITH_PLUGIN}")
+  endif()
+  if(NOT MICROIMPACT_MPIRUN)
+    message(FATAL_ERROR "MICROIMPACT_LMP_WITH_PLUGIN given, but lammps.plugin_load also runs on 2 ranks: no mpirun found")
+  endif()
   headon(plugin_load routes ${HERE}/cases/pair_pf500_d035.toml --v0 1 --bound 1e-4
          --loader $<TARGET_FILE:lmp_plugin_loader> --plugin $<TARGET_FILE:microimpactplugin>
          --plugin-lmp ${MICROIMPACT_LMP_WITH_PLUGIN})
+  message(STATUS "lammps.plugin_load: plugin load in ${MICROIMPACT_LMP_WITH_PLUGIN}")
 else()
-  add_test(NAME lammps.plugin_load COMMAND ${CMAKE_COMMAND} -E echo
-           "SKIP: no LAMMPS with the PLUGIN package given (-DMICROIMPACT_LMP_WITH_PLUGIN=<lmp>)")
-  set_tests_properties(lammps.plugin_load PROPERTIES LABELS "lammps" SKIP_REGULAR_EXPRESSION "SKIP")
+  message(STATUS "lammps.plugin_load (the real `plugin load`) not registered: it needs an lmp with the PLUGIN "
+                 "package; scripts/test-lammps-plugin.sh builds one and runs it (-DMICROIMPACT_LMP_WITH_PLUGIN=<lmp>)")
 endif()
 
 add_test(NAME lammps.errors
          COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/lammps_errors.py $<TARGET_FILE:lmp_microimpact> ${HERE}/in.errors
                  ${WORK}/errors)
-# The plugin exports the standard entry point of LAMMPS's `plugin load`.
+# The plugin exports the standard entry point of LAMMPS's `plugin load` (always run; the real
+# load by LAMMPS's PLUGIN package is lammps.plugin_load above, docs/lammps.md "Validation").
 add_test(NAME lammps.plugin_entry_point
          COMMAND ${CMAKE_COMMAND} -DPLUGIN=$<TARGET_FILE:microimpactplugin> -P ${HERE}/entry_point.cmake)
 set_tests_properties(lammps.errors lammps.plugin_entry_point PROPERTIES LABELS "lammps" TIMEOUT 300)
