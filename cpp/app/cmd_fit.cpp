@@ -1,4 +1,4 @@
-// microimpact fit: free keys of a case fitted to measured COR data (docs/model.md section 11).
+// microimpact fit: free keys of a case fitted to measured COR data (docs/model.md section 12).
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -225,7 +225,7 @@ Command add_fit_command(CLI::App& parent) {
         "Fits the free keys of CASE (the others keep their values) to the data by weighted least\n"
         "squares: GSL's trust-region solver (Levenberg-Marquardt) from several starts, the keys\n"
         "bounded (log scale for keys that span decades), a stick (COR 0) met by the model counted\n"
-        "as a constraint met (docs/model.md section 11).\n"
+        "as a constraint met (docs/model.md section 12).\n"
         "Data (--data): CSV with the columns v0 (or v0[m/s]) and cor (or cor[-]), optionally sigma\n"
         "(or sigma[-], one standard deviation of the COR per point); other columns are ignored, `#`\n"
         "lines are comments; v0 > 0 [m/s], cor in [0, 1] (0 = stuck), sigma > 0; repeated v0 are\n"

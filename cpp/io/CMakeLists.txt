@@ -11,6 +11,7 @@ add_library(microimpact_io STATIC
   src/messages.cpp
   src/number_text.cpp
   src/tables.cpp
+  src/scatter_tables.cpp
   src/cor_data.cpp
   src/fit_tables.cpp
   src/atomic_file.cpp

@@ -1,5 +1,5 @@
 // microimpact-fit-coverage: how often the fit's 95 % intervals contain the truth, over seeded replicas
-// of synthetic data (docs/model.md section 11.9). Each replica: data from the truth
+// of synthetic data (docs/model.md section 12.9). Each replica: data from the truth
 // (p_f = 300 MPa, alpha_d = 0.15) at N log-spaced velocities plus Gaussian noise (seed
 // SEED0 + replica), fitted from p_f = 500 MPa, alpha_d = 0.3 with yield_strength and damping
 // free. Prints the coverage of each key and of both at once; exit status 1 when a key's

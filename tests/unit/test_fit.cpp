@@ -1,9 +1,9 @@
-// The fit (docs/model.md section 11): synthetic round trips (data from known parameters plus
+// The fit (docs/model.md section 12): synthetic round trips (data from known parameters plus
 // seeded noise, fitted from another start: the truth inside its 95 % interval), a degenerate
 // fit reported as such, results independent of the worker threads, the continuity of the
 // continued COR at a critical sticking velocity, the flag of a point at the yield jump, and
 // the rules for the inputs. The coverage of the intervals over many replicas is a separate
-// program (cpp/tools/fit_coverage.cpp, its result in docs/model.md section 11.9).
+// program (cpp/tools/fit_coverage.cpp, its result in docs/model.md section 12.9).
 #define BOOST_TEST_MODULE fit
 #include <boost/test/unit_test.hpp>
 
@@ -142,8 +142,8 @@ BOOST_AUTO_TEST_CASE(degenerate_one_of_two) {
 
 // The `tomas` yield jump among the data (v_Y about 4 m/s for p_f = 2 GPa): the search in
 // cells of the yield velocity finds the truth's cell, the truth is inside its interval, and
-// the points whose yield state the interval can change are flagged (docs/model.md 11.5).
-// Seeds 17 to 36 put the truth inside 18 of 20 times (section 11.9); 19 is one of them.
+// the points whose yield state the interval can change are flagged (docs/model.md 12.5).
+// Seeds 17 to 36 put the truth inside 18 of 20 times (section 12.9); 19 is one of them.
 BOOST_AUTO_TEST_CASE(yield_jump_among_the_data) {
     const Case hard = material_case(2e9, 0.1);
     const SyntheticData syn = synthetic_cor_data(hard, log_grid(0.5, 20.0, 16), 0.01, 19, Integrator::adaptive, true);
@@ -182,7 +182,7 @@ BOOST_AUTO_TEST_CASE(jobs_do_not_change_the_result) {
 
 // The residual of a measured rebound uses the COR continued below 0 where the model sticks:
 // it must pass 0 continuously at the critical sticking velocity v_c, as the COR does
-// (docs/model.md section 11.4). Either side of v_c at 1e-4 relative, both are small, and they
+// (docs/model.md section 12.4). Either side of v_c at 1e-4 relative, both are small, and they
 // shrink like sqrt(|v0 - v_c|).
 BOOST_AUTO_TEST_CASE(continued_cor_is_continuous_at_v_c) {
     const Material mat = derive_material(truth.material);

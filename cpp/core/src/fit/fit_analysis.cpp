@@ -1,4 +1,4 @@
-// What the fit reports about its optimum (docs/model.md sections 11.5 to 11.7): residuals
+// What the fit reports about its optimum (docs/model.md sections 12.5 to 12.7): residuals
 // and degrees of freedom, the covariance and the keys the data do not determine, standard
 // errors, 95 % intervals and correlations, and the data points near the yield jump.
 #include <algorithm>
@@ -105,7 +105,7 @@ std::vector<std::vector<double>> ellipsoid_ends(const FitModel& model, const std
 }
 
 // A point is near the `tomas` yield jump when its yield state changes over a step of the
-// Jacobian or between the optimum and an end of the ellipsoid's axes (section 11.5).
+// Jacobian or between the optimum and an end of the ellipsoid's axes (section 12.5).
 void mark_yield_jump(FitModel& model, const std::vector<double>& s, const Evaluation& e, const Jacobian& jac,
                      FitResult& r) {
     const MaterialParameters& mp = r.fitted.material;
@@ -122,7 +122,7 @@ void mark_yield_jump(FitModel& model, const std::vector<double>& s, const Evalua
 }
 
 // The decrease of chi2 that a Gauss-Newton step from s predicts, g^T (J^T J)^+ g with the
-// gradient g = J^T r, over the determined keys (section 11.3).
+// gradient g = J^T r, over the determined keys (section 12.3).
 double predicted_decrease(const FitModel& model, const Evaluation& e, const Jacobian& jac, const Covariance& cov) {
     const std::size_t p = model.p();
     std::vector<double> g(p, 0.0);
@@ -147,7 +147,7 @@ FitResult analyse_optimum(FitModel& model, const FdSteps& steps, const std::vect
     Jacobian jac = jacobian(Space(model), s, e, steps.central, true);
     // No row for a stick met (a constraint, not a measurement with an error) and for a point
     // at a critical sticking velocity of the model, where the COR has a sqrt slope that no
-    // linearisation follows (section 11.6).
+    // linearisation follows (section 12.6).
     for (std::size_t i = 0; i < model.n(); ++i) {
         for (std::size_t j = 0; j < model.p(); ++j)
             r.points[i].at_sticking_threshold = r.points[i].at_sticking_threshold || jac.outcome_changed[i * model.p() + j];

@@ -1,6 +1,6 @@
 // The covariance of the fitted parameters from the Jacobian at the optimum, by the singular
 // value decomposition of the column-scaled Jacobian, and the keys the data cannot see
-// (docs/model.md section 11.6).
+// (docs/model.md section 12.6).
 #include <algorithm>
 #include <cmath>
 #include <memory>

@@ -1,5 +1,5 @@
 // The fitted curve: its thresholds, its 95 % band from the covariance, and synthetic data
-// from a known case (docs/model.md sections 11.7 and 11.8).
+// from a known case (docs/model.md sections 12.7 and 12.8).
 #include <algorithm>
 #include <cmath>
 #include <memory>

@@ -1,5 +1,5 @@
 // The machinery of the fit (fit.hpp), internal to the core library: the map of each free key
-// from the solver's unbounded variable u to the bounded key (docs/model.md section 11.2),
+// from the solver's unbounded variable u to the bounded key (docs/model.md section 12.2),
 // and the model of the data as a function of the scaled parameters (ln x or x).
 #pragma once
 
@@ -57,7 +57,7 @@ struct Evaluation {
     std::vector<bool> yielded;
 };
 
-// The COR of an impact continued below 0 where it sticks (section 11.4): -sqrt(D / E_in),
+// The COR of an impact continued below 0 where it sticks (section 12.4): -sqrt(D / E_in),
 // D the energy it lacked to escape from where it turned back (to the tail's cut-off, on the
 // unloading curve and the tail, damping left out). D goes to 0 at a critical sticking
 // velocity as E_out does above it, so the continued COR passes 0 there like the COR itself.
@@ -105,10 +105,10 @@ private:
 };
 
 // Larger than any valid residual (|model - cor| <= 1), so that a step to an invalid model
-// always raises the cost and the trust region rejects it (docs/model.md section 11.4).
+// always raises the cost and the trust region rejects it (docs/model.md section 12.4).
 inline constexpr double invalid_residual = 10.0;
 
-// The solver's variables t and their map to s (section 11.5): the identity, or a cell of the
+// The solver's variables t and their map to s (section 12.5): the identity, or a cell of the
 // yield velocity, where ln v_Y, bounded to the cell, takes the place of ln yield_strength.
 // The loading up to yield does not depend on yield_strength, so the impact at v_Y of the
 // case without it reaches the largest overlap h_U that is the yield overlap h_Y:
@@ -132,7 +132,7 @@ private:
 };
 
 // d residual_i / d t_j at t (evaluated as `at`) by finite differences of step h in t
-// (section 11.4): forward, or central. A side that leaves the bounds or gives an invalid
+// (section 12.4): forward, or central. A side that leaves the bounds or gives an invalid
 // model is not used; nor, for one point, a side over which its yield state changes (the
 // COR has a jump or a kink there): that entry is the one-sided difference of the other
 // side, or 0 when neither side is usable.
@@ -147,7 +147,7 @@ struct Jacobian {
 Jacobian jacobian(const Space& space, const std::vector<double>& t, const Evaluation& at, double h, bool central);
 
 // (J^T J)^+ in s from the Jacobian at the optimum, and which keys the data determine
-// (section 11.6): a key whose column is below the finite-difference noise, or that has a
+// (section 12.6): a key whose column is below the finite-difference noise, or that has a
 // weight above undetermined_weight in a direction whose singular value (columns scaled to
 // unit length) is below what that noise alone could give, is not determined; its rows and
 // columns of C are 0. entry_noise: the noise of one entry of J.
@@ -160,7 +160,7 @@ struct Covariance {
 };
 Covariance covariance(const Jacobian& jac, double entry_noise);
 
-// Finite-difference steps in s (ln x or x) suited to the integrator's noise (section 11.4):
+// Finite-difference steps in s (ln x or x) suited to the integrator's noise (section 12.4):
 // forward differences while iterating, central ones for the covariance at the optimum.
 struct FdSteps {
     double forward, central;
@@ -168,7 +168,7 @@ struct FdSteps {
 };
 FdSteps fd_steps(Integrator integrator);
 
-// Everything the fit reports about its optimum s (sections 11.5 to 11.7): the points, the
+// Everything the fit reports about its optimum s (sections 12.5 to 12.7): the points, the
 // covariance, the keys the data do not determine, the standard errors and intervals, the
 // points near the yield jump. The solver's own fields (iterations, starts, ...) are left.
 FitResult analyse_optimum(FitModel& model, const FdSteps& steps, const std::vector<double>& s);

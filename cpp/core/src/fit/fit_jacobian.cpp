@@ -1,5 +1,5 @@
 // The finite-difference Jacobian of the fit's residuals in the scaled parameters s
-// (docs/model.md section 11.4).
+// (docs/model.md section 12.4).
 #include <array>
 #include <optional>
 

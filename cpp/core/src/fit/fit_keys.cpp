@@ -1,6 +1,6 @@
 // The inputs of a fit: the data's rules, which keys may be free and on which scale, their
 // default bounds, and the map between the solver's variable and a bounded key
-// (docs/model.md sections 11.1 and 11.2).
+// (docs/model.md sections 12.1 and 12.2).
 #include <algorithm>
 #include <array>
 #include <charconv>

@@ -1,5 +1,5 @@
 // The model of the data for the fit: the COR at each data velocity for a parameter vector,
-// invalid parameter vectors recognised without a crash (docs/model.md section 11.4).
+// invalid parameter vectors recognised without a crash (docs/model.md section 12.4).
 #include <algorithm>
 #include <cmath>
 
@@ -12,7 +12,7 @@
 namespace microimpact::fit_detail {
 
 FdSteps fd_steps(Integrator integrator) {
-    // Measured noise of the COR under small changes of v0 and of the keys (section 11.4):
+    // Measured noise of the COR under small changes of v0 and of the keys (section 12.4):
     // the reference scheme's fixed step gives a sawtooth of about 1e-6 rms, at most 2e-5;
     // the adaptive mode is smooth to about 1e-13. Forward step 2 sqrt(noise / f'') with
     // f'' ~ 1 per unit of ln x, rounded up; central step (3 noise / f''')^(1/3), likewise.

@@ -1,4 +1,4 @@
-// Where the fit's solver starts (docs/model.md section 11.3).
+// Where the fit's solver starts (docs/model.md section 12.3).
 #include "fit_search.hpp"
 
 #include <algorithm>

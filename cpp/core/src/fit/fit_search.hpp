@@ -1,4 +1,4 @@
-// Where the fit's solver starts (docs/model.md section 11.3): a screened Latin hypercube,
+// Where the fit's solver starts (docs/model.md section 12.3): a screened Latin hypercube,
 // in cells of the yield velocity when yield_strength is free under the `tomas` law.
 // Internal to the core library.
 #pragma once

@@ -1,5 +1,5 @@
 // The solver's variables and their map to the scaled keys: the identity, or a cell of the
-// yield velocity in place of yield_strength (docs/model.md section 11.5).
+// yield velocity in place of yield_strength (docs/model.md section 12.5).
 #include <cmath>
 #include <numbers>
 

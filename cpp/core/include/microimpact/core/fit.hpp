@@ -1,4 +1,4 @@
-// Fitting free keys of a case to measured COR data (docs/model.md section 11): weighted least
+// Fitting free keys of a case to measured COR data (docs/model.md section 12): weighted least
 // squares with GSL's trust-region solver (gsl_multifit_nlinear), bounded and scaled
 // parameters, several deterministic starts, a finite-difference Jacobian suited to the
 // integrator's noise, the covariance at the optimum with its degenerate directions, and the
@@ -55,7 +55,7 @@ struct FreeKey {
     KeyScale scale;
 };
 
-// The scale of a key (the table of docs/model.md section 11.2); nothing for a key that
+// The scale of a key (the table of docs/model.md section 12.2); nothing for a key that
 // cannot be fitted.
 std::optional<KeyScale> fit_scale(std::string_view key);
 
@@ -70,10 +70,10 @@ FreeKey default_free_key(const Case& c, std::string_view key);
 // bound and at the start (throws FitInputError naming the key).
 void validate_free_keys(const Case& c, const std::vector<FreeKey>& keys);
 
-// Trust-region subproblem of gsl_multifit_nlinear (docs/model.md section 11.3 says why lm).
+// Trust-region subproblem of gsl_multifit_nlinear (docs/model.md section 12.3 says why lm).
 enum class FitMethod { lm, lmaccel, dogleg };
 
-// The search (docs/model.md section 11.3): a Latin hypercube screened, short probes of the
+// The search (docs/model.md section 12.3): a Latin hypercube screened, short probes of the
 // solver from the case's values and from the best point of each yield pattern, then the
 // best probes run to convergence.
 struct FitProgress {
@@ -111,8 +111,8 @@ struct PointFit {
     Outcome outcome;
     bool yielded;
     bool stuck_both;          // data and model stick: a constraint met, no residual, no degree of freedom
-    bool near_yield_jump;     // the `tomas` yield jump lies within the CI at this v0 (section 11.5)
-    bool at_sticking_threshold;  // the model's stick/rebound changes within a difference step (section 11.6)
+    bool near_yield_jump;     // the `tomas` yield jump lies within the CI at this v0 (section 12.5)
+    bool at_sticking_threshold;  // the model's stick/rebound changes within a difference step (section 12.6)
 };
 
 struct FitResult {
@@ -137,7 +137,7 @@ struct FitResult {
     int invalid_points = 0;                       // screened points and probes with an invalid model
     int yield_cells = 0;                          // cells of the yield velocity searched (0: none)
     // The decrease of chi2 a Gauss-Newton step from the optimum predicts (docs/model.md
-    // section 11.3): far below 1 (in units of chi2_reduced without sigma) at a true optimum.
+    // section 12.3): far below 1 (in units of chi2_reduced without sigma) at a true optimum.
     double predicted_decrease = 0.0;
     bool converged = false;
     // small_step, small_gradient, small_decrease (no_progress at an optimum), no_progress,
