@@ -61,3 +61,15 @@ add_test(NAME figures.scatter_example_current
          COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:microimpact-compare> -DCOMMITTED=${_committed}/scatter
                  -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/scatter -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scatter_example.cmake)
 set_tests_properties(figures.scatter_example_current PROPERTIES FIXTURES_REQUIRED scatter_fresh LABELS "figures")
+
+# The fit example of the README (docs/figures/fit/, docs/figures/README.md) is current: the
+# same command, tables within 2 ULP, the same script.
+add_test(NAME figures.fit_example_numbers
+         COMMAND $<TARGET_FILE:microimpact> fit examples/fit/start.toml --data examples/fit/data.csv
+                 --free yield_strength,damping --jobs 2 --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/fit
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(figures.fit_example_numbers PROPERTIES FIXTURES_SETUP fit_fresh LABELS "figures")
+add_test(NAME figures.fit_example_current
+         COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:microimpact-compare> -DCOMMITTED=${_committed}/fit
+                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/fit -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fit_example.cmake)
+set_tests_properties(figures.fit_example_current PROPERTIES FIXTURES_REQUIRED fit_fresh LABELS "figures")
