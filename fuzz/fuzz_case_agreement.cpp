@@ -50,11 +50,8 @@ Verdict converter_verdict(std::string_view text) {
 // The deck of an accepted input: the header, one `  key = value` line per setting, `/`.
 std::string expected_deck(std::string_view text) {
     std::string deck = "! generated from fuzz.toml by microimpact deck; do not edit\n&case\n";
-    for (const mi::CaseSetting& s : mi::case_settings(text, source)) {
-        const mi::CaseValue& v = s.entry.value;
-        deck += "  " + std::string(s.key->name) + " = " +
-                (v.type == mi::ValueType::string ? "\"" + v.text + "\"" : v.text) + "\n";
-    }
+    for (const mi::CaseSetting& s : mi::case_settings(text, source))
+        deck += "  " + std::string(s.key->name) + " = " + mi::deck_value(s.entry.value) + "\n";
     return deck + "/\n";
 }
 

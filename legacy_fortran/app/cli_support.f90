@@ -73,17 +73,18 @@ contains
     end do
   end subroutine prepare_impact
 
-  ! A sweep over V: the guard at v_max and the scheme's limits at every velocity; each kind of
-  ! warning once, at its worst velocity.
-  subroutine prepare_sweep(deck, mat, opts, v_max, v)
-    character(len=*), intent(in) :: deck
+  ! A sweep over V: the guard at the largest velocity, the last (KEY: v_max, or the list's
+  ! velocities[n]) and the scheme's limits at every velocity; each kind of warning once, at
+  ! its worst velocity.
+  subroutine prepare_sweep(deck, mat, opts, key, v)
+    character(len=*), intent(in) :: deck, key
     type(material_t), intent(in) :: mat
     type(reference_options_t), intent(in) :: opts
-    real(dp), intent(in) :: v_max, v(:)
+    real(dp), intent(in) :: v(:)
     type(param_error_t) :: err
     type(warning_t) :: worst(2)
     integer :: k
-    call check_velocity(mat, 'v_max', v_max, err)
+    call check_velocity(mat, key, v(size(v)), err)
     call check_sweep(mat, v, opts, err)
     if (err%failed) call fail(error_text(deck, err))
     call sweep_warnings(mat, v, opts, worst)

@@ -19,7 +19,7 @@ program microimpact_f90
   use case_input, only: read_case
   use messages, only: error_text, failure_text, unfinished_text, default_mass_note
   use impact, only: report_t, simulate_impact, OUTCOME_UNFINISHED, OUTCOME_FAILED
-  use sweep, only: velocity_grid, run_sweep, threshold_t, find_thresholds
+  use sweep, only: velocity_grid, run_sweep, threshold_t, find_thresholds, GRID_LIST, list_key
   use cli_support, only: c_exit, fail, fail_numerical, warn, note, prepare_impact, prepare_sweep, &
                          warn_about_sweep, argument, open_checked, close_checked
   use report_io, only: write_header, write_impact_table, write_thresholds, &
@@ -97,7 +97,7 @@ contains
     real(dp), allocatable :: v(:)
     allocate(v(c%grid%n_points))
     call velocity_grid(c%grid, v)
-    call prepare_sweep(deck, mat, c%reference, c%grid%v_max, v)
+    call prepare_sweep(deck, mat, c%reference, guard_key(), v)
     if (c%has_v0) call prepare_impact(deck, mat, c%reference, 'v0', c%v0)
     write(output_unit, '(a)') 'valid'
   end subroutine check_mode
@@ -111,7 +111,7 @@ contains
     integer :: n_th, first_failed
     allocate(v(c%grid%n_points), reps(c%grid%n_points))
     call velocity_grid(c%grid, v)
-    call prepare_sweep(deck, mat, c%reference, c%grid%v_max, v)
+    call prepare_sweep(deck, mat, c%reference, guard_key(), v)
     call run_sweep(mat, c%reference, v, reps)
     call warn_about_sweep(deck, reps, c%reference%max_steps, first_failed)
     if (mode == 'thresholds') then
@@ -130,6 +130,13 @@ contains
     call close_checked(out)
     if (first_failed > 0) call fail_numerical(deck//': '//failure_text(reps(first_failed)))
   end subroutine sweep_mode
+
+  ! The key named when the largest velocity of the grid, its last, is beyond the guard.
+  function guard_key() result(key)
+    character(len=:), allocatable :: key
+    key = 'v_max'
+    if (c%grid%spacing == GRID_LIST) key = list_key(c%grid%n_points)
+  end function guard_key
 
   ! find_thresholds, or the program ends naming the impact of a bisection that ended
   ! unfinished (exit 1) or failed (exit 3).
@@ -204,7 +211,8 @@ contains
       'take their defaults); `microimpact deck CASE --out DECK` turns a case file into one', &
       '(the build does it for cases/*.toml: build/decks/*.nml).', &
       '', &
-      '  sweep       one impact per velocity of the grid v_min..v_max (n_points, log-spaced)', &
+      '  sweep       one impact per velocity of the grid: v_min..v_max (n_points, grid = "log"', &
+      '              or "linear"), or the list velocities', &
       '  thresholds  critical sticking velocities and the yield velocity of that curve', &
       '  run         one impact at V0 m/s (V0 = - takes v0 from the deck); TRACE, if given,', &
       '              receives every step: step t h v F F_d branch', &

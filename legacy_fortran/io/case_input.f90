@@ -1,12 +1,15 @@
 ! Case input: the namelist deck &case (docs/model.md section 1.1), made from a case file by
 ! `microimpact deck` (section 1.3), read into a case_t and checked by the core's rules
 ! (validate_case). The namelist's names are module variables, so that the defaults, the read
-! and the copy into the case are three short steps.
+! and the copy into the case are three short steps. The grid's keys are read twice, with two
+! different presets, to tell which the deck gives: velocities excludes the others, and the
+! list is as long as the values given.
 module case_input
   use mi_kinds, only: dp, i8
   use material, only: ADH_TOMAS, ADH_PLASTIC_CORE
   use case_data, only: case_t, validate_case
-  use parameter_error, only: param_error_t
+  use sweep, only: GRID_LOG, GRID_LINEAR, GRID_LIST, MAX_GRID_POINTS
+  use parameter_error, only: param_error_t, fail_detail, RULE_BOTH_GIVEN
   use messages, only: error_text
   implicit none
   private
@@ -14,17 +17,33 @@ module case_input
 
   ! Marks a name the deck did not set (for the defaults that depend on other names).
   real(dp), parameter :: ABSENT = -huge(1.0_dp)
+  ! The longest list of velocities a deck may give (the limit of the list, docs/model.md
+  ! section 1.4); a longer one is a namelist read error. 8 MB per copy, two copies.
+  integer, parameter :: MAX_LIST = int(MAX_GRID_POINTS)
 
   real(dp) :: radius, mass, density, radius2, mass2, density2
   real(dp) :: young, poisson, substrate_young, substrate_poisson
   real(dp) :: a0, adhesion_force, hamaker, yield_strength, damping, tail_eps
   real(dp) :: v_min, v_max, v0
   integer(i8) :: n_hertz, n_gap, max_steps, n_points
-  character(len=64) :: adhesion_law
+  character(len=64) :: adhesion_law, grid
+  real(dp), allocatable :: velocities(:)
   namelist /case/ radius, mass, density, radius2, mass2, density2, young, poisson, &
                   substrate_young, substrate_poisson, a0, adhesion_force, hamaker, &
                   yield_strength, damping, adhesion_law, tail_eps, n_hertz, n_gap, max_steps, &
-                  v_min, v_max, n_points, v0
+                  v_min, v_max, n_points, grid, velocities, v0
+
+  ! The grid's keys as the first read left them, and which of them the deck gives.
+  type grid_keys_t
+    real(dp) :: v_min, v_max
+    integer(i8) :: n_points
+    character(len=64) :: grid
+    real(dp), allocatable :: velocities(:)
+  end type grid_keys_t
+  type grid_given_t
+    logical :: v_min = .false., v_max = .false., n_points = .false., grid = .false.
+    integer :: velocities = 0      ! how many values (0: the key is absent)
+  end type grid_given_t
 
 contains
 
@@ -36,9 +55,9 @@ contains
     logical, intent(out) :: ok
     character(len=*), intent(out) :: msg
     type(param_error_t) :: err
+    type(grid_given_t) :: given
 
-    call set_defaults()
-    call read_deck(path, ok, msg)
+    call read_twice(path, given, ok, msg)
     if (.not. ok) return
     ok = .false.
     call to_case(c)
@@ -52,7 +71,9 @@ contains
             '" (expected "tomas" or "plastic-core")'
       return
     end select
-    call validate_case(c, err)
+    call to_grid(c, given, path, err, msg)
+    if (len_trim(msg) > 0) return
+    if (.not. err%failed) call validate_case(c, err)
     if (err%failed) then
       msg = error_text(path, err)
       return
@@ -61,7 +82,50 @@ contains
     msg = ''
   end subroutine read_case
 
-  subroutine set_defaults()
+  ! Reads the deck twice, the grid's keys preset otherwise the second time: a key is given
+  ! where both reads agree, bit for bit; the list is its leading values that agree.
+  subroutine read_twice(path, given, ok, msg)
+    character(len=*), intent(in) :: path
+    type(grid_given_t), intent(out) :: given
+    logical, intent(out) :: ok
+    character(len=*), intent(out) :: msg
+    type(grid_keys_t) :: first
+    integer :: i
+    call set_defaults(0.0_dp, 0_i8, '')
+    call read_deck(path, ok, msg)
+    if (.not. ok) return
+    first = grid_keys_t(v_min, v_max, n_points, grid, velocities)
+    call set_defaults(1.0_dp, 1_i8, 'x')
+    call read_deck(path, ok, msg)
+    if (.not. ok) return
+    given%v_min = same_bits(first%v_min, v_min)
+    given%v_max = same_bits(first%v_max, v_max)
+    given%n_points = (first%n_points == n_points)
+    given%grid = (first%grid == grid)
+    do i = 1, MAX_LIST
+      if (.not. same_bits(first%velocities(i), velocities(i))) exit
+      given%velocities = i
+    end do
+    ! A deck written by hand may set single elements: the list must start at the first.
+    do i = given%velocities + 2, MAX_LIST
+      if (same_bits(first%velocities(i), velocities(i))) then
+        ok = .false.
+        msg = trim(path)//': velocities: the values must be given from the first on, without gaps'
+        return
+      end if
+    end do
+  end subroutine read_twice
+
+  logical function same_bits(a, b)
+    real(dp), intent(in) :: a, b
+    same_bits = (transfer(a, 1_i8) == transfer(b, 1_i8))
+  end function same_bits
+
+  ! The defaults of every key but the grid's, which are preset to X, N and WORD (read_twice).
+  subroutine set_defaults(x, n, word)
+    real(dp), intent(in) :: x
+    integer(i8), intent(in) :: n
+    character(len=*), intent(in) :: word
     radius = 0.6e-6_dp
     mass = ABSENT
     density = ABSENT
@@ -82,9 +146,12 @@ contains
     n_hertz = 2000_i8
     n_gap = 20_i8
     max_steps = 100000000_i8
-    v_min = 0.01_dp
-    v_max = 50.0_dp
-    n_points = 120_i8
+    v_min = x
+    v_max = x
+    n_points = n
+    grid = word
+    if (.not. allocated(velocities)) allocate(velocities(MAX_LIST))
+    velocities = x
     v0 = ABSENT
   end subroutine set_defaults
 
@@ -136,12 +203,54 @@ contains
     c%reference%n_hertz = n_hertz
     c%reference%n_gap = n_gap
     c%reference%max_steps = max_steps
-    c%grid%v_min = v_min
-    c%grid%v_max = v_max
-    c%grid%n_points = n_points
     c%has_v0 = (v0 /= ABSENT)
     c%v0 = v0
   end subroutine to_case
+
+  ! The grid's keys into C: the word of grid (MSG set if unknown), a list excluding the other
+  ! keys (ERR), the defaults of absent keys. A list grid's v_min, v_max and n_points are its
+  ! first, last and count.
+  subroutine to_grid(c, given, path, err, msg)
+    type(case_t), intent(inout) :: c
+    type(grid_given_t), intent(in) :: given
+    character(len=*), intent(in) :: path
+    type(param_error_t), intent(inout) :: err
+    character(len=*), intent(out) :: msg
+    integer :: n
+    msg = ''
+    c%grid%v_min = merge(v_min, 0.01_dp, given%v_min)
+    c%grid%v_max = merge(v_max, 50.0_dp, given%v_max)
+    c%grid%n_points = merge(n_points, 120_i8, given%n_points)
+    c%grid%spacing = GRID_LOG
+    if (given%grid) then
+      select case (trim(grid))
+      case ('log')
+        c%grid%spacing = GRID_LOG
+      case ('linear')
+        c%grid%spacing = GRID_LINEAR
+      case default
+        msg = trim(path)//': grid: unknown value "'//trim(grid)//'" (expected "log" or "linear")'
+        return
+      end select
+    end if
+    n = given%velocities
+    if (n == 0) return
+    if (given%v_min) call both_given('v_min')
+    if (given%v_max) call both_given('v_max')
+    if (given%n_points) call both_given('n_points')
+    if (given%grid) call both_given('grid')
+    c%grid%spacing = GRID_LIST
+    c%grid%velocities = velocities(1:n)
+    c%grid%n_points = int(n, i8)
+    c%grid%v_min = velocities(1)
+    c%grid%v_max = velocities(n)
+  contains
+    subroutine both_given(other)
+      character(len=*), intent(in) :: other
+      if (.not. err%failed) call fail_detail(err, 'velocities', RULE_BOTH_GIVEN, &
+                                             other//': a list is the whole grid', 0.0_dp)
+    end subroutine both_given
+  end subroutine to_grid
 
   ! A key without a default: given or not, and its value.
   subroutine optional_value(x, given, value)

@@ -8,7 +8,7 @@ module report_io
   use material, only: material_t, ADH_TOMAS
   use case_data, only: case_t
   use impact, only: report_t, outcome_name, OUTCOME_REBOUND, OUTCOME_STICK
-  use sweep, only: threshold_t
+  use sweep, only: threshold_t, grid_name, GRID_LIST
   use contact_law, only: branch_name
   use output_files, only: output_t, put_line
   implicit none
@@ -86,8 +86,36 @@ contains
     call input_real(out, 'v_min[m/s]', c%grid%v_min, .true.)
     call input_real(out, 'v_max[m/s]', c%grid%v_max, .true.)
     call input_integer(out, 'n_points[-]', c%grid%n_points)
+    call put_line(out, '# input: grid = '//grid_name(c%grid%spacing))
+    if (c%grid%spacing == GRID_LIST) then
+      call put_line(out, '# input: velocities[m/s] = '//list_text(c%grid%velocities))
+    else
+      call put_line(out, '# input: velocities[m/s] = null')
+    end if
     call input_real(out, 'v0[m/s]', c%v0, c%has_v0)
   end subroutine write_inputs
+
+  ! [v1, v2, ...], each as real_field writes it (filled in place: a list may be long).
+  function list_text(v) result(s)
+    real(dp), intent(in) :: v(:)
+    character(len=:), allocatable :: s
+    character(len=25) :: field
+    integer :: i, at
+    allocate(character(len=2 + 27*size(v)) :: s)
+    s(1:1) = '['
+    at = 2
+    do i = 1, size(v)
+      field = adjustl(real_field(v(i), .true.))
+      if (i > 1) then
+        s(at:at + 1) = ', '
+        at = at + 2
+      end if
+      s(at:at + len_trim(field) - 1) = trim(field)
+      at = at + len_trim(field)
+    end do
+    s(at:at) = ']'
+    s = s(1:at)
+  end function list_text
 
   subroutine input_real(out, name, x, given)
     type(output_t), intent(inout) :: out

@@ -11,7 +11,7 @@ module parameter_error
             RULE_GREATER_THAN_V_MIN, RULE_KAPPA_TOMAS, RULE_KAPPA_PLASTIC_CORE, &
             RULE_OVERLAP_TOO_LARGE, RULE_BOUND, RULE_COUNT_BOUND, RULE_IMPLIED_DENSITY, &
             RULE_BOTH_GIVEN, RULE_NEEDS_KEY, RULE_ADHESION_OVERLAP, RULE_TIME_STEP, &
-            RULE_DAMPING_STABILITY, RULE_STEP_BUDGET, fail_detail
+            RULE_DAMPING_STABILITY, RULE_STEP_BUDGET, RULE_ASCENDING, fail_detail
 
   ! The rules, in the order of the C++ enum class Rule.
   integer, parameter :: RULE_POSITIVE = 1, RULE_NON_NEGATIVE = 2, RULE_POISSON_RATIO = 3, &
@@ -21,7 +21,8 @@ module parameter_error
                         RULE_KAPPA_PLASTIC_CORE = 10, RULE_OVERLAP_TOO_LARGE = 11, &
                         RULE_BOUND = 12, RULE_COUNT_BOUND = 13, RULE_IMPLIED_DENSITY = 14, &
                         RULE_BOTH_GIVEN = 15, RULE_NEEDS_KEY = 16, RULE_ADHESION_OVERLAP = 17, &
-                        RULE_TIME_STEP = 18, RULE_DAMPING_STABILITY = 19, RULE_STEP_BUDGET = 20
+                        RULE_TIME_STEP = 18, RULE_DAMPING_STABILITY = 19, RULE_STEP_BUDGET = 20, &
+                        RULE_ASCENDING = 21
 
   type param_error_t
     logical :: failed = .false.

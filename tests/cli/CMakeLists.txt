@@ -38,7 +38,7 @@ set(bad_files
   "syntax_error|.*syntax_error.toml:2:17: radius: unexpected text after the value$"
   "duplicate_key|.*duplicate_key.toml:3:1: radius: duplicate key, first set at line 1$"
   "table|.*table.toml:2:1: table headers are not allowed \\(a case file holds `key = value` lines only\\)$"
-  "array|.*array.toml:1:18: yield_strength: arrays are not allowed"
+  "array|.*array.toml:1:18: yield_strength: expected a number, got an array \\(only velocities takes one\\)$"
   "binary_junk|.*binary_junk.toml:1:1: control character .x7f"
   # Found by fuzz/fuzz_case_reader: a debug assertion and undefined behaviour in toml++ 3.3.
   # The lexer refuses them before toml++ sees them.

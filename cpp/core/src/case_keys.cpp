@@ -9,7 +9,7 @@ namespace microimpact {
 namespace {
 
 // Captureless lambdas: each returns the member that the key names.
-const std::array<CaseKey, 24> keys{{
+const std::array<CaseKey, 26> keys{{
     {"radius", "m", +[](Case& c) -> double& { return c.material.radius; }},
     {"mass", "kg", +[](Case& c) -> std::optional<double>& { return c.material.mass; }},
     {"density", "kg/m^3", +[](Case& c) -> std::optional<double>& { return c.material.density; }},
@@ -33,6 +33,8 @@ const std::array<CaseKey, 24> keys{{
     {"v_min", "m/s", +[](Case& c) -> double& { return c.grid.v_min; }},
     {"v_max", "m/s", +[](Case& c) -> double& { return c.grid.v_max; }},
     {"n_points", "-", +[](Case& c) -> std::int64_t& { return c.grid.n_points; }},
+    {"grid", "", +[](Case& c) -> GridSpacing& { return c.grid.spacing; }},
+    {"velocities", "m/s", +[](Case& c) -> std::vector<double>& { return c.grid.velocities; }},
     {"v0", "m/s", +[](Case& c) -> std::optional<double>& { return c.v0; }},
 }};
 

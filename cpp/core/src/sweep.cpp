@@ -5,14 +5,61 @@
 #include <limits>
 #include <mutex>
 #include <optional>
+#include <string>
+#include <utility>
 
 #include "microimpact/core/parallel.hpp"
 #include "microimpact/kernels/parameter_error.hpp"
 
 namespace microimpact {
 
+std::string_view to_string(GridSpacing s) {
+    switch (s) {
+        case GridSpacing::log: return "log";
+        case GridSpacing::linear: return "linear";
+        case GridSpacing::list: return "list";
+    }
+    return "?";
+}
+
+VelocityGrid list_grid(std::vector<double> velocities) {
+    VelocityGrid g;
+    g.spacing = GridSpacing::list;
+    g.n_points = static_cast<std::int64_t>(velocities.size());
+    if (!velocities.empty()) {
+        g.v_min = velocities.front();
+        g.v_max = velocities.back();
+    }
+    g.velocities = std::move(velocities);
+    return g;
+}
+
+std::size_t grid_size(const VelocityGrid& g) {
+    return g.spacing == GridSpacing::list ? g.velocities.size() : static_cast<std::size_t>(g.n_points);
+}
+
+void validate_velocity_count(const std::string& key, std::size_t n) {
+    const auto count = static_cast<std::int64_t>(n);
+    if (n < 2) throw ParameterError(key, Rule::count_bound, "must hold at least 2 velocities", 0.0, count);
+    if (count > max_grid_points)
+        throw ParameterError(key, Rule::count_bound,
+                             "must hold at most 1000000 velocities: a longer sweep runs for days", 0.0, count);
+}
+
+void validate_list_velocity(const std::string& key, double v, std::optional<double> previous) {
+    validate_speed(key.c_str(), v);
+    if (previous && !(v > *previous)) throw ParameterError(key, Rule::ascending, v, *previous);
+}
+
 // Same rules, same order as validate_grid in legacy_fortran/core/sweep.f90.
 void validate_grid(const VelocityGrid& g) {
+    if (g.spacing == GridSpacing::list) {
+        validate_velocity_count("velocities", g.velocities.size());
+        for (std::size_t i = 0; i < g.velocities.size(); ++i)
+            validate_list_velocity("velocities[" + std::to_string(i + 1) + "]", g.velocities[i],
+                                   i > 0 ? std::optional(g.velocities[i - 1]) : std::nullopt);
+        return;
+    }
     if (!(g.n_points >= 2)) throw ParameterError("n_points", Rule::integer_at_least, g.n_points, 2);
     if (!(g.n_points <= max_grid_points))
         throw ParameterError("n_points", Rule::count_bound, "must be an integer <= 1000000: a longer sweep runs for days",
@@ -28,15 +75,19 @@ void validate_speed(const char* key, double v) {
                              v);
 }
 
-// Operation order as velocity_grid in legacy_fortran/core/sweep.f90.
+// Operation order as velocity_grid in legacy_fortran/core/sweep.f90 (docs/model.md section 6.1).
 double grid_velocity(const VelocityGrid& g, std::int64_t i) {
+    if (g.spacing == GridSpacing::list) return g.velocities.at(static_cast<std::size_t>(i));
     const std::int64_t n = g.n_points;
     if (i == n - 1) return g.v_max;
-    return g.v_min * std::pow(g.v_max / g.v_min, static_cast<double>(i) / static_cast<double>(n - 1));
+    const double x = static_cast<double>(i), last = static_cast<double>(n - 1);
+    if (g.spacing == GridSpacing::linear) return g.v_min + ((g.v_max - g.v_min) * x) / last;
+    return g.v_min * std::pow(g.v_max / g.v_min, x / last);
 }
 
 std::vector<double> velocity_grid(const VelocityGrid& g) {
-    std::vector<double> v(static_cast<std::size_t>(g.n_points));
+    if (g.spacing == GridSpacing::list) return g.velocities;
+    std::vector<double> v(grid_size(g));
     for (std::size_t i = 0; i < v.size(); ++i) v[i] = grid_velocity(g, static_cast<std::int64_t>(i));
     return v;
 }
@@ -116,7 +167,7 @@ private:
 
 void stream_sweep(const Material& mat, const VelocityGrid& grid, const ReferenceOptions& options,
                   unsigned jobs, const ReportSink& sink, const Progress& progress) {
-    const std::size_t n = static_cast<std::size_t>(grid.n_points);
+    const std::size_t n = grid_size(grid);
     OrderedHandOver hand_over(n, sweep_window_per_job * resolve_jobs(jobs, n), sink, progress);
     parallel_for(n, jobs, [&](std::size_t i) {
         if (!hand_over.wait_for_room(i)) return;

@@ -3,7 +3,8 @@
 // a number of gfortran's list and namelist input, read as the same double as from_chars (the
 // validity tests check it through the g0 text of refused values, e.g. -4.9e-324). Strings hold
 // no quote, backslash or tab, so "text" is the same text to the Fortran, `/`, `&`, `!` and `,`
-// included.
+// included. An array (of numbers) becomes the namelist's list of values, `a, b, c`, on one line
+// (gfortran reads lines of any length).
 #include "microimpact/io/case_deck.hpp"
 
 #include <fmt/format.h>
@@ -11,11 +12,14 @@
 #include "microimpact/io/case_syntax.hpp"
 
 namespace microimpact {
-namespace {
 
-std::string deck_value(const CaseValue& v) { return v.type == ValueType::string ? "\"" + v.text + "\"" : v.text; }
-
-}  // namespace
+std::string deck_value(const CaseValue& v) {
+    if (v.type == ValueType::string) return "\"" + v.text + "\"";
+    if (v.type != ValueType::array) return v.text;
+    std::string list;
+    for (const CaseValue& item : v.items) list += (list.empty() ? "" : ", ") + item.text;
+    return list;
+}
 
 std::string case_to_deck(std::string_view text, const std::string& source) {
     std::string deck = fmt::format("! generated from {} by microimpact deck; do not edit\n&case\n", printable(source));

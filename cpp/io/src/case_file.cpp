@@ -3,6 +3,7 @@
 // legacy_fortran/io/case_input.f90, so that both programs reject a bad case with the same line.
 #include "microimpact/io/case_file.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <cstring>
@@ -12,12 +13,14 @@
 #include <string>
 #include <type_traits>
 #include <variant>
+#include <vector>
 
 #include <fmt/format.h>
 
 #include "microimpact/core/case_keys.hpp"
 #include "microimpact/io/case_syntax.hpp"
 #include "microimpact/io/messages.hpp"
+#include "microimpact/kernels/parameter_error.hpp"
 
 namespace microimpact {
 namespace {
@@ -26,8 +29,13 @@ namespace {
 // reading forever.
 constexpr std::size_t max_case_file_bytes = 1 << 20;
 
+// The texts of the word keys, checked after the types of all keys, as the Fortran does.
+struct WordTexts {
+    std::optional<std::string> adhesion_law, grid;
+};
+
 // Store one value into its key's slot; case_settings checked that its type fits.
-void assign(Case& c, std::optional<std::string>& law_text, const CaseSetting& s) {
+void assign(Case& c, WordTexts& words, const CaseSetting& s) {
     const CaseValue& v = s.entry.value;
     std::visit(
         [&](auto slot) {
@@ -36,9 +44,14 @@ void assign(Case& c, std::optional<std::string>& law_text, const CaseSetting& s)
                 slot(c) = v.real;  // an integer's text read as a double, as the Fortran reads it
             } else if constexpr (std::is_same_v<T, std::int64_t>) {
                 slot(c) = v.integer;
+            } else if constexpr (std::is_same_v<T, AdhesionLaw>) {
+                words.adhesion_law = v.text;
+            } else if constexpr (std::is_same_v<T, GridSpacing>) {
+                words.grid = v.text;
             } else {
-                static_assert(std::is_same_v<T, AdhesionLaw>);
-                law_text = v.text;  // checked after the types of all keys, as the Fortran does
+                static_assert(std::is_same_v<T, std::vector<double>>);
+                slot(c).clear();
+                for (const CaseValue& item : v.items) slot(c).push_back(item.real);
             }
         },
         s.key->slot);
@@ -51,21 +64,43 @@ AdhesionLaw adhesion_law(const std::string& text, const std::string& source) {
                                      source, printable(text)));
 }
 
+GridSpacing grid_spacing(const std::string& text, const std::string& source) {
+    if (text == "log") return GridSpacing::log;
+    if (text == "linear") return GridSpacing::linear;
+    throw CaseValueError(
+        fmt::format("{}: grid: unknown value \"{}\" (expected \"log\" or \"linear\")", source, printable(text)));
+}
+
+// A list is the whole grid: it excludes the keys of a computed one (docs/model.md section 1.4).
+void refuse_grid_keys_with_list(const std::vector<std::string_view>& given, const std::string& source) {
+    for (const std::string_view other : {"v_min", "v_max", "n_points", "grid"})
+        if (std::find(given.begin(), given.end(), other) != given.end())
+            throw CaseValueError(message(ParameterError("velocities", Rule::both_given,
+                                                        std::string(other) + ": a list is the whole grid", 0.0),
+                                         source));
+}
+
 }  // namespace
 
 Case parse_case(std::string_view text, const std::string& source) {
     Case c;
-    std::optional<std::string> law_text;
-    bool substrate_young_set = false, substrate_poisson_set = false;
-    for (const CaseSetting& s : case_settings(text, source)) {
-        assign(c, law_text, s);
-        substrate_young_set = substrate_young_set || s.key->name == "substrate_young";
-        substrate_poisson_set = substrate_poisson_set || s.key->name == "substrate_poisson";
+    WordTexts words;
+    std::vector<std::string_view> given;
+    const std::vector<CaseSetting> settings = case_settings(text, source);
+    for (const CaseSetting& s : settings) {
+        assign(c, words, s);
+        given.push_back(s.key->name);
     }
+    const auto was_given = [&](std::string_view key) { return std::find(given.begin(), given.end(), key) != given.end(); };
     // The substrate defaults to the particle, also when the particle's values are overridden.
-    if (!substrate_young_set) c.material.substrate_young = c.material.young;
-    if (!substrate_poisson_set) c.material.substrate_poisson = c.material.poisson;
-    if (law_text) c.material.adhesion_law = adhesion_law(*law_text, source);
+    if (!was_given("substrate_young")) c.material.substrate_young = c.material.young;
+    if (!was_given("substrate_poisson")) c.material.substrate_poisson = c.material.poisson;
+    if (words.adhesion_law) c.material.adhesion_law = adhesion_law(*words.adhesion_law, source);
+    if (words.grid) c.grid.spacing = grid_spacing(*words.grid, source);
+    if (was_given("velocities")) {
+        refuse_grid_keys_with_list(given, source);
+        c.grid = list_grid(std::move(c.grid.velocities));
+    }
     try {
         validate_case(c);
     } catch (const ParameterError& err) {
@@ -74,7 +109,7 @@ Case parse_case(std::string_view text, const std::string& source) {
     return c;
 }
 
-std::string read_case_text(const std::string& path) {
+std::string read_text_file(const std::string& path, std::size_t max_bytes, std::string_view what) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec))
         throw InputError(fmt::format("{}: cannot open: is a directory", path));
@@ -89,13 +124,14 @@ std::string read_case_text(const std::string& path) {
     std::array<char, 65536> chunk{};
     while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
         text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
-        if (text.size() > max_case_file_bytes)
-            throw InputError(fmt::format("{}: cannot read: larger than {} bytes, not a case file", path,
-                                         max_case_file_bytes));
+        if (text.size() > max_bytes)
+            throw InputError(fmt::format("{}: cannot read: larger than {} bytes, not {}", path, max_bytes, what));
     }
     if (in.bad()) throw InputError(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
     return text;
 }
+
+std::string read_case_text(const std::string& path) { return read_text_file(path, max_case_file_bytes, "a case file"); }
 
 Case read_case_file(const std::string& path) { return parse_case(read_case_text(path), path); }
 

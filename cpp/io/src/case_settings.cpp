@@ -44,23 +44,29 @@ std::string_view type_phrase(ValueType type) {
         case ValueType::integer: return "an integer";
         case ValueType::real: return "a floating-point number";
         case ValueType::string: return "a string";
+        case ValueType::array: return "an array (only velocities takes one)";
     }
     return "nothing";
 }
 
 // What the slot takes, in the words of "expected ...", or "" when a value of `type` fits: a
-// real key takes a real or an integer, an integer key an integer, the adhesion law a string.
+// real key takes a real or an integer, an integer key an integer, a word key a string, the
+// list an array (of numbers: the lexer allows nothing else in one).
 std::string_view expected_type(const KeySlot& slot, ValueType type) {
     return std::visit(
         [type](auto get) -> std::string_view {
             using T = std::remove_cvref_t<decltype(get(std::declval<Case&>()))>;
             if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::optional<double>>) {
-                return type == ValueType::string ? "a number" : "";
+                return type == ValueType::real || type == ValueType::integer ? "" : "a number";
             } else if constexpr (std::is_same_v<T, std::int64_t>) {
                 return type == ValueType::integer ? "" : "an integer";
-            } else {
-                static_assert(std::is_same_v<T, AdhesionLaw>);
+            } else if constexpr (std::is_same_v<T, AdhesionLaw>) {
                 return type == ValueType::string ? "" : "a string (\"tomas\" or \"plastic-core\")";
+            } else if constexpr (std::is_same_v<T, GridSpacing>) {
+                return type == ValueType::string ? "" : "a string (\"log\" or \"linear\")";
+            } else {
+                static_assert(std::is_same_v<T, std::vector<double>>);
+                return type == ValueType::array ? "" : "an array of velocities (velocities = [0.1, 0.5, 2])";
             }
         },
         slot);

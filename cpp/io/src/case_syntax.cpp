@@ -4,7 +4,9 @@
 #include "microimpact/io/case_syntax.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -93,8 +95,83 @@ std::size_t lex_key(std::string_view line, std::size_t start, const Place& at) {
     return end;
 }
 
-// The `key = value` line whose first non-blank byte is line[start].
-CaseEntry lex_entry(std::string_view line, std::size_t start, const Place& line_at) {
+// The lines of a case file, one after the other: numbered from 1, a CR before the LF dropped
+// (CRLF, as TOML allows), each checked for its characters as it is handed out.
+class Lines {
+public:
+    Lines(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+    // The next line, or nothing at the end of the text. `in_array`: a line inside an array,
+    // ASCII throughout (its comments too).
+    std::optional<std::string_view> next(bool in_array) {
+        if (start_ > text_.size()) return std::nullopt;
+        const std::size_t end = std::min(text_.find('\n', start_), text_.size());
+        std::string_view line = text_.substr(start_, end - start_);
+        start_ = end + 1;
+        ++number_;
+        if (end < text_.size() && line.ends_with('\r')) line.remove_suffix(1);
+        const std::size_t first = skip_blanks(line, 0);
+        check_characters(line, !in_array && first < line.size() && line[first] == '#', at());
+        return line;
+    }
+    std::size_t number() const { return number_; }
+    Place at() const { return Place{source_, number_, 1, {}}; }
+    const std::string& source() const { return source_; }
+
+private:
+    std::string_view text_;
+    const std::string& source_;
+    std::size_t start_ = 0, number_ = 0;
+};
+
+// Whether a line inside an array starts a `key =` entry: the array was not closed.
+bool looks_like_entry(std::string_view line, std::size_t i) {
+    const std::size_t start = i;
+    while (i < line.size() && is_bare_key_char(line[i])) ++i;
+    return i > start && skip_blanks(line, i) < line.size() && line[skip_blanks(line, i)] == '=';
+}
+
+// The array whose `[` is line[i]; on return `line` and `i` are the line of its `]` and the byte
+// after it. Numbers separated by commas, a trailing comma allowed; blanks, line ends and
+// comments between them.
+CaseValue lex_array(std::string_view& line, std::size_t& i, Lines& lines, std::string_view key) {
+    const Place open{lines.source(), lines.number(), i + 1, key};
+    CaseValue array{ValueType::array, "["};
+    constexpr std::string_view unterminated = "unterminated array (the closing ] is missing)";
+    bool after_number = false, new_line = false;
+    for (++i;; i = skip_blanks(line, i)) {
+        if (i == line.size() || line[i] == '#') {
+            const std::optional<std::string_view> next = lines.next(true);
+            if (!next) refuse(open, 0, unterminated);
+            line = *next;
+            i = 0;
+            new_line = true;
+            continue;
+        }
+        const Place at{lines.source(), lines.number(), 1, key};
+        // A `key =` line: the array was never closed.
+        if (std::exchange(new_line, false) && looks_like_entry(line, i)) refuse(open, 0, unterminated);
+        if (line[i] == ']') break;
+        if (after_number && line[i] == ',') {
+            after_number = false;
+            ++i;
+            continue;
+        }
+        if (after_number) refuse(at, i, "expected `,` or `]` after a number in an array");
+        auto [item, length] = case_syntax::lex_array_number(line.substr(i), Place{at.source, at.line, i + 1, key});
+        array.text += (array.items.empty() ? "" : ", ") + item.text;
+        array.items.push_back(std::move(item));
+        i += length;
+        after_number = true;
+    }
+    if (array.items.empty()) refuse(open, 0, "empty arrays are not allowed (a list holds at least 2 velocities)");
+    ++i;
+    array.text += "]";
+    return array;
+}
+
+// The `key = value` entry whose first non-blank byte is line[start].
+CaseEntry lex_entry(std::string_view line, std::size_t start, Lines& lines) {
+    const Place line_at = lines.at();
     const std::size_t key_end = lex_key(line, start, line_at);
     CaseEntry e;
     e.key = std::string(line.substr(start, key_end - start));
@@ -107,12 +184,18 @@ CaseEntry lex_entry(std::string_view line, std::size_t start, const Place& line_
     i = skip_blanks(line, i + 1);
     if (i == line.size() || line[i] == '#') refuse(at, i, "missing value after `=`");
     e.value_column = i + 1;
-    auto [value, length] = case_syntax::lex_value(line.substr(i), Place{at.source, at.line, i + 1, e.key});
-    e.value = std::move(value);
-    i = skip_blanks(line, i + length);
+    if (line[i] == '[') {
+        e.value = lex_array(line, i, lines, e.key);
+    } else {
+        auto [value, length] = case_syntax::lex_value(line.substr(i), Place{at.source, at.line, i + 1, e.key});
+        e.value = std::move(value);
+        i += length;
+    }
+    const Place end_at{at.source, lines.number(), 1, e.key};
+    i = skip_blanks(line, i);
     if (i < line.size() && line[i] != '#')
-        refuse(at, i, line[i] == '!' ? "unexpected text after the value (comments start with #)"
-                                     : "unexpected text after the value");
+        refuse(end_at, i, line[i] == '!' ? "unexpected text after the value (comments start with #)"
+                                         : "unexpected text after the value");
     return e;
 }
 
@@ -127,19 +210,11 @@ void refuse_duplicate(const std::vector<CaseEntry>& entries, const CaseEntry& e,
 
 std::vector<CaseEntry> lex_case(std::string_view text, const std::string& source) {
     std::vector<CaseEntry> entries;
-    std::size_t line_no = 0;
-    for (std::size_t start = 0; start <= text.size();) {
-        const std::size_t end = std::min(text.find('\n', start), text.size());
-        std::string_view line = text.substr(start, end - start);
-        start = end + 1;
-        ++line_no;
-        if (end < text.size() && line.ends_with('\r')) line.remove_suffix(1);  // CRLF, as TOML allows
-        const Place at{source, line_no, 1, {}};
-        const std::size_t first = skip_blanks(line, 0);
-        const bool comment_line = first < line.size() && line[first] == '#';
-        check_characters(line, comment_line, at);
-        if (first == line.size() || comment_line) continue;
-        CaseEntry e = lex_entry(line, first, at);
+    Lines lines(text, source);
+    while (const std::optional<std::string_view> line = lines.next(false)) {
+        const std::size_t first = skip_blanks(*line, 0);
+        if (first == line->size() || (*line)[first] == '#') continue;
+        CaseEntry e = lex_entry(*line, first, lines);
         refuse_duplicate(entries, e, source);
         entries.push_back(std::move(e));
     }

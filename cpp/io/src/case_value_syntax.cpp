@@ -161,9 +161,21 @@ std::pair<CaseValue, std::size_t> lex_value(std::string_view rest, const Place& 
             refuse(at, 0, rest.starts_with("'''") ? "multi-line strings are not allowed in a case file"
                                                   : "literal strings ('...') are not allowed: write the string in "
                                                     "double quotes");
-        case '[': refuse(at, 0, "arrays are not allowed (a case file holds one value per key)");
         case '{': refuse(at, 0, "inline tables are not allowed (a case file is flat)");
         default: return lex_word(rest, at);
+    }
+}
+
+std::pair<CaseValue, std::size_t> lex_array_number(std::string_view rest, const Place& at) {
+    switch (rest.front()) {
+        case '"':
+        case '\'': refuse(at, 0, "an array holds numbers only (velocities = [0.1, 0.5, 2])");
+        case '[': refuse(at, 0, "nested arrays are not allowed");
+        case '{': refuse(at, 0, "inline tables are not allowed (a case file is flat)");
+        case ',': refuse(at, 0, "expected a number before `,`");
+        default:
+            if (!is_word_char(rest.front())) refuse(at, 0, "expected a number, `,` or `]` in an array");
+            return lex_word(rest, at);
     }
 }
 

@@ -24,6 +24,10 @@ struct Place {
 
 // The value at the start of `rest` (the rest of the line from the value's first byte) and the
 // number of bytes it takes. Throws InputError for anything that is not a value of the language.
+// Not an array: the lexer of lines (case_syntax.cpp) reads those, which may span lines.
 std::pair<CaseValue, std::size_t> lex_value(std::string_view rest, const Place& at);
+
+// The same for an element of an array, which must be a number (integer or real).
+std::pair<CaseValue, std::size_t> lex_array_number(std::string_view rest, const Place& at);
 
 }  // namespace microimpact::case_syntax

@@ -5,7 +5,9 @@
 #include <cmath>
 #include <optional>
 #include <type_traits>
+#include <utility>
 #include <variant>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -35,6 +37,14 @@ std::optional<double> unless_elastic(const Material& mat, double x) {
     return mat.elastic ? std::nullopt : std::optional<double>(x);
 }
 
+// The list key's value: [v1, v2, ...], or nothing for a grid that is not a list.
+std::optional<std::string> list_value(const std::vector<double>& v, bool json) {
+    if (v.empty()) return std::nullopt;
+    std::string s = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + (json ? json_number(v[i]) : format_real(v[i]));
+    return s + "]";
+}
+
 // A key's value as the tables write it (reals in full precision), or nothing when absent;
 // json: as a JSON value (numbers shortest, strings quoted, null when absent).
 std::optional<std::string> key_value(const Case& c, const CaseKey& key, bool json) {
@@ -42,10 +52,12 @@ std::optional<std::string> key_value(const Case& c, const CaseKey& key, bool jso
     return std::visit(
         [&](auto get) -> std::optional<std::string> {
             using T = std::remove_cvref_t<decltype(get(slots))>;
-            if constexpr (std::is_same_v<T, AdhesionLaw>) {
+            if constexpr (std::is_same_v<T, AdhesionLaw> || std::is_same_v<T, GridSpacing>) {
                 return json ? json_string(to_string(get(slots))) : std::string(to_string(get(slots)));
             } else if constexpr (std::is_same_v<T, std::int64_t>) {
                 return std::to_string(get(slots));
+            } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+                return list_value(get(slots), json);
             } else {
                 const std::optional<double> x = get(slots);
                 if (!x) return std::nullopt;
@@ -63,6 +75,7 @@ void write_provenance(std::ostream& out, const Provenance& p, const Material& ma
     out << "# microimpact " << p.command << '\n'
         << "# program: microimpact " << MICROIMPACT_VERSION << ", C++ port, " << p.integrator << " integrator\n"
         << "# case: " << p.case_path << '\n';
+    if (!p.v0_list.empty()) out << "# v0-list: " << p.v0_list << '\n';
     for (const CaseKey& key : case_keys())
         out << "# input: " << key.name << unit_suffix(key) << " = " << key_value(p.c, key, false).value_or("null")
             << '\n';
@@ -76,10 +89,12 @@ std::string provenance_json(const Provenance& p) {
     for (const CaseKey& key : case_keys())
         inputs += fmt::format("{}\n      \"{}\": {}", inputs.empty() ? "" : ",", key.name,
                               key_value(p.c, key, true).value_or("null"));
+    const std::string v0_list =
+        p.v0_list.empty() ? "" : fmt::format("    \"v0_list\": {},\n", json_string(p.v0_list));
     return fmt::format("{{\n    \"program\": \"microimpact\",\n    \"version\": \"{}\",\n"
-                       "    \"implementation\": \"C++ port\",\n    \"command\": {},\n    \"case\": {},\n"
+                       "    \"implementation\": \"C++ port\",\n    \"command\": {},\n    \"case\": {},\n{}"
                        "    \"integrator\": {},\n    \"inputs\": {{{}\n    }}\n  }}",
-                       MICROIMPACT_VERSION, json_string(p.command), json_string(p.case_path),
+                       MICROIMPACT_VERSION, json_string(p.command), json_string(p.case_path), v0_list,
                        json_string(p.integrator), inputs);
 }
 
@@ -136,8 +151,11 @@ void CsvTraceWriter::record(const TraceRow& row) {
                         field(row.F_d), to_string(row.branch));
 }
 
-std::string report_json(const ImpactReport& rep, const Provenance* p) {
-    const std::pair<std::string_view, std::string> members[] = {
+namespace {
+
+// The members of a report's JSON object, in the order of docs/model.md section 4.2.
+std::vector<std::pair<std::string_view, std::string>> report_members(const ImpactReport& rep) {
+    return {
         {"v0", json_number(rep.v0)},
         {"cor", json_number(rep.cor)},
         {"outcome", json_string(to_string(rep.outcome))},
@@ -157,13 +175,32 @@ std::string report_json(const ImpactReport& rep, const Provenance* p) {
         {"W_adhesion", json_number(rep.W_adhesion)},
         {"failure", rep.failure == Failure::none ? "null" : json_string(to_string(rep.failure))},
     };
+}
+
+}  // namespace
+
+std::string report_json(const ImpactReport& rep, const Provenance* p) {
+    const auto members = report_members(rep);
     std::string s = "{\n";
-    for (std::size_t i = 0; i < std::size(members); ++i)
+    for (std::size_t i = 0; i < members.size(); ++i)
         s += fmt::format("  \"{}\": {}{}\n", members[i].first, members[i].second,
-                         i + 1 < std::size(members) || p ? "," : "");
+                         i + 1 < members.size() || p ? "," : "");
     if (p) s += "  \"provenance\": " + provenance_json(*p) + "\n";
     return s + "}";
 }
+
+void write_sweep_json_head(std::ostream& out, const Provenance& p) {
+    out << "{\n  \"provenance\": " << provenance_json(p) << ",\n  \"reports\": [";
+}
+
+void write_sweep_json_report(std::ostream& out, const ImpactReport& rep, std::size_t i) {
+    std::string s;
+    for (const auto& [name, value] : report_members(rep))
+        s += fmt::format("{}\"{}\": {}", s.empty() ? "" : ", ", name, value);
+    out << (i == 0 ? "\n    {" : ",\n    {") << s << '}';
+}
+
+void write_sweep_json_tail(std::ostream& out, std::size_t reports) { out << (reports ? "\n  ]\n}\n" : "]\n}\n"); }
 
 std::string thresholds_json(const Thresholds& th, const Provenance* p) {
     std::string velocities, sticking;

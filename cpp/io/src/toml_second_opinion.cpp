@@ -26,11 +26,22 @@ bool same_real(double a, double b) {
     return std::isnan(a) ? std::isnan(b) : std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
+bool same_value(const toml::node& node, const CaseValue& v);
+
+bool same_array(const toml::node& node, const CaseValue& v) {
+    const toml::array* array = node.as_array();
+    if (!array || array->size() != v.items.size()) return false;
+    for (std::size_t i = 0; i < v.items.size(); ++i)
+        if (!same_value(*array->get(i), v.items[i])) return false;
+    return true;
+}
+
 bool same_value(const toml::node& node, const CaseValue& v) {
     switch (v.type) {
         case ValueType::integer: return node.as_integer() && node.as_integer()->get() == v.integer;
         case ValueType::real: return node.as_floating_point() && same_real(node.as_floating_point()->get(), v.real);
         case ValueType::string: return node.as_string() && node.as_string()->get() == v.text;
+        case ValueType::array: return same_array(node, v);
     }
     return false;
 }

@@ -77,6 +77,8 @@ std::string describe(const ParameterError& e, const NumberStyle& style) {
         case Rule::step_budget:
             return "must be >= " + std::to_string(e.count_limit) + " (got " + std::to_string(e.count) +
                    "): an impact at " + v + " m/s takes at least that many steps to end its contact";
+        case Rule::ascending:
+            return "must be greater than the velocity before it" + got(v + " <= " + style.real(e.limit));
     }
     return "invalid value" + got(v);
 }

@@ -7,6 +7,7 @@
 #include <span>
 #include <string_view>
 #include <variant>
+#include <vector>
 
 #include "microimpact/core/case.hpp"
 
@@ -17,7 +18,10 @@ using RealSlot = double& (*)(Case&);
 using OptionalRealSlot = std::optional<double>& (*)(Case&);
 using IntegerSlot = std::int64_t& (*)(Case&);
 using AdhesionLawSlot = AdhesionLaw& (*)(Case&);
-using KeySlot = std::variant<RealSlot, OptionalRealSlot, IntegerSlot, AdhesionLawSlot>;
+using GridSpacingSlot = GridSpacing& (*)(Case&);
+using VelocityListSlot = std::vector<double>& (*)(Case&);   // velocities: the one list key
+using KeySlot = std::variant<RealSlot, OptionalRealSlot, IntegerSlot, AdhesionLawSlot, GridSpacingSlot,
+                             VelocityListSlot>;
 
 struct CaseKey {
     std::string_view name;
@@ -31,7 +35,8 @@ std::span<const CaseKey> case_keys();
 // The key of that name, or nullptr.
 const CaseKey* find_case_key(std::string_view name);
 
-// A real or integer key's value as a double (nothing for an absent optional key or a word).
+// A real or integer key's value as a double (nothing for an absent optional key, a word or
+// the list).
 std::optional<double> numeric_value(const Case& c, const CaseKey& key);
 
 // Whether the key holds a real number (the keys fit and scatter may vary).

@@ -1,23 +1,42 @@
-// Velocity sweeps (docs/model.md section 6.1): the log-spaced grid and the COR curve over it.
+// Velocity sweeps (docs/model.md section 6.1): the velocity grid (log-spaced, linear or an
+// explicit list) and the COR curve over it.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "microimpact/core/reference_integrator.hpp"
 
 namespace microimpact {
 
-// The case keys v_min, v_max [m/s] and n_points.
+// How the grid's velocities are placed (case key `grid`; `list` is the grid of `velocities`).
+enum class GridSpacing { log, linear, list };
+std::string_view to_string(GridSpacing s);
+
+// The case keys v_min, v_max [m/s], n_points, grid and velocities [m/s]. A list grid
+// (spacing list) is its velocities; v_min, v_max and n_points are then its first, last and
+// count (list_grid sets them so, for callers that read them).
 struct VelocityGrid {
     double v_min = 0.01;
     double v_max = 50.0;
     std::int64_t n_points = 120;
+    GridSpacing spacing = GridSpacing::log;
+    std::vector<double> velocities = {};   // the list grid's velocities, ascending
 };
 
-// The rules of docs/model.md section 1.4 for the grid; throws ParameterError.
+// The grid of an explicit list of velocities (not validated here: validate_grid does it).
+VelocityGrid list_grid(std::vector<double> velocities);
+
+// The number of velocities of the grid.
+std::size_t grid_size(const VelocityGrid& g);
+
+// The rules of docs/model.md section 1.4 for the grid; throws ParameterError. A list grid's
+// velocities are named velocities[i], i counting from 1.
 inline constexpr std::int64_t max_grid_points = 1000000;
 void validate_grid(const VelocityGrid& g);
 
@@ -25,7 +44,14 @@ void validate_grid(const VelocityGrid& g);
 inline constexpr double min_speed = 1e-100;
 void validate_speed(const char* key, double v);
 
-// v_i = v_min (v_max/v_min)^(i/(n-1)), i = 0 .. n-1, both ends exact.
+// The rules of an explicit list (docs/model.md section 1.4), for any source of one: at least 2
+// and at most max_grid_points velocities (`key` names the list); each a valid impact velocity
+// greater than the one before it (`key` names the velocity).
+void validate_velocity_count(const std::string& key, std::size_t n);
+void validate_list_velocity(const std::string& key, double v, std::optional<double> previous);
+
+// The grid's velocities, i = 0 .. n-1, both ends exact (docs/model.md section 6.1):
+// log: v_min (v_max/v_min)^(i/(n-1)); linear: v_min + ((v_max - v_min) i)/(n-1); list: as given.
 std::vector<double> velocity_grid(const VelocityGrid& g);
 // The same v_i, one at a time (the same double as velocity_grid(g)[i]).
 double grid_velocity(const VelocityGrid& g, std::int64_t i);

@@ -7,6 +7,12 @@
 
 namespace microimpact {
 
+struct CaseValue;
+
+// A value as the deck writes it: a number as written, a string in double quotes, an array as
+// its numbers separated by `, ` (a namelist array's values).
+std::string deck_value(const CaseValue& v);
+
 // The deck of a case file's text: the same keys and value texts, one per line, nothing
 // computed. The same checks as parse_case up to the types (case_settings), so that a file the
 // converter refuses the reader refuses with the same message; values are the Fortran's to

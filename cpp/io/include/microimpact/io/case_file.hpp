@@ -2,6 +2,7 @@
 // (cases/*.toml, or any file a user writes the same way); absent keys take their defaults.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -33,6 +34,10 @@ Case parse_case(std::string_view text, const std::string& source);
 // The text of a case file, at most 1 MiB. Throws InputError (cannot open, is a directory,
 // too large), the message naming the file.
 std::string read_case_text(const std::string& path);
+
+// The same for any input text file of at most `max_bytes`; `what` it should be ("a case file")
+// completes the message of a file too large.
+std::string read_text_file(const std::string& path, std::size_t max_bytes, std::string_view what);
 
 // Read and validate a case file: read_case_text, then parse_case.
 Case read_case_file(const std::string& path);

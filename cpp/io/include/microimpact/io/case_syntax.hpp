@@ -19,21 +19,23 @@ namespace microimpact {
 // toml++ refuses numbers of more than 128 characters.
 inline constexpr std::size_t max_value_length = 64;
 
-enum class ValueType { integer, real, string };
+enum class ValueType { integer, real, string, array };
 
 // One value, as written and as read.
 struct CaseValue {
     ValueType type = ValueType::integer;
-    std::string text;          // as written; a string without its quotes
+    std::string text;          // as written; a string without its quotes; an array as [a, b, ...]
     std::int64_t integer = 0;  // an integer's value
     double real = 0.0;         // a real's value, or an integer's text read as a double (-0 is -0.0)
+    std::vector<CaseValue> items = {};  // an array's numbers (integers or reals), in order
 };
 
-// One `key = value` line. Columns count bytes from 1, tabs as one.
+// One `key = value` entry, on one line (an array may go on over several). Columns count bytes
+// from 1, tabs as one.
 struct CaseEntry {
     std::string key;
     CaseValue value;
-    std::size_t line = 0;
+    std::size_t line = 0;         // of the key
     std::size_t key_column = 0;
     std::size_t value_column = 0;
 };

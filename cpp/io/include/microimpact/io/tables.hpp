@@ -18,12 +18,14 @@ namespace microimpact {
 void write_material_comments(std::ostream& out, const Material& mat);
 
 // Where a table or a report comes from: the program and its version, the command, the case
-// file and every input value of it (absent keys as null), the integrator.
+// file and every input value of it (absent keys as null), the integrator, and the file of
+// velocities that replaced the case's grid (--v0-list), if any.
 struct Provenance {
     std::string_view command;       // "sweep", "run", "run (trace)", "reproduce", ...
     std::string case_path;
     const Case& c;
     std::string_view integrator = "reference";
+    std::string_view v0_list = {};  // empty: the grid is the case's
 };
 
 // The head of every table: `# microimpact COMMAND`, `# program: ...`, `# case: PATH`,
@@ -51,5 +53,12 @@ private:
 // when one is given.
 std::string report_json(const ImpactReport& rep, const Provenance* p = nullptr);
 std::string thresholds_json(const Thresholds& th, const Provenance* p = nullptr);
+
+// `sweep --json`, one document written as the sweep goes (docs/formats.md):
+// {"provenance": {...}, "reports": [{...}, ...]}, each report on one line with the members
+// of report_json. The head, report i (i = 0, 1, ...), then the tail with their number.
+void write_sweep_json_head(std::ostream& out, const Provenance& p);
+void write_sweep_json_report(std::ostream& out, const ImpactReport& rep, std::size_t i);
+void write_sweep_json_tail(std::ostream& out, std::size_t reports);
 
 }  // namespace microimpact
