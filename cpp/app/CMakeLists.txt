@@ -16,6 +16,7 @@ add_executable(microimpact
   paper_figures.cpp
   gnuplot_text.cpp
   cor_figure.cpp
+  case_figure.cpp
   trajectory_figure.cpp
   gnuplot.cpp)
 target_link_libraries(microimpact PRIVATE microimpact_io CLI11::CLI11 fmt::fmt

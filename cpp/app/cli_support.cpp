@@ -14,6 +14,7 @@
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
 #include "microimpact/io/messages.hpp"
+#include "microimpact/io/velocity_list.hpp"
 
 namespace microimpact {
 namespace {
@@ -52,10 +53,25 @@ void prepare_impact(const LoadedCase& lc, double v0, std::string_view key) {
     for (const ImpactWarning& w : impact_warnings(lc.mat, v0, lc.c.reference)) warn(lc.path, warning_text(w));
 }
 
+void use_velocity_list(LoadedCase& lc, const std::string& path) {
+    VelocityList list = read_velocity_list(path);
+    // The guard at the largest velocity, the last (docs/model.md section 1.4).
+    try {
+        check_velocity(lc.mat, list.velocities.back(), "v0");
+    } catch (const ParameterError& e) {
+        throw input_error(e, fmt::format("{}:{}", path, list.lines.back()));
+    }
+    lc.c.grid = list_grid(std::move(list.velocities));
+    lc.v0_list = path;
+}
+
 std::vector<double> prepare_sweep(const LoadedCase& lc) {
     std::vector<double> v0s = velocity_grid(lc.c.grid);
+    // The guard at the largest velocity: the last of the grid.
+    const std::string key =
+        lc.c.grid.spacing == GridSpacing::list ? fmt::format("velocities[{}]", v0s.size()) : std::string("v_max");
     try {
-        check_velocity(lc.mat, lc.c.grid.v_max, "v_max");
+        check_velocity(lc.mat, v0s.back(), key);
         check_sweep(lc.mat, v0s, lc.c.reference);
     } catch (const ParameterError& e) {
         throw input_error(e, lc.path);
@@ -67,7 +83,7 @@ std::vector<double> prepare_sweep(const LoadedCase& lc) {
 SweepSummary sweep_with_progress(const LoadedCase& lc, unsigned jobs, ProgressDisplay& progress,
                                  const std::string& label, const ReportSink& sink) {
     SweepSummary summary;
-    summary.points = static_cast<std::size_t>(lc.c.grid.n_points);
+    summary.points = grid_size(lc.c.grid);
     stream_sweep(
         lc.mat, lc.c.grid, lc.c.reference, jobs,
         [&](std::size_t i, const ImpactReport& r) {

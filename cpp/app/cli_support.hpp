@@ -39,6 +39,7 @@ struct LoadedCase {
     std::string path;
     Case c;
     Material mat;
+    std::string v0_list = {};   // the file whose velocities replaced the case's grid (--v0-list), if any
 };
 
 // Read, validate and derive; every problem is an InputError naming the file. The note on a
@@ -49,8 +50,12 @@ LoadedCase load_case(const std::string& path);
 // (docs/model.md sections 1.4 and 5.2) as InputErrors naming the file; warnings to stderr.
 void prepare_impact(const LoadedCase& lc, double v0, std::string_view key);
 
+// --v0-list FILE: the velocities of FILE (io/velocity_list.hpp) replace the case's grid, checked
+// as the key velocities is, and by the guard at the largest, the messages naming FILE:LINE.
+void use_velocity_list(LoadedCase& lc, const std::string& path);
+
 // The velocities of a sweep or threshold search, checked the same way at every one of them
-// (the guard at v_max); each kind of warning once.
+// (the guard at the largest, v_max or the list's last); each kind of warning once.
 std::vector<double> prepare_sweep(const LoadedCase& lc);
 
 // What a sweep met that is not a result: unfinished and failed impacts.

@@ -1,9 +1,12 @@
-// microimpact sweep: the COR curve over the case's velocity grid, as the impact table (CSV).
+// microimpact sweep: the COR curve over the case's velocity grid, as the impact table (CSV) or
+// one JSON document, and optionally its figure.
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <unistd.h>
 
+#include "case_figure.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "microimpact/io/atomic_file.hpp"
@@ -15,29 +18,47 @@ namespace {
 struct SweepOptions {
     std::string case_path;
     std::string out_path;
+    std::string v0_list;
+    std::string plot;
+    bool json = false;
     long long jobs = 0;
 };
 
-// The rows are written as the sweep hands them on, in grid order: nothing is kept, so a sweep
-// of any size needs the memory of a few rows (core stream_sweep).
+// The rows (or JSON reports) are written as the sweep hands them on, in grid order: nothing
+// is kept but, with --plot, each point's v0 and COR, so a sweep of any size needs the memory
+// of a few rows (core stream_sweep).
 int sweep_command(const SweepOptions& o) {
     const unsigned jobs = parse_jobs(o.jobs);
-    const LoadedCase lc = load_case(o.case_path);
+    LoadedCase lc = load_case(o.case_path);
+    if (!o.v0_list.empty()) use_velocity_list(lc, o.v0_list);
     prepare_sweep(lc);
+    const std::optional<CasePlot> plot = o.plot.empty() ? std::nullopt : std::optional(prepare_plot(o.plot, o.out_path));
     // Rows on a terminal would run through the live bar on the same terminal.
     const bool rows_on_terminal = o.out_path.empty() && ::isatty(STDOUT_FILENO) != 0;
     ProgressDisplay progress(!rows_on_terminal);
     SweepSummary summary;
+    std::vector<CorPoint> points;
+    const Provenance provenance{"sweep", o.case_path, lc.c, "reference", lc.v0_list};
     const auto fill = [&](std::ostream& out) {
-        write_provenance(out, {"sweep", o.case_path, lc.c}, lc.mat);
-        write_impact_header(out);
+        points.clear();  // a retried fill starts over
+        if (o.json) write_sweep_json_head(out, provenance);
+        else {
+            write_provenance(out, provenance, lc.mat);
+            write_impact_header(out);
+        }
         summary = sweep_with_progress(lc, jobs, progress, "sweep " + case_name(o.case_path),
-                                      [&](std::size_t, const ImpactReport& r) { write_impact_row(out, r); });
+                                      [&](std::size_t i, const ImpactReport& r) {
+                                          if (o.json) write_sweep_json_report(out, r, i);
+                                          else write_impact_row(out, r);
+                                          if (plot) points.push_back({r.v0, r.cor});
+                                      });
+        if (o.json) write_sweep_json_tail(out, summary.points);
     };
     if (!o.out_path.empty())
         write_file_atomically(o.out_path, fill);
     else
         write_standard_output(fill);
+    if (plot) draw_case_figure(*plot, lc, "sweep", points, nullptr);
     fail_on_numerical_failures(lc, summary);
     return 0;
 }
@@ -46,18 +67,30 @@ int sweep_command(const SweepOptions& o) {
 
 Command add_sweep_command(CLI::App& parent) {
     auto o = std::make_shared<SweepOptions>();
-    CLI::App* cmd = parent.add_subcommand("sweep", "the COR curve over the case's velocity grid (CSV)");
+    CLI::App* cmd = parent.add_subcommand("sweep", "the COR curve over the case's velocity grid (CSV or JSON)");
     cmd->footer(help_footer(
-        "One reference impact per velocity of the grid: n_points velocities log-spaced from v_min\n"
-        "to v_max [m/s], both ends included (case keys). Output: CSV (docs/formats.md), comment\n"
-        "lines with the case and its derived constants (E_star[Pa], k_H[N/m^1.5], ...), then the\n"
-        "header v0[m/s],cor[-],outcome,yielded,h_U[m],...,W_adhesion[J] and one row per velocity;\n"
-        "an empty field is null. The rows do not depend on --jobs; each is written as soon as it and\n"
-        "all before it are done, so memory does not grow with n_points. A progress bar goes to\n"
-        "stderr when it is a terminal (and the rows do not go to the same terminal)."));
+        "One reference impact per velocity of the grid [m/s] (case keys, docs/model.md section 6.1):\n"
+        "n_points velocities from v_min to v_max, both ends included, log-spaced (grid = \"log\", the\n"
+        "default) or evenly spaced (grid = \"linear\"); or the list velocities = [v1, v2, ...]; or,\n"
+        "with --v0-list FILE, the velocities of FILE, one per line in m/s (# comments allowed),\n"
+        "ascending, which replace the case's grid.\n"
+        "Output: CSV (docs/formats.md), comment lines with the case and its derived constants\n"
+        "(E_star[Pa], k_H[N/m^1.5], ...), then the header v0[m/s],cor[-],outcome,yielded,h_U[m],...,\n"
+        "W_adhesion[J] and one row per velocity; an empty field is null. --json: one JSON document\n"
+        "{\"provenance\": {...}, \"reports\": [{...}, ...]} with the members of `run --json` per\n"
+        "velocity, null for a missing or non-finite number. The rows do not depend on --jobs; each is\n"
+        "written as soon as it and all before it are done, so memory does not grow with the grid.\n"
+        "--plot FILE.png or FILE.svg: the COR curve drawn by gnuplot (exit status 1 without it),\n"
+        "with STEM.csv (the plotted v0 [m/s] and COR [-], the table's numbers) and STEM.gp beside it.\n"
+        "A progress bar goes to stderr when it is a terminal (and the rows do not go to the same\n"
+        "terminal)."));
     cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
-    cmd->add_option("--out", o->out_path, "write the CSV to FILE, whole or not at all (default: stdout)")
+    cmd->add_option("--out", o->out_path, "write the CSV (or JSON) to FILE, whole or not at all (default: stdout)")
         ->type_name("FILE");
+    cmd->add_flag("--json", o->json, "one JSON document instead of the CSV");
+    cmd->add_option("--v0-list", o->v0_list, "the velocities of FILE [m/s], one per line, instead of the case's grid")
+        ->type_name("FILE");
+    cmd->add_option("--plot", o->plot, "draw the COR curve into FILE.png or FILE.svg (gnuplot)")->type_name("FILE");
     cmd->add_option("--jobs", o->jobs, "worker threads, 0 = all cores")->type_name("N")->capture_default_str();
     return {cmd, [o] { return sweep_command(*o); }};
 }

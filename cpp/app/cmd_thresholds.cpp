@@ -1,9 +1,12 @@
 // microimpact thresholds: every critical sticking velocity and the yield velocity of a case.
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
+#include "case_figure.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "microimpact/core/thresholds.hpp"
@@ -16,6 +19,8 @@ namespace {
 struct ThresholdsOptions {
     std::string case_path;
     std::string out_path;
+    std::string v0_list;
+    std::string plot;
     bool json = false;
     long long jobs = 0;
 };
@@ -28,8 +33,11 @@ std::string yield_text(const Thresholds& th, const LoadedCase& lc) {
 }
 
 std::string human_thresholds(const Thresholds& th, const LoadedCase& lc) {
-    std::string s = fmt::format("thresholds of {}: {} velocities from {} to {} m/s, located to {:g} relative\n",
-                                lc.path, lc.c.grid.n_points, lc.c.grid.v_min, lc.c.grid.v_max, threshold_epsrel);
+    const std::vector<double> v = velocity_grid(lc.c.grid);
+    const std::string grid = lc.v0_list.empty() ? fmt::format("{} grid", to_string(lc.c.grid.spacing))
+                                                : "list of " + lc.v0_list;
+    std::string s = fmt::format("thresholds of {}: {} velocities from {} to {} m/s ({}), located to {:g} relative\n",
+                                lc.path, v.size(), v.front(), v.back(), grid, threshold_epsrel);
     s += fmt::format("yield velocity v_Y: {}\n", yield_text(th, lc));
     if (th.sticking.empty()) return s + "critical sticking velocities: none on the grid\n";
     s += "critical sticking velocities:\n";
@@ -43,27 +51,26 @@ std::string human_thresholds(const Thresholds& th, const LoadedCase& lc) {
     return s;
 }
 
-int thresholds_command(const ThresholdsOptions& o) {
-    const unsigned jobs = parse_jobs(o.jobs);
-    const LoadedCase lc = load_case(o.case_path);
-    prepare_sweep(lc);
-    ProgressDisplay progress;
-    const std::string label = "thresholds " + case_name(o.case_path);
-    // What the search needs of each point, 16 bytes, not its report.
+// The sweep, keeping what the search needs of each point (16 bytes, not its report) and,
+// for a figure, its COR.
+std::vector<GridPoint> sweep_points(const LoadedCase& lc, unsigned jobs, ProgressDisplay& progress,
+                                    const std::string& label, std::vector<CorPoint>* cor) {
     std::vector<GridPoint> points;
-    points.reserve(static_cast<std::size_t>(lc.c.grid.n_points));
-    const SweepSummary summary = sweep_with_progress(
-        lc, jobs, progress, label, [&](std::size_t, const ImpactReport& r) { points.push_back(grid_point(r)); });
+    points.reserve(grid_size(lc.c.grid));
+    const SweepSummary summary = sweep_with_progress(lc, jobs, progress, label, [&](std::size_t, const ImpactReport& r) {
+        points.push_back(grid_point(r));
+        if (cor) cor->push_back({r.v0, r.cor});
+    });
     // A threshold never rests on a failed impact (docs/model.md section 6.2).
     fail_on_numerical_failures(lc, summary);
-    progress.status(label + ": locating the thresholds by bisection ...");
-    const Thresholds th = locate_thresholds(lc, points);
-    progress.finish();
+    return points;
+}
 
-    const Provenance provenance{"thresholds", o.case_path, lc.c};
+void write_thresholds(const ThresholdsOptions& o, const LoadedCase& lc, const Thresholds& th) {
+    const Provenance provenance{"thresholds", o.case_path, lc.c, "reference", lc.v0_list};
     if (o.out_path.empty()) {
         write_stdout(o.json ? thresholds_json(th, &provenance) + "\n" : human_thresholds(th, lc));
-        return 0;
+        return;
     }
     write_file_atomically(o.out_path, [&](std::ostream& out) {
         if (o.json) {
@@ -73,6 +80,23 @@ int thresholds_command(const ThresholdsOptions& o) {
         write_provenance(out, provenance, lc.mat);
         write_thresholds_csv(out, th);
     });
+}
+
+int thresholds_command(const ThresholdsOptions& o) {
+    const unsigned jobs = parse_jobs(o.jobs);
+    LoadedCase lc = load_case(o.case_path);
+    if (!o.v0_list.empty()) use_velocity_list(lc, o.v0_list);
+    prepare_sweep(lc);
+    const std::optional<CasePlot> plot = o.plot.empty() ? std::nullopt : std::optional(prepare_plot(o.plot, o.out_path));
+    ProgressDisplay progress;
+    const std::string label = "thresholds " + case_name(o.case_path);
+    std::vector<CorPoint> cor;
+    const std::vector<GridPoint> points = sweep_points(lc, jobs, progress, label, plot ? &cor : nullptr);
+    progress.status(label + ": locating the thresholds by bisection ...");
+    const Thresholds th = locate_thresholds(lc, points);
+    progress.finish();
+    write_thresholds(o, lc, th);
+    if (plot) draw_case_figure(*plot, lc, "thresholds", cor, &th);
     return 0;
 }
 
@@ -86,12 +110,21 @@ Command add_thresholds_command(CLI::App& parent) {
         "v_Y [m/s] by GSL bisection to 1e-6 relative (docs/model.md section 6). v_Y = 0: it yields at\n"
         "any velocity; no v_Y: it never yields on the grid. A sticking velocity that coincides with the\n"
         "yield (the pull-off jump of the \"tomas\" law) is reported at v_Y and flagged.\n"
+        "The grid is the case's (log, linear or the list velocities, docs/model.md section 6.1) or,\n"
+        "with --v0-list FILE, the velocities of FILE [m/s], one per line, ascending; any ascending\n"
+        "grid will do: thresholds are bracketed by neighbouring points.\n"
         "Output: a readable table on stdout; --json: one JSON object {sticking_velocities, yield_velocity,\n"
         "sticking}; --out FILE: the CSV table kind,v0[m/s],coincides_with_yield,from,to (or the JSON,\n"
-        "with --json) written to FILE instead."));
+        "with --json) written to FILE instead. --plot FILE.png or FILE.svg: the COR curve drawn by\n"
+        "gnuplot (exit status 1 without it) with v_Y (dotted line) and every v_c (triangle) marked,\n"
+        "and beside it STEM.csv (v0 [m/s], COR [-]), STEM.marks.csv (the thresholds) and STEM.gp."));
     cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
     cmd->add_flag("--json", o->json, "JSON instead of the table");
     cmd->add_option("--out", o->out_path, "write to FILE (CSV, or JSON with --json)")->type_name("FILE");
+    cmd->add_option("--v0-list", o->v0_list, "the velocities of FILE [m/s], one per line, instead of the case's grid")
+        ->type_name("FILE");
+    cmd->add_option("--plot", o->plot, "draw the COR curve and its thresholds into FILE.png or FILE.svg (gnuplot)")
+        ->type_name("FILE");
     cmd->add_option("--jobs", o->jobs, "worker threads of the sweep, 0 = all cores")
         ->type_name("N")
         ->capture_default_str();

@@ -19,11 +19,11 @@ using namespace gnuplot_text;
 // curves share the default grid), one column per curve, empty where a curve has no value.
 std::string cor_table(const FigureSpec& fig, const std::vector<CorCurveData>& curves) {
     std::vector<double> v0s;
-    std::vector<std::map<double, const ImpactReport*>> by_v0(curves.size());
+    std::vector<std::map<double, const CorPoint*>> by_v0(curves.size());
     for (std::size_t i = 0; i < curves.size(); ++i)
-        for (const ImpactReport& r : curves[i].grid) {
-            v0s.push_back(r.v0);
-            by_v0[i].emplace(r.v0, &r);
+        for (const CorPoint& p : curves[i].points) {
+            v0s.push_back(p.v0);
+            by_v0[i].emplace(p.v0, &p);
         }
     std::sort(v0s.begin(), v0s.end());
     v0s.erase(std::unique(v0s.begin(), v0s.end()), v0s.end());
@@ -68,12 +68,11 @@ std::string cor_axes(const FigureSpec& fig) {
     // fig5's caption says what the shading is, and that no measurement is shown.
     s += fmt::format("set title {}\n",
                      quote(fig.poppe_window ? fig.title + "\n{/=10 shaded: " + poppe_caption + "}" : fig.title));
-    s += "set logscale x\n"
-         "set xrange [0.01:50]\n"
-         "set format x \"%g\"\n"
-         "set mxtics 10\n"
-         // 0 and 1 stay inside the frame, so that stick points (COR 0) are not hidden by it.
-         "set yrange [-0.05:1.05]\n"
+    if (fig.log_v) s += "set logscale x\n";
+    s += fmt::format("set xrange [{}:{}]\n", num(fig.v_min), num(fig.v_max));
+    s += fig.log_v ? "set format x \"%g\"\nset mxtics 10\n" : "set format x \"%g\"\n";
+    // 0 and 1 stay inside the frame, so that stick points (COR 0) are not hidden by it.
+    s += "set yrange [-0.05:1.05]\n"
          "set ytics 0, 0.2, 1\n"
          "set xlabel \"impact velocity v_0 [m/s]\"\n"
          "set ylabel \"coefficient of restitution e [-]\"\n"
@@ -137,9 +136,14 @@ std::vector<std::string> cor_plot_items(const std::vector<CorCurveData>& curves)
     return items;
 }
 
+bool any_searched(const std::vector<CorCurveData>& curves) {
+    return std::any_of(curves.begin(), curves.end(), [](const CorCurveData& c) { return c.searched; });
+}
+
 std::string cor_script(const FigureSpec& fig, const std::vector<CorCurveData>& curves) {
-    std::string s = script_head(fig, fig.name + ".csv beside it; the velocities it marks (" + fig.name +
-                                         ".marks.csv) are written into it");
+    std::string s = script_head(fig, any_searched(curves) ? fig.name + ".csv beside it; the velocities it marks (" +
+                                                                fig.name + ".marks.csv) are written into it"
+                                                          : fig.name + ".csv beside it");
     s += cor_axes(fig);
     s += cor_markers(curves);
     s += terminal_loop_open(fig, 12);
@@ -153,7 +157,15 @@ std::string cor_script(const FigureSpec& fig, const std::vector<CorCurveData>& c
 
 }  // namespace
 
+std::vector<CorPoint> cor_points(const std::vector<ImpactReport>& reports) {
+    std::vector<CorPoint> points;
+    points.reserve(reports.size());
+    for (const ImpactReport& r : reports) points.push_back({r.v0, r.cor});
+    return points;
+}
+
 std::vector<FigureFile> cor_figure_files(const FigureSpec& fig, const std::vector<CorCurveData>& curves) {
+    if (!any_searched(curves)) return {{fig.name + ".csv", cor_table(fig, curves)}, {fig.name + ".gp", cor_script(fig, curves)}};
     return {{fig.name + ".csv", cor_table(fig, curves)},
             {fig.name + ".marks.csv", cor_marks_table(fig, curves)},
             {fig.name + ".gp", cor_script(fig, curves)}};

@@ -17,11 +17,20 @@
 
 namespace microimpact {
 
+// A point of a COR curve: the impact velocity and its COR (0 = stick, none = unfinished or
+// failed), all a figure keeps of a report.
+struct CorPoint {
+    double v0;
+    std::optional<double> cor;
+};
+std::vector<CorPoint> cor_points(const std::vector<ImpactReport>& reports);
+
 // One COR curve as drawn: the sweep over its grid and its thresholds.
 struct CorCurveData {
     FigureCurve curve;
-    std::vector<ImpactReport> grid;
+    std::vector<CorPoint> points;
     Thresholds thresholds;
+    bool searched = true;   // the thresholds were located (false: a sweep, nothing to mark)
 };
 
 // One trajectory as drawn: every step of the trace, the report and the constants (h_Y).
@@ -38,9 +47,10 @@ struct FigureFile {
     std::string text;
 };
 
-// The CSV tables and the gnuplot script of one figure. The script is the last file; it
-// writes <figure>.png (pngcairo) and <figure>.svg into its variable `outdir` (default ".")
-// and reads its tables from `datadir` (default ".").
+// The CSV tables and the gnuplot script of one figure (a COR figure's <name>.csv, and
+// <name>.marks.csv unless no curve's thresholds were searched). The script is the last file; it
+// writes <figure>.png (pngcairo) and/or <figure>.svg (the spec's formats) into its variable
+// `outdir` (default ".") and reads its tables from `datadir` (default ".").
 std::vector<FigureFile> cor_figure_files(const FigureSpec& fig, const std::vector<CorCurveData>& curves);
 std::vector<FigureFile> trajectory_figure_files(const FigureSpec& fig,
                                                 const std::vector<TrajectoryData>& trajectories);

@@ -113,9 +113,14 @@ std::string gnuplot_error_line(const fs::path& log) {
 
 }  // namespace
 
-std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const fs::path& figures_dir,
-                                     const std::string& figure_name) {
-    const TempDir tmp(figures_dir, figure_name, {"gnuplot.log", figure_name + ".png", figure_name + ".svg"});
+std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const GnuplotFigure& figure) {
+    const std::string& figure_name = figure.figure_name;
+    const fs::path& figures_dir = figure.figures_dir;
+    std::vector<std::string> images;
+    for (const std::string& ext : figure.extensions) images.push_back(figure_name + "." + ext);
+    std::vector<std::string> entries = images;
+    entries.insert(entries.begin(), "gnuplot.log");
+    const TempDir tmp(figures_dir, figure_name, entries);
     const fs::path script = figures_dir / (figure_name + ".gp");
     const fs::path log = tmp.path() / "gnuplot.log";
     const std::string assignments = fmt::format("outdir = {}; datadir = {}", gnuplot_text::single_quote(tmp.path().string()),
@@ -131,26 +136,23 @@ std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const fs::path& fi
     pid_t pid = 0;
     const int rc = ::posix_spawn(&pid, gnuplot.c_str(), &actions, nullptr, argv, environ);
     posix_spawn_file_actions_destroy(&actions);
-    const std::string hint = "install gnuplot (Debian: gnuplot-nox) or pass --no-figures";
     if (rc != 0)
-        throw std::runtime_error(fmt::format("{}: cannot run gnuplot ({}): {}: {}", figure_name, gnuplot.string(),
-                                             std::strerror(rc), hint));
+        throw std::runtime_error(fmt::format("{}: cannot run gnuplot ({}): {}: install gnuplot (Debian: gnuplot-nox) or {}",
+                                             figure_name, gnuplot.string(), std::strerror(rc), figure.way_out));
     const int status = wait_for(pid, figure_name);
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
         const std::string what = WIFEXITED(status) ? fmt::format("exit status {}", WEXITSTATUS(status))
                                                    : fmt::format("signal {}", WTERMSIG(status));
         throw std::runtime_error(fmt::format("{}: gnuplot failed on {} ({}): {}; {}", figure_name, script.string(),
-                                             what, gnuplot_error_line(log), "pass --no-figures to skip the figures"));
+                                             what, gnuplot_error_line(log), figure.way_out));
     }
-    for (const std::string_view ext : {".png", ".svg"}) {
-        const fs::path made = tmp.path() / (figure_name + std::string(ext));
+    for (const std::string& name : images) {
         std::error_code ec;
-        if (fs::file_size(made, ec) == 0 || ec)
-            throw std::runtime_error(fmt::format("{}: gnuplot wrote no {} ({}); pass --no-figures to skip the figures",
-                                                 figure_name, made.filename().string(), gnuplot_error_line(log)));
+        if (fs::file_size(tmp.path() / name, ec) == 0 || ec)
+            throw std::runtime_error(fmt::format("{}: gnuplot wrote no {} ({}); {}", figure_name, name,
+                                                 gnuplot_error_line(log), figure.way_out));
     }
-    for (const std::string_view ext : {".png", ".svg"}) {
-        const std::string name = figure_name + std::string(ext);
+    for (const std::string& name : images) {
         std::error_code ec;
         fs::rename(tmp.path() / name, figures_dir / name, ec);
         if (ec)
@@ -160,10 +162,11 @@ std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const fs::path& fi
 }
 
 
-fs::path require_gnuplot() {
+fs::path require_gnuplot(std::string_view way_out) {
     fs::path gnuplot = find_gnuplot();
     if (gnuplot.empty())
-        throw std::runtime_error("gnuplot not found in PATH: install gnuplot (Debian: gnuplot-nox) or pass --no-figures");
+        throw std::runtime_error(
+            fmt::format("gnuplot not found in PATH: install gnuplot (Debian: gnuplot-nox) or {}", way_out));
     return gnuplot;
 }
 
@@ -171,7 +174,7 @@ void draw_figures(const fs::path& gnuplot, const fs::path& figures_dir, const st
                   unsigned jobs, bool progress) {
     // One gnuplot process per figure, side by side; each draws into a folder of its own.
     std::vector<std::vector<std::string>> warnings(names.size());
-    parallel_for(names.size(), jobs, [&](std::size_t i) { warnings[i] = run_gnuplot(gnuplot, figures_dir, names[i]); });
+    parallel_for(names.size(), jobs, [&](std::size_t i) { warnings[i] = run_gnuplot(gnuplot, {figures_dir, names[i]}); });
     for (std::size_t i = 0; i < names.size(); ++i) {
         if (progress) std::cerr << fmt::format("figure {}: drawn by gnuplot\n", names[i]);
         for (const std::string& w : warnings[i]) std::cerr << fmt::format("microimpact: {}: gnuplot {}\n", names[i], w);

@@ -28,10 +28,17 @@ std::string num(double x);
 // Our enhanced-text titles without the markup, for the comment lines of the tables.
 std::string plain(std::string_view s);
 
+// Text shown as written in an enhanced-text title (a file name: its _ is not a subscript).
+std::string literal(std::string_view s);
+
 // Head of every script: where it reads and writes, the CSV settings.
 std::string script_head(const FigureSpec& fig, std::string_view what);
 
-// The terminal loop that draws the same plot as PNG and SVG; the plot goes between them.
+// The file name of the figure's image of format f: <name>.png or <name>.svg.
+std::string image_name(const FigureSpec& fig, ImageFormat f);
+
+// The terminal loop that draws the same plot in each format of the figure (PNG and SVG for
+// the paper's); the plot goes between it and terminal_loop_close.
 std::string terminal_loop_open(const FigureSpec& fig, int font_size);
 inline constexpr std::string_view terminal_loop_close = "  unset output\n}\n";
 

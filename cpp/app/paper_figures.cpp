@@ -11,6 +11,8 @@
 
 namespace microimpact {
 
+std::string_view extension(ImageFormat f) { return f == ImageFormat::png ? "png" : "svg"; }
+
 std::string parameter_legend(const Case& c) {
     const MaterialParameters& p = c.material;
     std::string s = p.yield_strength ? fmt::format("p_f = {:g} MPa", *p.yield_strength / 1e6) : "elastic";
@@ -106,7 +108,7 @@ std::optional<std::vector<FigureFile>> figure_files(const FigureSpec& fig, const
                                                     const fs::path& cases_dir) {
     if (fig.kind == FigureKind::cor) {
         const auto data = figure_data<CorCurveData>(curves, fig, cases_dir, [](const FigureCurve& fc, const Curve& k) {
-            return CorCurveData{fc, k.grid, k.thresholds};
+            return CorCurveData{fc, cor_points(k.grid), k.thresholds};
         });
         if (!data) return std::nullopt;
         return cor_figure_files(fig, *data);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "microimpact/core/case.hpp"
@@ -25,7 +26,11 @@ struct FigureCurve {
     std::string case_name;   // cases/<case_name>.toml
     std::string legend;      // gnuplot enhanced text: p_f, alpha_d as p_f and α_d
     LineStyle style = LineStyle::solid;
+    std::string case_file = {};  // the case file, when not cases/<case_name>.toml
 };
+
+enum class ImageFormat { png, svg };
+std::string_view extension(ImageFormat f);   // "png", "svg"
 
 struct FigureSpec {
     std::string name;                 // OUT/figures/<name>.{png,svg,csv,gp}
@@ -33,6 +38,11 @@ struct FigureSpec {
     std::string title;                // gnuplot enhanced text
     std::vector<FigureCurve> curves;
     bool poppe_window = false;        // shade 1-10 m/s, the experiments of Poppe et al. (2000)
+    // The defaults are the paper's; a figure of any case (sweep --plot) sets its own.
+    std::string generator = "microimpact reproduce";   // named in the files' comments
+    std::vector<ImageFormat> formats = {ImageFormat::png, ImageFormat::svg};  // one or both
+    double v_min = 0.01, v_max = 50.0;   // the velocity axis of a COR figure [m/s]
+    bool log_v = true;                   // logarithmic velocity axis
 };
 
 // The figures of the paper, in the order of docs/figures/README.md.

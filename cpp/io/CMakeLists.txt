@@ -1,5 +1,5 @@
 # Input and output: case files (their language, the reader, the Fortran deck; toml++ as a
-# second opinion), numbers as text (the Fortran's forms in messages),
+# second opinion), files of velocities, numbers as text (the Fortran's forms in messages),
 # CSV and JSON tables, all-or-nothing output files. Static, inside the programs: not installed.
 add_library(microimpact_io STATIC
   src/case_syntax.cpp
@@ -8,6 +8,7 @@ add_library(microimpact_io STATIC
   src/toml_second_opinion.cpp
   src/case_file.cpp
   src/case_deck.cpp
+  src/velocity_list.cpp
   src/messages.cpp
   src/number_text.cpp
   src/tables.cpp

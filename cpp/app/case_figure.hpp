@@ -1,0 +1,32 @@
+// `sweep` and `thresholds --plot FILE.png|FILE.svg`: the COR curve of any case drawn as the
+// paper's COR figures are (cor_figure.cpp), with the numbers it plots and its gnuplot script
+// beside the image: STEM.csv, STEM.marks.csv (thresholds only) and STEM.gp.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cli_support.hpp"
+#include "figure_scripts.hpp"
+#include "microimpact/core/thresholds.hpp"
+
+namespace microimpact {
+
+struct CasePlot {
+    std::filesystem::path image;   // FILE.png or FILE.svg
+    ImageFormat format;
+    std::filesystem::path gnuplot;
+};
+
+// --plot checked before anything is simulated: the format from the extension (.png or .svg),
+// an existing directory, gnuplot in PATH (else a std::runtime_error, exit status 1), and no
+// file beside the image that is `out_path` (the command's --out). Throws InputError.
+CasePlot prepare_plot(const std::string& plot_path, const std::string& out_path);
+
+// Writes the figure's table(s) and script beside the image and draws it; `command` is the
+// subcommand ("sweep", "thresholds"); `thresholds` null: nothing marked (a sweep).
+void draw_case_figure(const CasePlot& plot, const LoadedCase& lc, const std::string& command,
+                      const std::vector<CorPoint>& points, const Thresholds* thresholds);
+
+}  // namespace microimpact
