@@ -63,8 +63,9 @@ std::size_t utf8_sequence_length(std::string_view s, std::size_t i) {
 // Tabs are the only control characters a line may hold. Non-ASCII text only on comment lines,
 // and there as UTF-8 (as TOML requires): besides, toml++ 3.3 reaches __builtin_unreachable on
 // some non-ASCII characters where it expects whitespace, a value or string content (found by
-// fuzz/fuzz_case_reader, e.g. on `n_points=\u035b`), and it sees only accepted text.
-void check_characters(std::string_view line, bool comment_line, const Place& at) {
+// fuzz/fuzz_case_reader, e.g. on `n_points=\u035b`), and it sees only accepted text. The lines
+// of an array after its first are ASCII throughout, comments included.
+void check_characters(std::string_view line, bool comment_line, bool in_array, const Place& at) {
     for (std::size_t i = 0; i < line.size();) {
         const auto byte = static_cast<unsigned char>(line[i]);
         if ((byte < 0x20 && byte != '\t') || byte == 0x7f)
@@ -76,8 +77,9 @@ void check_characters(std::string_view line, bool comment_line, const Place& at)
         }
         if (!comment_line)
             refuse(at, i,
-                   "non-ASCII character (case files are ASCII; only comment lines, starting with #, may hold other "
-                   "text)");
+                   in_array ? "non-ASCII character (case files are ASCII, and inside an array its comments too)"
+                            : "non-ASCII character (case files are ASCII; only comment lines, starting with #, may "
+                              "hold other text)");
         const std::size_t n = utf8_sequence_length(line, i);
         if (n == 0) refuse(at, i, "invalid UTF-8 in a comment");
         i += n;
@@ -110,7 +112,7 @@ public:
         ++number_;
         if (end < text_.size() && line.ends_with('\r')) line.remove_suffix(1);
         const std::size_t first = skip_blanks(line, 0);
-        check_characters(line, !in_array && first < line.size() && line[first] == '#', at());
+        check_characters(line, !in_array && first < line.size() && line[first] == '#', in_array, at());
         return line;
     }
     std::size_t number() const { return number_; }
@@ -138,7 +140,7 @@ CaseValue lex_array(std::string_view& line, std::size_t& i, Lines& lines, std::s
     CaseValue array{ValueType::array, "["};
     constexpr std::string_view unterminated = "unterminated array (the closing ] is missing)";
     bool after_number = false, new_line = false;
-    for (++i;; i = skip_blanks(line, i)) {
+    for (i = skip_blanks(line, i + 1);; i = skip_blanks(line, i)) {
         if (i == line.size() || line[i] == '#') {
             const std::optional<std::string_view> next = lines.next(true);
             if (!next) refuse(open, 0, unterminated);
