@@ -31,7 +31,7 @@ set(MICROIMPACT_DECKS_DIR ${CMAKE_BINARY_DIR}/decks CACHE INTERNAL "")
 file(MAKE_DIRECTORY ${MICROIMPACT_DECKS_DIR})
 set(_decks "")
 foreach(case_file IN LISTS MICROIMPACT_COR_CASES MICROIMPACT_TRAJ_CASES MICROIMPACT_SPHERE_COR_CASES
-                          MICROIMPACT_SPHERE_TRAJ_CASES)
+                          MICROIMPACT_SPHERE_TRAJ_CASES MICROIMPACT_GRID_COR_CASES)
   get_filename_component(name ${case_file} NAME_WE)
   set(deck ${MICROIMPACT_DECKS_DIR}/${name}.nml)
   add_custom_command(OUTPUT ${deck}

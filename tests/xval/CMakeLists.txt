@@ -101,12 +101,22 @@ endfunction()
 set(REFERENCED ON)
 xval_curves(${MICROIMPACT_COR_CASES})
 xval_trajectories(${MICROIMPACT_TRAJ_CASES})
-# The two-sphere cases (docs/model.md section 7) are compared with a Fortran run only.
+# The two-sphere cases (docs/model.md section 7) and the linear and list grids of cases/grids/
+# (section 6.1) are compared with a Fortran run only; for the grids the header's input lines
+# (the grid's keys among them) are compared too.
 set(REFERENCED OFF)
 if(MICROIMPACT_WITH_FORTRAN)
-  xval_curves(${MICROIMPACT_SPHERE_COR_CASES})
+  xval_curves(${MICROIMPACT_SPHERE_COR_CASES} ${MICROIMPACT_GRID_COR_CASES})
   xval_trajectories(${MICROIMPACT_SPHERE_TRAJ_CASES})
+  foreach(case_file IN LISTS MICROIMPACT_GRID_COR_CASES)
+    get_filename_component(name ${case_file} NAME_WE)
+    add_test(NAME xval.inputs.${name}
+             COMMAND ${CMAKE_COMMAND} -DFORTRAN=${XV}/fortran/${name}.txt -DCPP=${XV}/cpp/${name}.csv
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/same_inputs.cmake)
+    set_tests_properties(xval.inputs.${name} PROPERTIES
+      FIXTURES_REQUIRED "c.curve.${name};f.curve.${name}" LABELS "xval")
+  endforeach()
 else()
-  add_test(NAME xval.spheres COMMAND ${CMAKE_COMMAND} -E echo "SKIP: no Fortran compiler, no reference for cases/spheres")
+  add_test(NAME xval.spheres COMMAND ${CMAKE_COMMAND} -E echo "SKIP: no Fortran compiler, no reference for cases/spheres and cases/grids")
   set_tests_properties(xval.spheres PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP" LABELS "xval")
 endif()
