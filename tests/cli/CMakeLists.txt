@@ -120,7 +120,18 @@ set(language_refused
   "invalid_utf8_comment|:1:3: invalid UTF-8 in a comment$"
   "boolean|:2:11: damping: booleans are not allowed$"
   "date|:2:6: v0: dates and times are not allowed$"
-  "inline_table|:2:10: radius: inline tables are not allowed \\(a case file is flat\\)$")
+  "inline_table|:2:10: radius: inline tables are not allowed \\(a case file is flat\\)$"
+  # Arrays, for the key velocities only (a "." stands for a bracket).
+  "array_unterminated|:2:14: velocities: unterminated array \\(the closing . is missing\\)$"
+  "array_empty|:2:14: velocities: empty arrays are not allowed \\(a list holds at least 2 velocities\\)$"
+  "array_nested|:2:15: velocities: nested arrays are not allowed$"
+  "array_string|:2:20: velocities: an array holds numbers only \\(velocities = .0\\.1, 0\\.5, 2.\\)$"
+  "array_missing_comma|:2:19: velocities: expected `,` or `.` after a number in an array$"
+  "array_double_comma|:2:19: velocities: expected a number before `,`$"
+  "array_repeat_count|:2:16: velocities: expected `,` or `.` after a number in an array$"
+  "array_trailing_text|:2:23: velocities: unexpected text after the value$"
+  "array_non_ascii_comment|:3:5: non-ASCII character \\(case files are ASCII, and inside an array its comments too\\)$"
+  "velocities_scalar|:2:14: velocities: expected an array of velocities \\(velocities = .0\\.1, 0\\.5, 2.\\), got a floating-point number$")
 foreach(entry IN LISTS language_refused)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
@@ -128,7 +139,7 @@ foreach(entry IN LISTS language_refused)
   cli_failure(NAME language.${name} REGEX ".*language/${name}.toml${regex}"
               COMMAND check ${DATA}/language/${name}.toml)
 endforeach()
-foreach(name signs_and_exponents crlf comments_and_blanks non_ascii_comment_line)
+foreach(name signs_and_exponents crlf comments_and_blanks non_ascii_comment_line array_multiline)
   cli_output(NAME language.${name} REGEX "^valid\n$" COMMAND check ${DATA}/language/${name}.toml)
 endforeach()
 
@@ -185,7 +196,21 @@ set(invalid_cases
   "max_steps_int64_max|max_steps: must be an integer <= 1000000000000: a longer impact runs for days \\(got 9223372036854775807\\)$"
   "n_points_huge|n_points: must be an integer <= 1000000: a longer sweep runs for days \\(got 2000000\\)$"
   "v_min_tiny|v_min: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles"
-  "v0_tiny|v0: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles")
+  "v0_tiny|v0: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles"
+  # The velocity grids (docs/model.md section 6.1); a list's velocity i is velocities[i] ("." for a bracket).
+  "velocities_descending|velocities.3.: must be greater than the velocity before it \\(got 0\\.20000000000000001 <= 0\\.50000000000000000\\)$"
+  "velocities_repeated|velocities.3.: must be greater than the velocity before it \\(got 0\\.50000000000000000 <= 0\\.50000000000000000\\)$"
+  "velocities_one|velocities: must hold at least 2 velocities \\(got 1\\)$"
+  "velocities_negative|velocities.1.: must be a finite number > 0 \\(got -0\\.50000000000000000\\)$"
+  "velocities_tiny|velocities.1.: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles \\(got 0\\.10000000000000001E-100\\)$"
+  "velocities_inf|velocities.2.: must be a finite number > 0 \\(got Inf\\)$"
+  "velocities_absurd|velocities.3.: an impact at 1000000\\.0000000000 m/s would overlap by about [0-9.]+E-0[0-9] m > R/2 = 3\\.000E-07 m. the contact model needs h << R$"
+  "velocities_with_v_min|velocities: cannot be given together with v_min: a list is the whole grid$"
+  "velocities_with_v_max|velocities: cannot be given together with v_max: a list is the whole grid$"
+  "velocities_with_n_points|velocities: cannot be given together with n_points: a list is the whole grid$"
+  "velocities_with_grid|velocities: cannot be given together with grid: a list is the whole grid$"
+  "grid_unknown|grid: unknown value \"geometric\" \\(expected \"log\" or \"linear\"\\)$"
+  "grid_linear_empty_range|v_max: must be greater than v_min \\(got 1\\.0000000000000000 <= 1\\.0000000000000000\\)$")
 foreach(entry IN LISTS invalid_cases)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
@@ -333,6 +358,8 @@ add_test(NAME cli.stdout_dev_full
 add_test(NAME cli.write_fails_halfway
          COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${MICROIMPACT_CASES_DIR}/cor_elastic_d000.toml
                  -DDIR=${OUT}/halfway -P ${CMAKE_CURRENT_SOURCE_DIR}/write_fails_halfway.cmake)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/grids.cmake)
 
 get_property(_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_tests} PROPERTIES LABELS cli)

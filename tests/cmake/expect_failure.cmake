@@ -1,7 +1,9 @@
 # Run a command that must fail cleanly: exit status EXPECT_RC, stderr matching EXPECT_REGEX
 # (one line), and no file left at each path of NO_FILES (a ;-list, removed before the run).
 # ALLOW_WARNINGS: "prog: warning: ..." lines about the case may come before that line.
-#   cmake -DCMD="prog;arg;..." -DEXPECT_RC=2 -DEXPECT_REGEX=... -DNO_FILES=... [-DALLOW_WARNINGS=1] -P expect_failure.cmake
+# NO_GLOB: a pattern (a temporary file's, say) that nothing may match after the run.
+#   cmake -DCMD="prog;arg;..." -DEXPECT_RC=2 -DEXPECT_REGEX=... -DNO_FILES=... [-DALLOW_WARNINGS=1]
+#         [-DNO_GLOB=pattern] -P expect_failure.cmake
 foreach(f IN LISTS NO_FILES)
   file(REMOVE "${f}")
 endforeach()
@@ -25,4 +27,10 @@ foreach(f IN LISTS NO_FILES)
     message(FATAL_ERROR "output file left behind: ${f}")
   endif()
 endforeach()
+if(DEFINED NO_GLOB)
+  file(GLOB left LIST_DIRECTORIES true "${NO_GLOB}")
+  if(left)
+    message(FATAL_ERROR "left behind: ${left}")
+  endif()
+endif()
 message(STATUS "failed as expected (${rc}): ${err_stripped}")
