@@ -54,7 +54,7 @@ BOOST_AUTO_TEST_CASE(log_grid_keeps_its_bits) {
 }
 
 // v_min + ((v_max - v_min) i)/(n-1): round steps come out exact (9.5 i / 19 = 0.5 i), and in
-// any case both ends are exact and the steps equal to within rounding (a few epsilon of v).
+// any case the operation order is the documented one, both ends are exact and the steps equal to within rounding (a few epsilon of v).
 BOOST_AUTO_TEST_CASE(linear_grid_is_evenly_spaced_with_exact_ends) {
     const std::vector<double> round = velocity_grid(linear(0.5, 10.0, 20));
     BOOST_TEST_REQUIRE(round.size() == 20u);
@@ -64,6 +64,9 @@ BOOST_AUTO_TEST_CASE(linear_grid_is_evenly_spaced_with_exact_ends) {
     const std::vector<double> v = velocity_grid(g);
     BOOST_TEST(v.front() == 0.01);
     BOOST_TEST(v.back() == 1.0);
+    // The operation order of docs/model.md section 6.1, which the Fortran follows too.
+    for (std::size_t i = 0; i + 1 < v.size(); ++i)
+        BOOST_TEST(v[i] == 0.01 + ((1.0 - 0.01) * static_cast<double>(i)) / 198.0);
     const double step = (1.0 - 0.01) / 198.0;
     for (std::size_t i = 1; i < v.size(); ++i) {
         BOOST_TEST(v[i] > v[i - 1]);
