@@ -65,6 +65,11 @@ void use_velocity_list(LoadedCase& lc, const std::string& path) {
     lc.v0_list = path;
 }
 
+std::vector<ProvenanceItem> v0_list_provenance(const LoadedCase& lc) {
+    if (lc.v0_list.empty()) return {};
+    return {{"v0_list", lc.v0_list, json_string(lc.v0_list)}};
+}
+
 std::vector<double> prepare_sweep(const LoadedCase& lc) {
     std::vector<double> v0s = velocity_grid(lc.c.grid);
     // The guard at the largest velocity: the last of the grid.
@@ -140,6 +145,14 @@ unsigned parse_jobs(long long jobs) {
     if (jobs < 0 || jobs > max_jobs)
         throw InputError(fmt::format("--jobs: must be an integer from 0 (all cores) to {} (got {})", max_jobs, jobs));
     return static_cast<unsigned>(jobs);
+}
+
+void make_output_directory(const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec || !std::filesystem::is_directory(dir))
+        throw OutputError(fmt::format("{}: cannot create the directory: {}", dir.string(),
+                                      ec ? ec.message() : "a file of that name exists"));
 }
 
 void write_stdout(const std::string& text) {

@@ -1,6 +1,7 @@
 // What the subcommands of `microimpact` share: loading a case, flags, standard output, help.
 #pragma once
 
+#include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -11,6 +12,7 @@
 #include "microimpact/core/impact_report.hpp"
 #include "microimpact/core/thresholds.hpp"
 #include "microimpact/core/sweep.hpp"
+#include "microimpact/io/tables.hpp"
 #include "microimpact/kernels/material.hpp"
 #include "progress.hpp"
 
@@ -54,6 +56,9 @@ void prepare_impact(const LoadedCase& lc, double v0, std::string_view key);
 // as the key velocities is, and by the guard at the largest, the messages naming FILE:LINE.
 void use_velocity_list(LoadedCase& lc, const std::string& path);
 
+// What the provenance adds for --v0-list: `# v0_list: FILE`, "v0_list": FILE (nothing without).
+std::vector<ProvenanceItem> v0_list_provenance(const LoadedCase& lc);
+
 // The velocities of a sweep or threshold search, checked the same way at every one of them
 // (the guard at the largest, v_max or the list's last); each kind of warning once.
 std::vector<double> prepare_sweep(const LoadedCase& lc);
@@ -87,6 +92,9 @@ double parse_v0(const std::string& text);
 
 // --jobs: 0 = all cores, at most max_jobs.
 unsigned parse_jobs(long long jobs);
+
+// A directory for outputs, created with its parents if needed; an OutputError otherwise.
+void make_output_directory(const std::filesystem::path& dir);
 
 // Standard output is an output like any other: a failed write is an OutputError.
 void write_stdout(const std::string& text);

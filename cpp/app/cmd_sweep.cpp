@@ -38,7 +38,7 @@ int sweep_command(const SweepOptions& o) {
     ProgressDisplay progress(!rows_on_terminal);
     SweepSummary summary;
     std::vector<CorPoint> points;
-    const Provenance provenance{"sweep", o.case_path, lc.c, "reference", lc.v0_list};
+    const Provenance provenance{"sweep", o.case_path, lc.c, "reference", v0_list_provenance(lc)};
     const auto fill = [&](std::ostream& out) {
         points.clear();  // a retried fill starts over
         if (o.json) write_sweep_json_head(out, provenance);

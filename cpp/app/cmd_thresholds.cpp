@@ -67,7 +67,7 @@ std::vector<GridPoint> sweep_points(const LoadedCase& lc, unsigned jobs, Progres
 }
 
 void write_thresholds(const ThresholdsOptions& o, const LoadedCase& lc, const Thresholds& th) {
-    const Provenance provenance{"thresholds", o.case_path, lc.c, "reference", lc.v0_list};
+    const Provenance provenance{"thresholds", o.case_path, lc.c, "reference", v0_list_provenance(lc)};
     if (o.out_path.empty()) {
         write_stdout(o.json ? thresholds_json(th, &provenance) + "\n" : human_thresholds(th, lc));
         return;

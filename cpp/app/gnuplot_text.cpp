@@ -75,6 +75,20 @@ std::string script_head(const FigureSpec& fig, std::string_view what) {
         fmt::arg("what", what));
 }
 
+std::string cor_axes(double v_min, double v_max, bool log_v) {
+    return fmt::format("{}set xrange [{}:{}]\n"
+                       "set format x \"%g\"\n"
+                       "{}"
+                       // 0 and 1 stay inside the frame, so that stick points (COR 0) are not hidden by it.
+                       "set yrange [-0.05:1.05]\n"
+                       "set ytics 0, 0.2, 1\n"
+                       "set xlabel \"impact velocity v_0 [m/s]\"\n"
+                       "set ylabel \"coefficient of restitution e [-]\"\n"
+                       "set grid xtics ytics mxtics lc rgb \"#e4e4e4\" lw 1\n"
+                       "set key outside below center horizontal maxcols 3 reverse Left spacing 1.2\n",
+                       log_v ? "set logscale x\n" : "", num(v_min), num(v_max), log_v ? "set mxtics 10\n" : "");
+}
+
 namespace {
 
 std::string terminal(const FigureSpec& fig, ImageFormat f, int font_size) {
@@ -95,6 +109,12 @@ std::string terminal_loop_open(const FigureSpec& fig, int font_size) {
     for (std::size_t k = 0; k < fig.formats.size(); ++k)
         s += (k == 0 ? "  if (term == 1) {\n" : "  } else {\n") + terminal(fig, fig.formats[k], font_size);
     return s + "  }\n";
+}
+
+std::string plot_command(const std::vector<std::string>& items) {
+    std::string s = "  plot ";
+    for (std::size_t k = 0; k < items.size(); ++k) s += (k ? ", \\\n       " : "") + items[k];
+    return s + "\n";
 }
 
 std::string table_comment(const FigureSpec& fig) {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "paper_figures.hpp"
 
@@ -31,8 +32,12 @@ std::string plain(std::string_view s);
 // Text shown as written in an enhanced-text title (a file name: its _ is not a subscript).
 std::string literal(std::string_view s);
 
-// Head of every script: where it reads and writes, the CSV settings.
+// Head of every script: where it reads and writes, the CSV settings; fig.generator made it.
 std::string script_head(const FigureSpec& fig, std::string_view what);
+
+// The axes of a COR figure: v0 from v_min to v_max on a log scale (or a linear one), COR from
+// 0 to 1 (with a margin), grid and legend below, as in the paper's figures.
+std::string cor_axes(double v_min, double v_max, bool log_v = true);
 
 // The file name of the figure's image of format f: <name>.png or <name>.svg.
 std::string image_name(const FigureSpec& fig, ImageFormat f);
@@ -41,6 +46,9 @@ std::string image_name(const FigureSpec& fig, ImageFormat f);
 // the paper's); the plot goes between it and terminal_loop_close.
 std::string terminal_loop_open(const FigureSpec& fig, int font_size);
 inline constexpr std::string_view terminal_loop_close = "  unset output\n}\n";
+
+// `  plot A, \` ... one item per line, inside the terminal loop.
+std::string plot_command(const std::vector<std::string>& items);
 
 // Comment lines of a figure's table: the figure, and one per curve with its case file.
 std::string table_comment(const FigureSpec& fig);

@@ -21,7 +21,7 @@ cli_output(NAME grid_thresholds_list REGEX "^thresholds of [^\n]*list.toml: 4 ve
 
 # ---- --v0-list FILE ------------------------------------------------------------------------
 cli_output(NAME v0_list FILE ${OUT}/v0_list.csv
-           FILE_REGEX "\n# v0-list: [^\n]*good.txt\n.*\n# input: grid = list\n.*\nv0\\[m/s\\],[^\n]+\n5\\.${digits}e-02,[^\n]+\n1\\.${digits}e-01,[^\n]+\n5\\.0+e-01,[^\n]+\n2\\.0+e\\+00,[^\n]+\n$"
+           FILE_REGEX "\n# v0_list: [^\n]*good.txt\n.*\n# input: grid = list\n.*\nv0\\[m/s\\],[^\n]+\n5\\.${digits}e-02,[^\n]+\n1\\.${digits}e-01,[^\n]+\n5\\.0+e-01,[^\n]+\n2\\.0+e\\+00,[^\n]+\n$"
            COMMAND sweep ${DATA}/tiny.toml --v0-list ${L}/good.txt --out ${OUT}/v0_list.csv)
 cli_output(NAME v0_list_thresholds REGEX "\"v0_list\": \"[^\"]*good.txt\",\n"
            COMMAND thresholds ${DATA}/small.toml --v0-list ${L}/good.txt --json)
