@@ -57,12 +57,12 @@ std::vector<std::string> plot_items(const ScatterFigure& fig, std::string_view b
 std::string scatter_script(const ScatterFigure& fig) {
     std::string head_title = fig.title;  // the script's first comment line
     std::replace(head_title.begin(), head_title.end(), '\n', ' ');
-    const FigureSpec spec{scatter_figure_name, FigureKind::cor, head_title, {}, false};
+    FigureSpec spec{scatter_figure_name, FigureKind::cor, head_title, {}, false};
+    spec.generator = "microimpact scatter";
     const std::string_view band = colour(0), nominal = colour(1);
     std::string s = script_head(spec,
                                 std::string(scatter_bands_file) +
-                                    " beside it; the nominal case's thresholds are written into it",
-                                "scatter");
+                                    " beside it; the nominal case's thresholds are written into it");
     s += fmt::format("data = datadir.{}\n", quote("/" + std::string(scatter_bands_file)));
     // The title holds key names: no enhanced text, whose _ would make subscripts.
     s += fmt::format("set title {} noenhanced\n", quote(fig.title));
