@@ -178,7 +178,7 @@ void write_outputs(const FitRun& run) {
     for (const FigureFile& file : fit_figure_files(run.fit, band, run.th, run.o.case_path, run.o.data_path))
         write_file_atomically(dir / file.name, [&](std::ostream& out) { out << file.text; });
     if (!run.o.no_figures)
-        for (const std::string& w : run_gnuplot(require_gnuplot(), dir, "fit"))
+        for (const std::string& w : run_gnuplot(require_gnuplot(), {dir, "fit"}))
             std::cerr << fmt::format("microimpact: fit: gnuplot {}\n", w);
 }
 
