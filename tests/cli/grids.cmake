@@ -54,9 +54,14 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME cli.sweep_json_failed_impacts
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep_json.py ${MI}
                    ${PROJECT_SOURCE_DIR}/tests/guards/data/no_tail.toml ${OUT}/json 3)
+  # A path with a quote, a backslash and a tab: escaped in every JSON report.
+  add_test(NAME cli.json_escapes_the_path
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_json_path.py ${MI} ${DATA}/small.toml
+                   ${OUT}/json)
 else()
   add_test(NAME cli.sweep_json COMMAND ${CMAKE_COMMAND} -E echo "SKIP: no python3")
-  set_tests_properties(cli.sweep_json PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP")
+  add_test(NAME cli.json_escapes_the_path COMMAND ${CMAKE_COMMAND} -E echo "SKIP: no python3")
+  set_tests_properties(cli.sweep_json cli.json_escapes_the_path PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP")
 endif()
 
 # ---- --plot FILE.png|FILE.svg ---------------------------------------------------------------

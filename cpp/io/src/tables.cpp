@@ -22,7 +22,17 @@ std::string json_number(const std::optional<double>& x) {
     return fmt::format("{}", *x);
 }
 
-std::string json_string(std::string_view s) { return fmt::format("\"{}\"", s); }
+// A path may hold quotes, backslashes or control characters: escaped, so that the JSON parses
+// and reads back as the same bytes (other bytes are passed through as they are).
+std::string json_string(std::string_view s) {
+    std::string out = "\"";
+    for (const char c : s) {
+        if (c == '"' || c == '\\') out += {'\\', c};
+        else if (static_cast<unsigned char>(c) < 0x20) out += fmt::format("\\u{:04x}", static_cast<unsigned>(c));
+        else out += c;
+    }
+    return out + '"';
+}
 
 namespace {
 
