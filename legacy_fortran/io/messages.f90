@@ -1,7 +1,8 @@
 ! The one-line messages of docs/model.md section 1.4 for a structured parameter error: the
 ! same words as the C++ (cpp/kernels/src/parameter_error.cpp, describe) with the numbers in
-! gfortran's g0 and es10.3 forms, which the C++ copies (cpp/io/src/number_text.cpp).
+! the ES24.16E3 and ES10.3 forms, which the C++ copies (cpp/io/src/number_text.cpp).
 module messages
+  use, intrinsic :: ieee_arithmetic, only: ieee_is_nan
   use mi_kinds, only: dp, i8
   use parameter_error, only: param_error_t, RULE_POSITIVE, RULE_NON_NEGATIVE, &
                              RULE_POISSON_RATIO, RULE_MICRO_RADIUS, RULE_TAIL_EPS_RANGE, &
@@ -161,23 +162,44 @@ contains
     s = ' (got '//value//')'
   end function got
 
-  ! gfortran's g0 of a real(8): 17 significant digits.
+  ! A value in a message: ES24.16E3, 17 significant digits and a three-digit exponent
+  ! (5.0000000000000000E-001), which every compiler writes alike (G0 is processor dependent:
+  ! flang writes .5 where gfortran writes 0.50000000000000000); Inf, -Inf, NaN spelt out,
+  ! since those spellings are processor dependent too.
   function real_text(x) result(s)
     real(dp), intent(in) :: x
     character(len=:), allocatable :: s
     character(len=32) :: buf
-    write(buf, '(g0)') x
+    if (special_text(x, s)) return
+    write(buf, '(es24.16e3)') x
     s = trim(adjustl(buf))
   end function real_text
 
-  ! es10.3, for estimates.
+  ! An estimate in a message: ES10.3 (3.000E-07; 1.000-100 beyond two exponent digits).
   function short_text(x) result(s)
     real(dp), intent(in) :: x
     character(len=:), allocatable :: s
     character(len=32) :: buf
+    if (special_text(x, s)) return
     write(buf, '(es10.3)') x
     s = trim(adjustl(buf))
   end function short_text
+
+  ! Inf, -Inf or NaN for a value that is not finite (true), else false.
+  logical function special_text(x, s)
+    real(dp), intent(in) :: x
+    character(len=:), allocatable, intent(out) :: s
+    special_text = .true.
+    if (ieee_is_nan(x)) then
+      s = 'NaN'
+    else if (x > huge(x)) then
+      s = 'Inf'
+    else if (x < -huge(x)) then
+      s = '-Inf'
+    else
+      special_text = .false.
+    end if
+  end function special_text
 
   function integer_text(n) result(s)
     integer(i8), intent(in) :: n

@@ -56,8 +56,8 @@ endforeach()
 
 # ---- the language at its edges (data/language/): every form that TOML or a Fortran namelist
 # reads and the language does not has a message of its own; values at the edges of what both
-# programs read alike are value errors with the same text (the numbers are the g0 text of the
-# double read). Each file is also a validity.* test: the reader, the converter and the Fortran
+# programs read alike are value errors with the same text (the numbers are the ES24.16E3 text
+# of the double read). Each file is also a validity.* test: the reader, the converter and the Fortran
 # agree on it. (No semicolon or closing bracket in an entry: "." stands for them.)
 set(language_refused
   "hex_integer|:2:12: n_points: hexadecimal integers \\(0x\\) are not allowed: write the number in decimal$"
@@ -67,7 +67,7 @@ set(language_refused
   "leading_zeros|:2:12: n_points: leading zeros are not allowed in a number$"
   "integer_too_large|:2:13: max_steps: integer out of the 64-bit range \\(-9223372036854775808 to 9223372036854775807\\)$"
   "integer_most_negative|: n_hertz: must be an integer >= 50 \\(got -9223372036854775808\\): fewer steps"
-  "integer_negative_zero|: mass: must be a finite number > 0 \\(got -0\\.0000000000000000\\)$"
+  "integer_negative_zero|: mass: must be a finite number > 0 \\(got -0\\.0000000000000000E\\+000\\)$"
   "capitalised_inf|:2:18: yield_strength: infinity and NaN are written inf and nan, in lower case$"
   "capitalised_nan|:2:11: damping: infinity and NaN are written inf and nan, in lower case$"
   "plus_inf|: yield_strength: must be a finite number > 0 \\(got Inf\\)$"
@@ -76,12 +76,12 @@ set(language_refused
   "float_overflow|:2:18: yield_strength: beyond the range of a double \\(the largest is 1\\.7976931348623157e308\\)$"
   "float_underflow|:2:11: hamaker: too small for a double: it would round to 0 \\(the smallest is 4\\.9e-324\\)$"
   "below_half_smallest_subnormal|:2:11: hamaker: too small for a double: it would round to 0"
-  "above_half_smallest_subnormal|: hamaker: must be a finite number >= 0 \\(got -0\\.49406564584124654E-323\\)$"
-  "smallest_subnormal|: hamaker: must be a finite number >= 0 \\(got -0\\.49406564584124654E-323\\)$"
-  "subnormal|: hamaker: must be a finite number >= 0 \\(got -0\\.99998886718268301E-320\\)$"
-  "largest_double|: young: must be a finite number > 0 \\(got -0\\.17976931348623157E\\+309\\)$"
-  "long_mantissa|: radius: must be a finite number > 0 \\(got -0\\.59999999999999997E-6\\)$"
-  "mantissa_near_halfway|: radius: must be a finite number > 0 \\(got -0\\.60000000000000008E-6\\)$"
+  "above_half_smallest_subnormal|: hamaker: must be a finite number >= 0 \\(got -4\\.9406564584124654E-324\\)$"
+  "smallest_subnormal|: hamaker: must be a finite number >= 0 \\(got -4\\.9406564584124654E-324\\)$"
+  "subnormal|: hamaker: must be a finite number >= 0 \\(got -9\\.9998886718268301E-321\\)$"
+  "largest_double|: young: must be a finite number > 0 \\(got -1\\.7976931348623157E\\+308\\)$"
+  "long_mantissa|: radius: must be a finite number > 0 \\(got -5\\.9999999999999997E-007\\)$"
+  "mantissa_near_halfway|: radius: must be a finite number > 0 \\(got -6\\.0000000000000008E-007\\)$"
   "number_too_long|:2:10: radius: a number of more than 64 characters$"
   "leading_dot|:2:11: damping: a number needs a digit before the decimal point \\(0\\.5, not \\.5\\)$"
   "trailing_dot|:2:12: damping: a number needs a digit after the decimal point \\(5\\.0, not 5\\.\\)$"
@@ -138,40 +138,40 @@ cli_failure(NAME case_file_is_directory REGEX ".*data: cannot open: is a directo
             COMMAND run ${DATA} --v0 1)
 
 # ---- valid TOML, invalid values: the rules and messages of docs/model.md section 1.4
-# The numbers are gfortran's g0 text of the values in the files. (No "]" or ";" in an entry: CMake
+# The numbers are the ES24.16E3 text of the values in the files (docs/model.md section 1.4). (No "]" or ";" in an entry: CMake
 # would not split the list after it.)
 set(invalid_cases
-  "radius_negative|radius: must be a finite number > 0 \\(got -0\\.99999999999999995E-6\\)$"
-  "radius_too_large|radius: must be <= 1e-3 m: the contact model is for micro-particles \\(got 1\\.0000000000000000\\)$"
+  "radius_negative|radius: must be a finite number > 0 \\(got -9\\.9999999999999995E-007\\)$"
+  "radius_too_large|radius: must be <= 1e-3 m: the contact model is for micro-particles \\(got 1\\.0000000000000000E\\+000\\)$"
   "radius_nan|radius: must be a finite number > 0 \\(got NaN\\)$"
-  "mass_zero|mass: must be a finite number > 0 \\(got 0\\.0000000000000000\\)$"
-  "poisson_too_large|poisson: must be in \\(-1, 0\\.5\\) \\(got 0\\.50000000000000000\\)$"
-  "substrate_poisson_small|substrate_poisson: must be in \\(-1, 0\\.5\\) \\(got -1\\.0000000000000000\\)$"
+  "mass_zero|mass: must be a finite number > 0 \\(got 0\\.0000000000000000E\\+000\\)$"
+  "poisson_too_large|poisson: must be in \\(-1, 0\\.5\\) \\(got 5\\.0000000000000000E-001\\)$"
+  "substrate_poisson_small|substrate_poisson: must be in \\(-1, 0\\.5\\) \\(got -1\\.0000000000000000E\\+000\\)$"
   "substrate_young_inf|substrate_young: must be a finite number > 0 \\(got -Inf\\)$"
   "adhesion_force_negative|adhesion_force: must be a finite number >= 0 \\(got "
   "hamaker_negative|hamaker: must be a finite number >= 0 \\(got "
-  "damping_negative|damping: must be a finite number >= 0 \\(got -0\\.14999999999999999\\)$"
-  "yield_strength_zero|yield_strength: must be a finite number > 0 \\(got 0\\.0000000000000000\\)$"
-  "tail_eps_zero|tail_eps: must be in \\(0, 1. \\(got 0\\.0000000000000000\\)$"
-  "tail_eps_large|tail_eps: must be in \\(0, 1. \\(got 1\\.5000000000000000\\)$"
+  "damping_negative|damping: must be a finite number >= 0 \\(got -1\\.4999999999999999E-001\\)$"
+  "yield_strength_zero|yield_strength: must be a finite number > 0 \\(got 0\\.0000000000000000E\\+000\\)$"
+  "tail_eps_zero|tail_eps: must be in \\(0, 1. \\(got 0\\.0000000000000000E\\+000\\)$"
+  "tail_eps_large|tail_eps: must be in \\(0, 1. \\(got 1\\.5000000000000000E\\+000\\)$"
   "n_hertz_too_coarse|n_hertz: must be an integer >= 50 \\(got 49\\): fewer steps per Hertz contact time cannot resolve the contact$"
   "max_steps_negative|max_steps: must be an integer >= 1 \\(got -5\\)$"
   "n_points_one|n_points: must be an integer >= 2 \\(got 1\\)$"
-  "v_range_reversed|v_max: must be greater than v_min \\(got 0\\.10000000000000000E-1 <= 50\\.000000000000000\\)$"
-  "v0_negative|v0: must be a finite number > 0 \\(got -1\\.0000000000000000\\)$"
+  "v_range_reversed|v_max: must be greater than v_min \\(got 1\\.0000000000000000E-002 <= 5\\.0000000000000000E\\+001\\)$"
+  "v0_negative|v0: must be a finite number > 0 \\(got -1\\.0000000000000000E\\+000\\)$"
   "adhesion_law_unknown|adhesion_law: unknown value \"johnson\" \\(expected \"tomas\" or \"plastic-core\"\\)$"
-  "v_max_absurd|v_max: an impact at 1000000\\.0000000000 m/s would overlap by about [0-9.]+E-0[0-9] m > R/2 = 3\\.000E-07 m. the contact model needs h << R$"
-  "v_max_absurd_plastic|v_max: an impact at 2000\\.0000000000000 m/s would overlap by about [0-9.]+E-0[0-9] m > R/2 = 3\\.000E-07 m"
+  "v_max_absurd|v_max: an impact at 1\\.0000000000000000E\\+006 m/s would overlap by about [0-9.]+E-0[0-9] m > R/2 = 3\\.000E-07 m. the contact model needs h << R$"
+  "v_max_absurd_plastic|v_max: an impact at 2\\.0000000000000000E\\+003 m/s would overlap by about [0-9.]+E-0[0-9] m > R/2 = 3\\.000E-07 m"
   "two_errors|radius: must be a finite number > 0"
-  "kappa_tomas|yield_strength: kappa_p = p_vdW/p_f = [0-9.e+]+ must be < 2/3 for adhesion_law \"tomas\"$"
-  "kappa_plastic_core|yield_strength: kappa_p = p_vdW/p_f = [0-9.e+]+ must be < 1 for adhesion_law \"plastic-core\"$"
+  "kappa_tomas|yield_strength: kappa_p = p_vdW/p_f = [0-9.E+-]+ must be < 2/3 for adhesion_law \"tomas\"$"
+  "kappa_plastic_core|yield_strength: kappa_p = p_vdW/p_f = [0-9.E+-]+ must be < 1 for adhesion_law \"plastic-core\"$"
   # The valid ranges beyond "> 0" (docs/model.md section 1.4).
-  "radius_tiny|radius: must be >= 1e-9 m: below a nanometre the continuum contact model does not hold \\(got 0\\.10000000000000000E-9\\)$"
-  "density_light|density: must be >= 1 kg/m\\^3: lighter than any solid \\(got 0\\.50000000000000000\\)$"
-  "density_heavy|density: must be <= 1e5 kg/m\\^3: denser than any solid \\(got 200000\\.00000000000\\)$"
-  "radius2_large|radius2: must be <= 1 m: for a larger body give no radius2 \\(a plane\\) \\(got 2\\.0000000000000000\\)$"
+  "radius_tiny|radius: must be >= 1e-9 m: below a nanometre the continuum contact model does not hold \\(got 1\\.0000000000000000E-010\\)$"
+  "density_light|density: must be >= 1 kg/m\\^3: lighter than any solid \\(got 5\\.0000000000000000E-001\\)$"
+  "density_heavy|density: must be <= 1e5 kg/m\\^3: denser than any solid \\(got 2\\.0000000000000000E\\+005\\)$"
+  "radius2_large|radius2: must be <= 1 m: for a larger body give no radius2 \\(a plane\\) \\(got 2\\.0000000000000000E\\+000\\)$"
   "mass2_light|mass2: implies a density of 2\\.387E-13 kg/m\\^3 for a radius of 1\\.000E-06 m, outside the range of solids"
-  "young_soft|young: must be >= 1e3 Pa: softer than any solid \\(got 100\\.00000000000000\\)$"
+  "young_soft|young: must be >= 1e3 Pa: softer than any solid \\(got 1\\.0000000000000000E\\+002\\)$"
   "substrate_young_stiff|substrate_young: must be <= 1e13 Pa: stiffer than any solid"
   "a0_small|a0: must be >= 1e-11 m: a0 is an atomic distance"
   "a0_large|a0: must be <= 1e-8 m: a0 is an atomic distance"
@@ -210,9 +210,9 @@ endif()
 
 # ---- check and deck: a verdict without simulating; the Fortran's deck of a case file ------
 cli_output(NAME check_valid REGEX "^valid\n$" COMMAND check ${MICROIMPACT_CASES_DIR}/traj_pf500_d000_v1.toml)
-cli_failure(NAME check_v0_guard REGEX ".*v0_absurd.toml: v0: an impact at 1000000\\.0000000000 m/s would overlap"
+cli_failure(NAME check_v0_guard REGEX ".*v0_absurd.toml: v0: an impact at 1\\.0000000000000000E\\+006 m/s would overlap"
             COMMAND check ${DATA}/v0_absurd.toml)
-cli_failure(NAME check_v_max_guard REGEX ".*v_max_absurd.toml: v_max: an impact at 1000000\\.0000000000 m/s"
+cli_failure(NAME check_v_max_guard REGEX ".*v_max_absurd.toml: v_max: an impact at 1\\.0000000000000000E\\+006 m/s"
             COMMAND check ${DATA}/invalid/v_max_absurd.toml)
 cli_output(NAME deck_to_stdout
            REGEX "^! generated from [^\n]*cor_pf500_d035.toml by microimpact deck. do not edit\n&case\n  yield_strength = 500e6\n  damping = 0\\.35\n/\n$"
@@ -282,9 +282,9 @@ foreach(v0 fast 0 -1 nan inf)
               COMMAND run ${tiny} --v0 ${v0} --out ${OUT}/v0_${v0}.csv)
 endforeach()
 # The velocity guard of docs/model.md also applies to the impact velocity of `run`.
-cli_failure(NAME v0_absurd_flag REGEX ".*tiny.toml: --v0: an impact at 1000000\\.0000000000 m/s would overlap by about .* > R/2"
+cli_failure(NAME v0_absurd_flag REGEX ".*tiny.toml: --v0: an impact at 1\\.0000000000000000E\\+006 m/s would overlap by about .* > R/2"
             COMMAND run ${tiny} --v0 1e6)
-cli_failure(NAME v0_absurd_key REGEX ".*v0_absurd.toml: v0: an impact at 1000000\\.0000000000 m/s would overlap by about .* > R/2"
+cli_failure(NAME v0_absurd_key REGEX ".*v0_absurd.toml: v0: an impact at 1\\.0000000000000000E\\+006 m/s would overlap by about .* > R/2"
             COMMAND run ${DATA}/v0_absurd.toml)
 cli_failure(NAME v0_missing REGEX "--v0: not given, and .*tiny.toml has no v0 key$" COMMAND run ${tiny})
 cli_failure(NAME unknown_flag REGEX "run: .*--frobnicate" COMMAND run ${tiny} --v0 1 --frobnicate)

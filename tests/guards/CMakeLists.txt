@@ -56,11 +56,11 @@ guard(NAME density2_needs_radius2 CASE density2_without_radius2 MODE run V0 1 RC
       REGEX "error: .*: density2: needs radius2\n$")
 # Legal but said: an unfinished run, a default mass with another radius, an overlap above 5 % of R.
 guard(NAME unfinished_run_warns CASE budget_1500 MODE run V0 1 RC 0
-      REGEX "warning: .*: the impact at v0 = 1\\.0+ m/s is unfinished after max_steps = 1500 steps")
+      REGEX "warning: .*: the impact at v0 = 1\\.0+E\\+000 m/s is unfinished after max_steps = 1500 steps")
 guard(NAME default_mass_noted CASE radius_without_mass MODE run V0 1 RC 0
       REGEX "note: .*: mass: not given, so the default .* kg is used: a density of 4\\.297E\\+02 kg/m\\^3")
 guard(NAME large_overlap_warned CASE paper_fast MODE sweep RC 0
-      REGEX "warning: .*: the largest overlap of an impact at 50\\.0+ m/s is about 6\\.[0-9]+E-08 m > 0\\.05 R")
+      REGEX "warning: .*: the largest overlap of an impact at 5\\.0+E\\+001 m/s is about 6\\.[0-9]+E-08 m > 0\\.05 R")
 # A numerical failure is never a COR (docs/model.md section 4.3): exit status 3, rows marked.
 guard(NAME failed_rows_marked CASE no_tail MODE sweep RC 3
       REGEX "warning: .*: 9 of 40 impacts failed \\(outcome failed, no COR\\); the first: numerical failure")

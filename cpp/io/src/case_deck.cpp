@@ -1,7 +1,7 @@
 // Case file to namelist deck. The value texts are copied as written: every number of the
 // language (decimal integers; TOML floats including inf, +inf, -inf, nan, +nan, -nan) is also
 // a number of gfortran's list and namelist input, read as the same double as from_chars (the
-// validity tests check it through the g0 text of refused values, e.g. -4.9e-324). Strings hold
+// validity tests check it through the 17-digit text of refused values, e.g. -4.9e-324). Strings hold
 // no quote, backslash or tab, so "text" is the same text to the Fortran, `/`, `&`, `!` and `,`
 // included.
 #include "microimpact/io/case_deck.hpp"

@@ -5,14 +5,14 @@
 namespace microimpact {
 
 std::string message(const ParameterError& e, std::string_view source) {
-    return std::string(source) + ": " + e.key + ": " + describe(e, {&fortran_g0, &fortran_es10_3});
+    return std::string(source) + ": " + e.key + ": " + describe(e, {&fortran_es24_16e3, &fortran_es10_3});
 }
 
 InputError input_error(const ParameterError& e, std::string_view source) { return InputError(message(e, source)); }
 
 // The same words as failure_text in legacy_fortran/io/messages.f90.
 std::string failure_text(const ImpactReport& rep) {
-    std::string d = "numerical failure of the impact at v0 = " + fortran_g0(rep.v0) + " m/s: ";
+    std::string d = "numerical failure of the impact at v0 = " + fortran_es24_16e3(rep.v0) + " m/s: ";
     switch (rep.failure) {
         case Failure::non_finite:
             return d + "a value became NaN or infinite at step " + std::to_string(rep.failure_step) +
@@ -32,22 +32,22 @@ std::string failure_text(const ImpactReport& rep) {
 }
 
 std::string unfinished_text(const ImpactReport& rep, std::int64_t max_steps) {
-    return "the impact at v0 = " + fortran_g0(rep.v0) + " m/s is unfinished after max_steps = " +
+    return "the impact at v0 = " + fortran_es24_16e3(rep.v0) + " m/s is unfinished after max_steps = " +
            std::to_string(max_steps) + " steps: no COR (raise max_steps)";
 }
 
 std::string warning_text(const ImpactWarning& w) {
     if (w.kind == WarningKind::large_overlap)
-        return "the largest overlap of an impact at " + fortran_g0(w.v0) + " m/s is about " + fortran_es10_3(w.value) +
+        return "the largest overlap of an impact at " + fortran_es24_16e3(w.v0) + " m/s is about " + fortran_es10_3(w.value) +
                " m > 0.05 R = " + fortran_es10_3(w.limit) + " m: Hertz theory holds only for h << R";
-    return "an impact at " + fortran_g0(w.v0) + " m/s takes about " + fortran_es10_3(w.value) +
+    return "an impact at " + fortran_es24_16e3(w.v0) + " m/s takes about " + fortran_es10_3(w.value) +
            " steps (more than 1e7): it will be slow";
 }
 
 std::optional<std::string> default_mass_note(const MaterialParameters& p) {
     if (p.mass || p.density || p.radius == MaterialParameters{}.radius) return std::nullopt;
-    return "mass: not given, so the default " + fortran_g0(default_mass) + " kg is used: a density of " +
-           fortran_es10_3(default_mass / sphere_volume(p.radius)) + " kg/m^3 for radius = " + fortran_g0(p.radius) +
+    return "mass: not given, so the default " + fortran_es24_16e3(default_mass) + " kg is used: a density of " +
+           fortran_es10_3(default_mass / sphere_volume(p.radius)) + " kg/m^3 for radius = " + fortran_es24_16e3(p.radius) +
            " m (give mass or density)";
 }
 

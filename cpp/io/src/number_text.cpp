@@ -9,35 +9,45 @@ namespace microimpact {
 
 std::string format_real(double x) { return fmt::format("{:.17e}", x); }
 
-// The text gfortran's `write(buf, '(g0)') x` produces for a real(8), so that the value in
-// a message reads exactly as the Fortran's: 17 significant digits, fixed form for
-// 0.1 <= |x| < 1e17 (e.g. 0.50000000000000000, 50.000000000000000), otherwise 0.dddE+n
-// (e.g. 0.10000000000000000E-1); NaN, Inf, -Inf.
-std::string fortran_g0(double x) {
-    if (std::isnan(x)) return "NaN";
-    if (std::isinf(x)) return x > 0 ? "Inf" : "-Inf";
-    const std::string sign = std::signbit(x) ? "-" : "";
-    if (x == 0.0) return sign + "0.0000000000000000";
-    const std::string sci = fmt::format("{:.16e}", std::fabs(x));  // d.dddddddddddddddde+XX
-    const std::size_t e_pos = sci.find('e');
-    const std::string digits = sci.substr(0, 1) + sci.substr(2, e_pos - 2);  // 17 digits
-    const int k = std::stoi(sci.substr(e_pos + 1)) + 1;                      // |x| = 0.digits * 10^k
-    if (k >= 0 && k <= 17)
-        return sign + (k == 0 ? std::string("0") : digits.substr(0, static_cast<std::size_t>(k))) + "." +
-               digits.substr(static_cast<std::size_t>(k));
-    return sign + "0." + digits + "E" + (k < 0 ? "-" : "+") + std::to_string(std::abs(k));
+namespace {
+
+// Inf, -Inf and NaN as both programs spell them in messages (the Fortran's special_text).
+bool special_text(double x, std::string& text) {
+    if (std::isnan(x))
+        text = "NaN";
+    else if (std::isinf(x))
+        text = x > 0 ? "Inf" : "-Inf";
+    else
+        return false;
+    return true;
 }
 
-// gfortran's `write(buf, '(es10.3)') x`, left-adjusted: d.dddE+dd, or d.ddd+ddd when the
-// exponent needs three digits; Infinity, NaN.
-std::string fortran_es10_3(double x) {
-    if (std::isnan(x)) return "NaN";
-    if (std::isinf(x)) return x > 0 ? "Infinity" : "-Infinity";
-    const std::string sci = fmt::format("{:.3e}", x);  // -d.ddde+XX
+// A finite x as Fortran's ESw.dEe writes it, left-adjusted: d.ddd...E+eee with `digits`
+// digits after the point and an exponent of `exponent_digits` digits; with exponent_digits
+// 0 (no Ee), two digits, or three without the letter E beyond 99 (1.000-100).
+std::string fortran_es(double x, int digits, int exponent_digits) {
+    const std::string sci = fmt::format("{:.{}e}", x, digits);  // -d.ddde+XX, correctly rounded
     const std::size_t e_pos = sci.find('e');
     const int e = std::stoi(sci.substr(e_pos + 1));
-    return sci.substr(0, e_pos) +
-           (std::abs(e) <= 99 ? fmt::format("E{:+03d}", e) : fmt::format("{:+04d}", e));
+    const std::string mantissa = sci.substr(0, e_pos);
+    if (exponent_digits > 0) return mantissa + fmt::format("E{:+0{}d}", e, exponent_digits + 1);
+    return mantissa + (std::abs(e) <= 99 ? fmt::format("E{:+03d}", e) : fmt::format("{:+04d}", e));
+}
+
+}  // namespace
+
+// The Fortran's `write(buf, '(es24.16e3)') x`: 17 significant digits, three exponent digits
+// (5.0000000000000000E-001, -1.0000000000000000E+000); Inf, -Inf, NaN.
+std::string fortran_es24_16e3(double x) {
+    std::string text;
+    return special_text(x, text) ? text : fortran_es(x, 16, 3);
+}
+
+// The Fortran's `write(buf, '(es10.3)') x`, left-adjusted: d.dddE+dd, or d.ddd+ddd when the
+// exponent needs three digits; Inf, -Inf, NaN.
+std::string fortran_es10_3(double x) {
+    std::string text;
+    return special_text(x, text) ? text : fortran_es(x, 3, 0);
 }
 
 }  // namespace microimpact

@@ -14,7 +14,7 @@
 
 namespace microimpact {
 
-// "SOURCE: KEY: description", e.g. "cases/x.toml: mass: must be a finite number > 0 (got 0.0000000000000000)".
+// "SOURCE: KEY: description", e.g. "cases/x.toml: mass: must be a finite number > 0 (got 0.0000000000000000E+000)".
 std::string message(const ParameterError& e, std::string_view source);
 
 // The same as an InputError (exit status 2 on the command line).

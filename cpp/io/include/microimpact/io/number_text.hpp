@@ -10,10 +10,12 @@ namespace microimpact {
 // Real in the tables' form: 18 significant digits ({:.17e}).
 std::string format_real(double x);
 
-// gfortran's `write(buf, '(g0)') x` for a real(8).
-std::string fortran_g0(double x);
+// A value in a message: the Fortran's `write(buf, '(es24.16e3)') x`, left-adjusted
+// (5.0000000000000000E-001); Inf, -Inf, NaN.
+std::string fortran_es24_16e3(double x);
 
-// gfortran's `write(buf, '(es10.3)') x`, left-adjusted.
+// An estimate in a message: the Fortran's `write(buf, '(es10.3)') x`, left-adjusted
+// (3.000E-07); Inf, -Inf, NaN.
 std::string fortran_es10_3(double x);
 
 }  // namespace microimpact
