@@ -4,18 +4,18 @@
 ! output files that end the program when they cannot be opened or finished.
 module cli_support
   use, intrinsic :: iso_c_binding, only: c_int
-  use, intrinsic :: iso_fortran_env, only: error_unit
   use mi_kinds, only: dp, i8
   use material, only: material_t, check_velocity
   use parameter_error, only: param_error_t
   use impact, only: reference_options_t, report_t, OUTCOME_UNFINISHED, OUTCOME_FAILED
   use impact_checks, only: check_impact, check_sweep, warning_t, impact_warnings, sweep_warnings
   use messages, only: error_text, failure_text, warning_text, integer_text
-  use output_files, only: output_t, open_output, close_output
+  use output_files, only: output_t, open_output, close_output, write_standard, STDOUT_FD, STDERR_FD
   implicit none
   private
-  public :: c_exit, fail, fail_numerical, warn, note, prepare_impact, prepare_sweep, &
-            warn_about_sweep, argument, open_checked, close_checked, EXIT_NUMERICAL_FAILURE
+  public :: c_exit, fail, fail_numerical, warn, note, say, print_line, prepare_impact, &
+            prepare_sweep, warn_about_sweep, argument, open_checked, close_checked, &
+            EXIT_NUMERICAL_FAILURE
 
   ! A result that broke a validity check (docs/model.md section 4.3).
   integer(c_int), parameter :: EXIT_NUMERICAL_FAILURE = 3_c_int
@@ -33,26 +33,44 @@ contains
   ! Bad input or unwritable output: one line on stderr, exit status 2.
   subroutine fail(text)
     character(len=*), intent(in) :: text
-    write(error_unit, '(a)') 'microimpact_f90: error: '//text
+    call say('microimpact_f90: error: '//text)
     call c_exit(2_c_int)
   end subroutine fail
 
   ! A numerical failure: one line on stderr, exit status 3.
   subroutine fail_numerical(text)
     character(len=*), intent(in) :: text
-    write(error_unit, '(a)') 'microimpact_f90: error: '//text
+    call say('microimpact_f90: error: '//text)
     call c_exit(EXIT_NUMERICAL_FAILURE)
   end subroutine fail_numerical
 
   subroutine warn(deck, text)
     character(len=*), intent(in) :: deck, text
-    write(error_unit, '(a)') 'microimpact_f90: warning: '//deck//': '//text
+    call say('microimpact_f90: warning: '//deck//': '//text)
   end subroutine warn
 
   subroutine note(deck, text)
     character(len=*), intent(in) :: deck, text
-    write(error_unit, '(a)') 'microimpact_f90: note: '//deck//': '//text
+    call say('microimpact_f90: note: '//deck//': '//text)
   end subroutine note
+
+  ! One line on stderr (output_files: through write(2), never a Fortran unit); if even that
+  ! fails there is nowhere left to say so.
+  subroutine say(text)
+    character(len=*), intent(in) :: text
+    logical :: ok
+    character(len=64) :: msg
+    call write_standard(STDERR_FD, text, ok, msg)
+  end subroutine say
+
+  ! One line on stdout, or the program ends with exit status 2 naming standard output.
+  subroutine print_line(text)
+    character(len=*), intent(in) :: text
+    logical :: ok
+    character(len=128) :: msg
+    call write_standard(STDOUT_FD, text, ok, msg)
+    if (.not. ok) call fail(trim(msg))
+  end subroutine print_line
 
   ! One impact at V0 (set by KEY): the physical-range guard and the scheme's limits, or the
   ! program ends; the warnings go to stderr.

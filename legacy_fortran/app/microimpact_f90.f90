@@ -11,7 +11,6 @@
 ! (io), computes (core, kernels) and writes (io).
 program microimpact_f90
   use, intrinsic :: iso_c_binding, only: c_int
-  use, intrinsic :: iso_fortran_env, only: error_unit, output_unit
   use mi_kinds, only: dp
   use material, only: material_t, derive_material
   use parameter_error, only: param_error_t
@@ -20,8 +19,8 @@ program microimpact_f90
   use messages, only: error_text, failure_text, unfinished_text, default_mass_note
   use impact, only: report_t, simulate_impact, OUTCOME_UNFINISHED, OUTCOME_FAILED
   use sweep, only: velocity_grid, run_sweep, threshold_t, find_thresholds
-  use cli_support, only: c_exit, fail, fail_numerical, warn, note, prepare_impact, prepare_sweep, &
-                         warn_about_sweep, argument, open_checked, close_checked
+  use cli_support, only: c_exit, fail, fail_numerical, warn, note, say, print_line, prepare_impact, &
+                         prepare_sweep, warn_about_sweep, argument, open_checked, close_checked
   use report_io, only: write_header, write_impact_table, write_thresholds, &
                        write_trace_columns, trace_to_file, trace_out
   use output_files, only: output_t, open_output, close_output, delete_file
@@ -99,7 +98,7 @@ contains
     call velocity_grid(c%grid, v)
     call prepare_sweep(deck, mat, c%reference, c%grid%v_max, v)
     if (c%has_v0) call prepare_impact(deck, mat, c%reference, 'v0', c%v0)
-    write(output_unit, '(a)') 'valid'
+    call print_line('valid')
   end subroutine check_mode
 
   ! sweep and thresholds: the COR curve over the grid, and its thresholds.
@@ -142,8 +141,8 @@ contains
     if (ok) return
     if (failed%outcome == OUTCOME_FAILED) &
       call fail_numerical(deck//': threshold search: '//failure_text(failed))
-    write(error_unit, '(a)') 'microimpact_f90: error: '//deck//': threshold search: '// &
-                             unfinished_text(failed, c%reference%max_steps)
+    call say('microimpact_f90: error: '//deck//': threshold search: '// &
+             unfinished_text(failed, c%reference%max_steps))
     call c_exit(1_c_int)
   end subroutine thresholds_checked
 
@@ -193,7 +192,8 @@ contains
   end function impact_velocity
 
   subroutine usage()
-    write(output_unit, '(a)') &
+    integer :: i
+    character(len=*), parameter :: lines(20) = [character(len=86) :: &
       'usage: microimpact_f90 sweep      DECK OUT', &
       '       microimpact_f90 thresholds DECK OUT', &
       '       microimpact_f90 run        DECK V0 OUT [TRACE]', &
@@ -213,7 +213,10 @@ contains
       '', &
       'Output: formatted text, every real in ES25.17E3, null for a missing value.', &
       'Exit status: 0 success, 2 bad input or unwritable output (one line on stderr),', &
-      '3 a numerical failure (docs/model.md section 4.3), 1 an internal error.'
+      '3 a numerical failure (docs/model.md section 4.3), 1 an internal error.']
+    do i = 1, size(lines)
+      call print_line(trim(lines(i)))
+    end do
   end subroutine usage
 
 end program microimpact_f90

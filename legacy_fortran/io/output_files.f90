@@ -5,13 +5,19 @@
 ! (docs/robustness.md). Each output is an output_t: 64 KiB of buffer in front of a file
 ! descriptor; the first failed write(2) is kept (its errno) and stops further writes;
 ! close_output reports it and deletes a regular file it could not finish (never a /dev path).
+! Standard output and standard error are written the same way (write_standard), unbuffered, so
+! that no Fortran unit holds output a runtime must flush at exit: flang 19 deadlocks in that
+! flush when it fails (stdout on /dev/full), and buffers stderr until exit.
 ! The callers turn a failure into the program's error message; nothing here stops the program.
 module output_files
   use, intrinsic :: iso_c_binding, only: c_char, c_int, c_size_t, c_intptr_t, c_ptr, &
                                          c_null_char, c_f_pointer
   implicit none
   private
-  public :: output_t, open_output, put_line, close_output, delete_file
+  public :: output_t, open_output, put_line, close_output, delete_file, write_standard
+
+  ! The file descriptors of standard output and standard error.
+  integer(c_int), parameter, public :: STDOUT_FD = 1, STDERR_FD = 2
 
   integer, parameter :: BUFFER_SIZE = 65536
   ! errno values of Linux: an I/O error (a write(2) that wrote nothing), and fsync on a
@@ -154,6 +160,26 @@ contains
     msg = out%path//': cannot write: '//error_text(out%err)
     call delete_file(out%path)
   end subroutine close_output
+
+  ! TEXT and a newline on standard output or standard error (FD), at once: OK false and MSG
+  ! set ("standard output: cannot write: REASON") if the write failed.
+  subroutine write_standard(fd, text, ok, msg)
+    integer(c_int), intent(in) :: fd
+    character(len=*), intent(in) :: text
+    logical, intent(out) :: ok
+    character(len=*), intent(out) :: msg
+    type(output_t) :: out
+    out%fd = fd
+    call write_all(out, text//achar(10))
+    ok = (out%err == 0)
+    msg = ''
+    if (ok) return
+    if (fd == STDOUT_FD) then
+      msg = 'standard output: cannot write: '//error_text(out%err)
+    else
+      msg = 'standard error: cannot write: '//error_text(out%err)
+    end if
+  end subroutine write_standard
 
   ! Standard Fortran cannot tell a device from a file; never delete one (as root, deleting
   ! /dev/full would remove the device node).

@@ -97,6 +97,22 @@ if(MICROIMPACT_WITH_FORTRAN)
                ${F90} run ${traj} - ${OUT}/f90_report.txt /dev/full)
   fail_cleanly(fortran_run_report_dev_full microimpact_f90 ${OUT}/f90_trace.txt
                ${F90} run ${traj} - /dev/full ${OUT}/f90_trace.txt)
+  # Standard output and standard error: written through write(2) too, never a Fortran unit
+  # (flang 19 hangs at exit flushing a unit whose write failed). Stdout on a full device is an
+  # error, as in the C++ program; stderr on one is nowhere to report, so the run goes on.
+  set(stdout_full "^microimpact_f90: error: standard output: cannot write: No space left on device$")
+  foreach(mode check help)
+    set(args check ${deck})
+    if(mode STREQUAL "help")
+      set(args --help)
+    endif()
+    add_test(NAME files.fortran_${mode}_stdout_dev_full
+             COMMAND ${CMAKE_COMMAND} "-DCMD=sh;-c;exec \"$0\" \"$@\" > /dev/full;${F90};${args}" -DEXPECT_RC=2
+                     "-DEXPECT_REGEX=${stdout_full}" -P ${EXPECT_FAILURE})
+  endforeach()
+  add_test(NAME files.fortran_warning_stderr_dev_full
+           COMMAND sh -c "exec \"$0\" check \"$1\" 2> /dev/full" ${F90} ${MICROIMPACT_DECKS_DIR}/cor_pf500_d035.nml)
+  set_tests_properties(files.fortran_warning_stderr_dev_full PROPERTIES PASS_REGULAR_EXPRESSION "^valid\n$")
 endif()
 set(decks_dir -)
 if(DEFINED MICROIMPACT_DECKS_DIR)
