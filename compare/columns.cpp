@@ -89,13 +89,34 @@ void add_real(ColumnReport& report, std::size_t row, double x, double y, std::ui
     if (d > max_ulp) ++report.over_tolerance;
 }
 
+// The physical tier's verdict on one pair of finite reals; true when within tolerance.
+bool judge_real(ColumnReport& report, std::size_t row, double x, double y, const PhysicalJudge& judge)
+{
+    double scale = std::max(std::fabs(x), std::fabs(y));
+    if (judge.cls.scale == policy::Scale::column) scale = judge.column_scale;
+    if (judge.cls.scale == policy::Scale::row_energy && judge.row_scale) scale = (*judge.row_scale)[row - 1];
+    const double diff = std::fabs(x - y);
+    const double err = diff == 0 ? 0.0 : scale > 0 ? diff / scale : std::numeric_limits<double>::infinity();
+    if (report.max_err_row == 0 || err > report.max_err) {
+        report.max_err = err;
+        report.max_err_row = row;
+        report.max_err_a = x;
+        report.max_err_b = y;
+    }
+    return err <= judge.cls.rtol;
+}
+
 }  // namespace
 
 ColumnReport compare_column(const Table& a, std::size_t ia, const Table& b, std::size_t ib,
-                            std::uint64_t max_ulp)
+                            std::uint64_t max_ulp, const PhysicalJudge* physical)
 {
     ColumnReport report;
     report.name = a.columns[ia];
+    if (physical) {
+        report.cls = physical->cls;
+        max_ulp = std::numeric_limits<std::uint64_t>::max();  // reported, the judge decides
+    }
     if (is_integer_column(report.name))
         report.kind = Kind::integer;
     else if (all_real(a, ia) && all_real(b, ib))
@@ -107,8 +128,13 @@ ColumnReport compare_column(const Table& a, std::size_t ia, const Table& b, std:
         const Cell& ca = a.rows[r].cells[ia];
         const Cell& cb = b.rows[r].cells[ib];
         const std::size_t row = r + 1;
+        const bool exempt = physical && physical->exempt && (*physical->exempt)[r];
         ++report.cells;
         auto mismatch = [&] {
+            if (exempt) {
+                ++report.exempt;
+                return;
+            }
             if (report.exact++ == 0) {
                 report.first_row = row;
                 report.first_a = shown(a, ca);
@@ -137,8 +163,15 @@ ColumnReport compare_column(const Table& a, std::size_t ia, const Table& b, std:
             // NaN never matches; an infinity only the same infinity.
             if (std::isnan(x) || std::isnan(y) || ((std::isinf(x) || std::isinf(y)) && x != y))
                 mismatch();
-            else if (!std::isinf(x))
+            else if (!std::isinf(x)) {
                 add_real(report, row, x, y, max_ulp);
+                if (physical && !judge_real(report, row, x, y, *physical)) {
+                    if (exempt)
+                        ++report.exempt;
+                    else
+                        ++report.over_tolerance;
+                }
+            }
         }
     }
     return report;
@@ -153,7 +186,41 @@ std::string format(const char* fmt, double value)
 
 std::string number(std::uint64_t n) { return std::to_string(n); }
 
-std::string column_summary(const ColumnReport& c, std::uint64_t max_ulp)
+std::string tolerance(double value)
+{
+    std::string s = format("%g", value);
+    const auto e = s.find("e-0");
+    if (e != std::string::npos) s.erase(e + 2, 1);
+    return s;
+}
+
+namespace {
+
+const char* scale_name(policy::Scale scale)
+{
+    switch (scale) {
+    case policy::Scale::own: return "own value";
+    case policy::Scale::column: return "column's largest value";
+    case policy::Scale::row_energy: return "E_in";
+    }
+    return "?";
+}
+
+// The physical tier's words for a real column: its error against the class's scale.
+std::string physical_error_summary(const ColumnReport& c)
+{
+    const std::string within = "tolerance " + tolerance(c.cls.rtol) + " of " + scale_name(c.cls.scale);
+    if (c.max_err == 0) return "; " + std::string(c.cls.name) + " (" + within + ")";
+    std::string s = "; " + std::string(c.cls.name) + ": err " + format("%.3g", c.max_err) + " at row " +
+                    number(c.max_err_row) + " (" + within + ")";
+    if (c.over_tolerance > 0)
+        s += "; " + number(c.over_tolerance) + " of " + number(c.reals) + " > " + tolerance(c.cls.rtol);
+    return s;
+}
+
+}  // namespace
+
+std::string column_summary(const ColumnReport& c, std::uint64_t max_ulp, bool physical)
 {
     std::string s;
     if (c.kind == Kind::real) {
@@ -167,7 +234,9 @@ std::string column_summary(const ColumnReport& c, std::uint64_t max_ulp)
             if (c.max_rel_row != c.max_ulp_row)
                 s += ", max rel " + format("%.3g", c.max_rel) + " at row " + number(c.max_rel_row);
         }
-        if (c.over_tolerance > 0)
+        if (physical)
+            s += physical_error_summary(c);
+        else if (c.over_tolerance > 0)
             s += "; " + number(c.over_tolerance) + " of " + number(c.reals) + " > " +
                  number(max_ulp) + " ulp";
         if (c.exact > 0)
@@ -179,6 +248,9 @@ std::string column_summary(const ColumnReport& c, std::uint64_t max_ulp)
         s = number(c.exact) + " of " + number(c.cells) + " differ, first at row " +
             number(c.first_row) + ": " + c.first_a + " vs " + c.first_b;
     }
+    if (c.exempt > 0)
+        s += "; " + number(c.exempt) + " difference" + (c.exempt > 1 ? "s" : "") +
+             " in rows near a threshold (reported, not counted)";
     return s;
 }
 

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "table.hpp"
 
@@ -30,7 +31,56 @@ constexpr std::uint64_t strict_max_ulp = 2;
 // Integer-valued columns (docs/formats.md), matched by full name and compared exactly.
 constexpr std::array<std::string_view, 4> integer_columns{"steps", "step", "yielded",
                                                           "coincides_with_yield"};
+
+// Physical tier (--physical): for builds whose bits cannot match (FMA contraction, fast-math
+// reassociation, x87 excess precision, another platform's libm), where rounding differences
+// of 1e-16 grow through thousands of steps to about 1e-12 (docs/toolchains.md). A real agrees
+// when |a - b| <= rtol * scale, the scale depending on the column's class:
+//   own         max(|a|, |b|): a plain relative error;
+//   column      the largest |value| of the column in either table: for quantities that pass
+//               through zero (a trajectory's h, v, F, F_d; h_A, negative just above yield),
+//               whose error is only meaningful against the size of the motion;
+//   row_energy  the row's E_in (the larger of the two): an energy is judged against the
+//               energy that came in, so W_contact = E_in - E_out - W_damping, a small
+//               difference of large terms, is not judged against itself.
+// 1e-9 is 1000 times the largest difference of any IEEE build measured and 100 times below
+// the reference scheme's own discretisation error (COR within 1e-8..5e-7 of the converged
+// value, docs/validation.md): passing it means the physics is the same. Thresholds come
+// from bisections that stop at a bracket of 1e-6 relative width: two searches of the same
+// outcome change end within one bracket of each other whichever midpoint decision rounding
+// flipped. Integer, word and null cells stay identical, except in the rows of grid points
+// within near_threshold of a threshold (--thresholds), where one rounding can flip the
+// outcome: those rows are reported, not counted.
+enum class Scale { own, column, row_energy };
+
+struct ColumnClass {
+    std::string_view name;
+    Scale scale;
+    double rtol;
+};
+
+constexpr ColumnClass state_class{"state", Scale::own, 1e-9};
+constexpr ColumnClass passes_zero_class{"passes zero", Scale::column, 1e-9};
+constexpr ColumnClass energy_class{"energy", Scale::row_energy, 1e-9};
+constexpr ColumnClass threshold_class{"threshold", Scale::own, 1e-6};
+
+// Columns outside the state class, by table (docs/formats.md); every [J] column of an impact
+// table is an energy, every real column of a trajectory passes zero.
+constexpr std::array<std::string_view, 1> passes_zero_impact_columns{"h_A[m]"};
+constexpr std::string_view energy_unit = "[J]";
+constexpr std::string_view energy_scale_column = "E_in[J]";
+constexpr std::string_view threshold_column = "v0[m/s]";  // of a thresholds table
+
+constexpr double near_threshold = 1e-6;  // relative distance of an exempt grid point
 }  // namespace policy
+
+// What the physical tier judges a real column with (physical.hpp builds it).
+struct PhysicalJudge {
+    policy::ColumnClass cls = policy::state_class;
+    double column_scale = 0;                        // Scale::column
+    const std::vector<double>* row_scale = nullptr;  // Scale::row_energy, per row
+    const std::vector<bool>* exempt = nullptr;       // rows near a threshold
+};
 
 
 enum class Kind { real, integer, word };
@@ -61,16 +111,28 @@ struct ColumnReport {
     std::size_t first_row = 0;
     std::string first_a, first_b;
 
+    // Physical tier: the largest |a - b| / scale and where; the class's rtol; cells of rows
+    // near a threshold that differ (reported, not counted).
+    double max_err = 0;
+    std::size_t max_err_row = 0;
+    double max_err_a = 0, max_err_b = 0;
+    policy::ColumnClass cls = policy::state_class;
+    std::size_t exempt = 0;
+
     bool failed() const { return over_tolerance > 0 || exact > 0; }
 };
 
-// Column `ia` of `a` against column `ib` of `b` (same row count), reals within max_ulp.
-ColumnReport compare_column(const Table& a, std::size_t ia, const Table& b, std::size_t ib, std::uint64_t max_ulp);
+// Column `ia` of `a` against column `ib` of `b` (same row count): reals within max_ulp, or,
+// given a judge, within the physical tier's tolerance (and their ULP distance reported).
+ColumnReport compare_column(const Table& a, std::size_t ia, const Table& b, std::size_t ib, std::uint64_t max_ulp,
+                            const PhysicalJudge* physical = nullptr);
 
-// The report's one-line summary.
-std::string column_summary(const ColumnReport& c, std::uint64_t max_ulp);
+// The report's one-line summary (physical: with the error against the class's scale).
+std::string column_summary(const ColumnReport& c, std::uint64_t max_ulp, bool physical = false);
 
 std::string number(std::uint64_t n);
 std::string format(const char* fmt, double value);
+// A tolerance as written in the policy: 1e-9, not 1e-09.
+std::string tolerance(double value);
 
 }  // namespace microimpact::compare

@@ -122,6 +122,49 @@ add_test(NAME compare.help
          COMMAND ${CMAKE_COMMAND} -DEXPECT=0 "-DREGEX=usage: microimpact-compare.*Exit status:"
                  -P ${_expect} -- ${_compare} --help)
 
+# The physical tier (--physical): what rounding can do passes, what physics would notice fails.
+set(_th ${_data}/thresholds_fortran.txt)
+# phys(NAME EXPECT REGEX ARGS...): microimpact-compare --physical ARGS, exit status EXPECT.
+function(phys name expect regex)
+  add_test(NAME compare.physical.${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${expect} "-DREGEX=${regex}"
+                   -P ${_expect} -- ${_compare} --physical ${ARGN})
+endfunction()
+phys(same_table 0 "tolerance: physical tier: state reals within 1e-9 relative.*verdict: PASS \\(physical tier: 85 cells"
+     ${_fortran} ${_csv})
+phys(cor_1e-10_passes 0 "cor\\[-\\] +real +ok +max [0-9]+ ulp at row 3 .*state: err 1e-10 at row 3 \\(tolerance 1e-9 of own value\\).*verdict: PASS"
+     ${_fortran} ${_work}/cpp_cor_rel1e-10.csv)
+phys(cor_2e-9_fails 1 "cor\\[-\\] +real +FAIL .*err 2e-09 at row 3.*1 of 4 > 1e-9.*worst real: row 3, column cor\\[-\\]:.*verdict: FAIL \\(physical tier: 1 of 85 cells outside tolerance: 1 real > their class's tolerance"
+     ${_fortran} ${_work}/cpp_cor_rel2e-9.csv)
+phys(energy_against_e_in_passes 0 "W_contact\\[J\\] +real +ok .*energy: err 7.0[0-9]*e-11 at row 3 \\(tolerance 1e-9 of E_in\\)"
+     ${_fortran} ${_work}/cpp_wcontact_self1e-7.csv)
+phys(energy_against_e_in_fails 1 "W_contact\\[J\\] +real +FAIL .*energy: err 7.0[0-9]*e-09 at row 3"
+     ${_fortran} ${_work}/cpp_wcontact_self1e-5.csv)
+phys(passes_zero_against_column_passes 0 "h_A\\[m\\] +real +ok .*passes zero: err 4.1[0-9]*e-10 at row 1 \\(tolerance 1e-9 of column's largest value\\)"
+     ${_fortran} ${_work}/cpp_ha_self5e-9.csv)
+phys(passes_zero_against_column_fails 1 "h_A\\[m\\] +real +FAIL .*passes zero: err 4.1[0-9]*e-09 at row 1"
+     ${_fortran} ${_work}/cpp_ha_self5e-8.csv)
+phys(outcome_flip_fails_without_thresholds 1 "outcome +word +FAIL +1 of 5 differ, first at row 2: rebound vs stick"
+     ${_fortran} ${_work}/cpp_outcome_near_threshold.csv)
+phys(outcome_flip_near_threshold_reported 0 "outcome +word +ok +identical; 1 difference in rows near a threshold \\(reported, not counted\\).*near a threshold: row 2, v0 = 0.10000000000000001, within 1e-6 of the threshold 0.10000001:.*near a threshold: 1 of 5 rows within 1e-6 of one of 2 thresholds.*verdict: PASS"
+     --thresholds ${_th} ${_fortran} ${_work}/cpp_outcome_near_threshold.csv)
+phys(outcome_flip_far_from_threshold_fails 1 "near a threshold: 0 of 5 rows.*verdict: FAIL"
+     --thresholds ${_data}/thresholds_far.txt ${_fortran} ${_work}/cpp_outcome_near_threshold.csv)
+phys(threshold_5e-7_passes 0 "v0\\[m/s\\] +real +ok .*threshold: err 5e-07 at row 2 \\(tolerance 1e-6 of own value\\)"
+     ${_th} ${_work}/thresholds_rel5e-7.txt)
+phys(threshold_2e-6_fails 1 "v0\\[m/s\\] +real +FAIL .*threshold: err 2e-06 at row 2"
+     ${_th} ${_work}/thresholds_rel2e-6.txt)
+phys(not_with_max_ulp 2 "--physical and --max-ulp are two tiers: give one" --max-ulp 3 ${_fortran} ${_csv})
+phys(thresholds_not_a_thresholds_table 2 "impact_fortran.txt: --thresholds: not a thresholds table"
+     --thresholds ${_fortran} ${_fortran} ${_csv})
+add_test(NAME compare.physical.thresholds_needs_physical
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=2 "-DREGEX=--thresholds goes with --physical"
+                 -P ${_expect} -- ${_compare} --thresholds ${_th} ${_fortran} ${_csv})
+# The same changes fail the strict tier: the physical tier is the looser one.
+add_test(NAME compare.physical.strict_rejects_cor_1e-10
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=1 "-DREGEX=verdict: FAIL \\(strict tier"
+                 -P ${_expect} -- ${_compare} ${_fortran} ${_work}/cpp_cor_rel1e-10.csv)
+
 # The helper refuses what it cannot do rather than writing a wrong fixture.
 add_test(NAME compare.perturb_refuses_null
          COMMAND ${CMAKE_COMMAND} -DEXPECT=2 "-DREGEX=impact_fortran.txt:15: cell 'cor\\[-\\]' is not a finite real: 'null'"

@@ -34,6 +34,21 @@ perturb(--set -0.00000000000000000e+00 "${csv}" 1 "cor[-]" "${OUT}/cpp_negative_
 perturb(--set NaN "${fortran}" 2 "cor[-]" "${OUT}/fortran_nan.txt")
 perturb(--set nan "${csv}" 2 "cor[-]" "${OUT}/cpp_nan.csv")
 
+# The physical tier: reals moved by a relative amount, an energy judged against E_in (row 3:
+# E_in = 9e-16 J, W_contact = 6.3e-19 J), a quantity that passes zero against its column's
+# largest value (h_A: 9.8e-10 m in row 3, 8.2e-11 m in row 1), an outcome flipped at a grid
+# point near a threshold (row 2, v0 = 0.1; data/thresholds_fortran.txt has one at 0.1000001),
+# thresholds moved by 5e-7 and 2e-6 relative.
+perturb(--set 5.00513185716308540e-01 "${csv}" 3 "cor[-]" "${OUT}/cpp_cor_rel1e-10.csv")
+perturb(--set 5.00513186667283616e-01 "${csv}" 3 "cor[-]" "${OUT}/cpp_cor_rel2e-9.csv")
+perturb(--set 6.32252781465334747e-19 "${csv}" 3 "W_contact[J]" "${OUT}/cpp_wcontact_self1e-7.csv")
+perturb(--set 6.32259040767245342e-19 "${csv}" 3 "W_contact[J]" "${OUT}/cpp_wcontact_self1e-5.csv")
+perturb(--set 8.17119242094269516e-11 "${csv}" 1 "h_A[m]" "${OUT}/cpp_ha_self5e-9.csv")
+perturb(--set 8.17119278864635249e-11 "${csv}" 1 "h_A[m]" "${OUT}/cpp_ha_self5e-8.csv")
+perturb(--set stick "${csv}" 2 outcome "${OUT}/cpp_outcome_near_threshold.csv")
+perturb(--set 1.00000060000005012E-001 "${DATA}/thresholds_fortran.txt" 2 "v0[m/s]" "${OUT}/thresholds_rel5e-7.txt")
+perturb(--set 1.00000210000020004E-001 "${DATA}/thresholds_fortran.txt" 2 "v0[m/s]" "${OUT}/thresholds_rel2e-6.txt")
+
 # Shapes and junk.
 perturb(--set "4.0e-01,4.0e-01" "${csv}" 2 "cor[-]" "${OUT}/cpp_ragged.csv")
 file(READ "${csv}" text)
