@@ -118,7 +118,7 @@ function(_microimpact_probe_findings var status)
       list(APPEND found "${text}")
     endif()
   endforeach()
-  list(JOIN found "; " found)
+  list(JOIN found ", " found)
   set(${var} "${found}" PARENT_SCOPE)
 endfunction()
 
@@ -136,7 +136,7 @@ function(_microimpact_check_language lang name variable)
     _microimpact_probe_findings(findings ${status})
     math(EXPR ieee_bits "${status} % 8 + (${status} / 16) % 2")
     if(ieee_bits AND unsafe STREQUAL "")
-      set(unsafe "a default or a flag from elsewhere (the probe cmake/fp_probe found: ${findings})")
+      set(unsafe "probe")
     endif()
     math(EXPR rounding_bit "(${status} / 8) % 2")
     if(rounding_bit AND NOT inexact)
@@ -146,11 +146,24 @@ function(_microimpact_check_language lang name variable)
     message(WARNING "microimpact: the floating-point probe of the ${name} compiler did not run (${status}); "
                     "only the flag text is checked")
   endif()
-  if(NOT unsafe STREQUAL "")
+  if(unsafe STREQUAL "probe")
+    # Not in the flags this project was given: a toolchain file, a compiler wrapper or
+    # environment, or the compiler's own default.
+    string(REPLACE ";" " " flag_text "${flags}")
+    set(text "microimpact: the ${name} compiler ${CMAKE_${lang}_COMPILER} with '${flag_text}' "
+             "assumes there are no infinities and NaNs (the probe cmake/fp_probe found: ${findings}), "
+             "from flags added outside ${variable} or a default of the compiler, but the programs "
+             "test for them (the validity checks of docs/model.md section 4.3, nulls in the tables), "
+             "so this build could print a wrong number as a valid one. Remove what adds them "
+             "(docs/toolchains.md)")
+    set(unsafe "flags from outside ${variable}")
+  elseif(NOT unsafe STREQUAL "")
     set(text "microimpact: ${variable}: ${unsafe} lets the ${name} compiler assume there are no "
              "infinities and NaNs, but the programs test for them (the validity checks of "
              "docs/model.md section 4.3, nulls in the tables), so this build could print a wrong "
              "number as a valid one. Remove the flag (docs/toolchains.md)")
+  endif()
+  if(NOT unsafe STREQUAL "")
     if(MICROIMPACT_ALLOW_UNSAFE_MATH)
       message(WARNING ${text} "; built anyway because MICROIMPACT_ALLOW_UNSAFE_MATH is ON: "
                       "its numbers are not to be trusted.")

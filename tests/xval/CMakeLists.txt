@@ -1,11 +1,16 @@
 # Cross-validation of the C++ port against the legacy Fortran reference, strict tier
-# (compare/README.md): identical outcomes, integers and nulls, <= 2 ULP on every real.
+# (compare/README.md): identical outcomes, integers and nulls, <= 2 ULP on every real. A build
+# whose flags change the rounding (FMA, x87; cmake/fp_check.cmake sets MICROIMPACT_XVAL_TIER)
+# is held at the physical tier instead (docs/validation.md).
 # One comparison per COR curve, per curve's thresholds and per trajectory of the paper (cases/).
 # Both programs run from the same case file (the Fortran from its generated deck); CTest
 # fixtures order the runs before the comparisons. Without gfortran the Fortran side is the
 # committed output in tests/reference/ (made by tests/reference/regenerate.sh).
 set(CPP $<TARGET_FILE:microimpact>)
 set(CMP $<TARGET_FILE:microimpact-compare>)
+if(MICROIMPACT_XVAL_TIER STREQUAL "physical")
+  list(APPEND CMP --physical)
+endif()
 if(MICROIMPACT_WITH_FORTRAN)
   set(F90 $<TARGET_FILE:microimpact_f90>)
 endif()
@@ -36,7 +41,7 @@ function(xval_fortran_side var name fixture)
 endfunction()
 
 function(xval_compare fixture fortran_file cpp_file)
-  add_test(NAME xval.${fixture} COMMAND ${CMP} ${fortran_file} ${cpp_file})
+  add_test(NAME xval.${fixture} COMMAND ${CMP} ${ARGN} ${fortran_file} ${cpp_file})
   set(required c.${fixture})
   if(MICROIMPACT_WITH_FORTRAN)
     list(APPEND required f.${fixture})
@@ -57,7 +62,12 @@ foreach(case_file IN LISTS ARGN)
   xval_fortran_side(f_sweep ${name}.txt curve.${name}
                     ${F90} sweep ${deck} ${XV}/fortran/${name}.txt)
   xval_cpp_side(curve.${name} ${CPP} sweep ${case_file} --jobs 1 --out ${XV}/cpp/${name}.csv)
-  xval_compare(curve.${name} ${f_sweep} ${XV}/cpp/${name}.csv)
+  # At the physical tier, grid points within 1e-6 of a committed threshold may flip.
+  set(near "")
+  if(MICROIMPACT_XVAL_TIER STREQUAL "physical" AND EXISTS ${REF}/${name}.thresholds.txt)
+    set(near --thresholds ${REF}/${name}.thresholds.txt)
+  endif()
+  xval_compare(curve.${name} ${f_sweep} ${XV}/cpp/${name}.csv ${near})
 
   xval_fortran_side(f_th ${name}.thresholds.txt thresholds.${name}
                     ${F90} thresholds ${deck} ${XV}/fortran/${name}.thresholds.txt)
