@@ -11,7 +11,9 @@
 #   figures  the committed figure numbers are current
 #   install    cmake --install, then an external project builds and runs against it
 #   structure  the layers point down only; functions and files fit on a screen
-foreach(dir fortran compare unit cli xval validity figures install structure guards files)
+#   toolchain  toolchain/: the xval of flang-new-19 + clang++-19 in a build of its own; the
+#              wrong port fails the physical tier; fast-math refused at configure time
+foreach(dir fortran compare unit cli xval validity figures install structure guards files toolchain)
   if(dir STREQUAL "fortran" AND NOT MICROIMPACT_WITH_FORTRAN)
     continue()
   endif()
