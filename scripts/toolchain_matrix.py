@@ -225,7 +225,12 @@ def main():
     cells = {}
     with Timer() as total:
         compare, decks = reference(args.work, args.jobs, cells)
-        for flag_set in [s for s in FLAG_SETS if s[0] in args.sets.split(",")]:
+        # In the order asked for, so that the rows that matter most can come first.
+        by_name = {s[0]: s for s in FLAG_SETS}
+        unknown = [n for n in args.sets.split(",") if n not in by_name]
+        if unknown:
+            sys.exit("toolchain-matrix: --sets: unknown flag set %s (%s)" % (unknown[0], ", ".join(by_name)))
+        for flag_set in [by_name[n] for n in args.sets.split(",")]:
             for lang, compilers in (("cxx", CXX_COMPILERS), ("fortran", [(n, c, None) for n, c in FORTRAN_COMPILERS])):
                 for compiler in compilers:
                     key = flag_set[0] + "/" + compiler[0]
