@@ -8,8 +8,10 @@ set -u
 src=$1 work=$2 compare=$3
 copy=$work/src
 rm -rf "$copy" && mkdir -p "$copy" || exit 1
-for entry in CMakeLists.txt cmake cpp compare tests cases docs bench; do
-    cp -R "$src/$entry" "$copy/" || exit 1
+# Everything but git and build trees (add_subdirectory needs every directory that exists).
+for entry in "$src"/*; do
+    case ${entry##*/} in build | build-* | results) continue ;; esac
+    cp -R "$entry" "$copy/" || exit 1
 done
 header=$copy/cpp/kernels/include/microimpact/kernels/tsuji_damping.hpp
 if [ "$(grep -c 'std::sqrt(std::sqrt(d))' "$header")" != 1 ]; then
