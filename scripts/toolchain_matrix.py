@@ -190,9 +190,31 @@ def build_and_run(work, key, lang, compiler, flags, unsafe, decks, jobs, cells):
     else:
         entry.update(program_outputs(work, slug, "fortran" if lang == "fortran" else "cxx", bindir, decks, jobs))
     cells[key] = entry
+    save_cells(work, cells)
     print("toolchain-matrix: %-22s build %5.0f s wall %5.0f s cpu; runs %5.0f s wall%s" % (
         key, t.wall, t.cpu, entry.get("run_wall", 0), "; " + entry["skipped"] if "skipped" in entry else ""),
         flush=True)
+
+
+def save_cells(work, cells):
+    """WORK/cells.json after every build, so that --report-only can remake the tables."""
+    with open(os.path.join(work, "cells.json"), "w") as f:
+        json.dump(cells, f, indent=1)
+
+
+def cells_from_outputs(work):
+    """The cells of an earlier run: WORK/cells.json, else the output dirs WORK/out/SET-PROGRAM
+    (without times; an output that is missing shows as an error)."""
+    path = os.path.join(work, "cells.json")
+    cells = json.load(open(path)) if os.path.exists(path) else {}
+    for slug in sorted(os.listdir(os.path.join(work, "out"))):
+        key = "/".join(slug.rsplit("-", 1))
+        if key not in cells:
+            program = key.split("/")[1]
+            cells[key] = {"compiler": program, "flags": "(not recorded)", "failed": {},
+                          "dir": os.path.join(work, "out", slug),
+                          "ext": ".txt" if program in ("gfortran", "flang") else ".csv"}
+    return cells
 
 
 def reference(work, jobs, cells):
@@ -209,6 +231,7 @@ def reference(work, jobs, cells):
     cells["O2/g++"] = dict(base, compiler="g++", **program_outputs(work, "O2-g++", "cxx", bindir, decks, jobs))
     cells["O2/gfortran"] = dict(base, compiler="gfortran",
                                 **program_outputs(work, "O2-gfortran", "fortran", bindir, decks, jobs))
+    save_cells(work, cells)
     print("toolchain-matrix: reference (default build) %.0f s wall %.0f s cpu" % (t.wall, t.cpu), flush=True)
     return os.path.join(bindir, "microimpact-compare"), decks
 
@@ -219,7 +242,11 @@ def main():
     parser.add_argument("--sets", default=",".join(s[0] for s in FLAG_SETS))
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 2)
     parser.add_argument("--no-docs", action="store_true", help="do not rewrite docs/toolchains.md")
+    parser.add_argument("--report-only", action="store_true",
+                        help="no builds or runs: compare the outputs of an earlier run in --work again")
     args = parser.parse_args()
+    if args.report_only:
+        return report(args, cells_from_outputs(args.work), None)
     for d in ("logs", "build", "out"):
         os.makedirs(os.path.join(args.work, d), exist_ok=True)
     cells = {}
@@ -240,13 +267,20 @@ def main():
         wrong_port_sources(args.work)
         build_and_run(args.work, "wrong-port/g++", "wrong", CXX_COMPILERS[0], flags_for(FLAG_SETS[1], "*"), False,
                       decks, args.jobs, cells)
-        results = toolchain_report.compare_cells(compare, cells, FLAG_SETS, args.sets.split(","))
-    results["time"] = {"wall": total.wall, "cpu": total.cpu, "load": os.getloadavg()[0],
-                       "cores": os.cpu_count()}
+    return report(args, cells, total)
+
+
+def report(args, cells, total):
+    """The comparisons of CELLS; WORK/matrix.json and the tables of docs/toolchains.md."""
+    compare = os.path.join(args.work, "build", "reference", "bin", "microimpact-compare")
+    results = toolchain_report.compare_cells(compare, cells, FLAG_SETS, args.sets.split(","))
+    results["time"] = {"wall": total.wall if total else None, "cpu": total.cpu if total else None,
+                       "load": os.getloadavg()[0], "cores": os.cpu_count()}
     with open(os.path.join(args.work, "matrix.json"), "w") as f:
         json.dump({"cells": cells, "results": results}, f, indent=1)
-    print("toolchain-matrix: %.0f s wall, %.0f s cpu; %s" % (total.wall, total.cpu,
-                                                            os.path.join(args.work, "matrix.json")))
+    if total:
+        print("toolchain-matrix: %.0f s wall, %.0f s cpu" % (total.wall, total.cpu))
+    print("toolchain-matrix: " + os.path.join(args.work, "matrix.json"))
     if not args.no_docs:
         toolchain_report.write_docs(os.path.join(ROOT, "docs", "toolchains.md"), results, cells, FLAG_SETS)
     return 0 if results["verdict_ok"] else 1

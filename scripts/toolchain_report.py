@@ -108,10 +108,12 @@ def compare_cells(tool, cells, flag_sets, selected):
             if p and "skipped" not in p:
                 ref = ref_f if prog in ("gfortran", "flang") else ref_c
                 results["vs_default"][fs[0] + "/" + prog] = comparisons(tool, p, ref, ref_f, names)
-    results["wrong_port"] = comparisons(tool, ref_f, cells["wrong-port/g++"], ref_f, names)
+    wrong = cells.get("wrong-port/g++", {})
+    if wrong and "skipped" not in wrong:
+        results["wrong_port"] = comparisons(tool, ref_f, wrong, ref_f, names)
     ieee = [k for k, v in results["pairs"].items() if not k.startswith("ofast/") and "skipped" not in v]
-    results["verdict_ok"] = all(results["pairs"][k]["physical"] == results["pairs"][k]["n"] for k in ieee) and \
-        results["wrong_port"]["physical"] < results["wrong_port"]["n"]
+    caught = "wrong_port" not in results or results["wrong_port"]["physical"] < results["wrong_port"]["n"]
+    results["verdict_ok"] = all(results["pairs"][k]["physical"] == results["pairs"][k]["n"] for k in ieee) and caught
     return results
 
 

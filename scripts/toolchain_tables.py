@@ -91,6 +91,8 @@ def column_table(summaries, title):
 
 
 def wrong_port_text(results):
+    if "wrong_port" not in results:
+        return "Not run in this matrix.\n"
     s = results["wrong_port"]
     failing = [n for n, v in s["outputs"].items() if not v["physical"]]
     passing = [n for n, v in s["outputs"].items() if v["physical"]]
@@ -112,6 +114,9 @@ def time_table(cells, results):
                 key, c.get("flags"), c["build_wall"], c["build_cpu"], c.get("run_wall", 0), c.get("run_cpu", 0)))
     t = results["time"]
     out.append("")
+    if t["wall"] is None:
+        out.append("Tables remade from the outputs of an earlier run (`--report-only`): no whole-matrix time.")
+        return "\n".join(out)
     out.append("Whole matrix: %.1f min wall, %.1f min CPU (user + sys) on %d cores, load average %.1f at "
                "the end (a shared machine: the wall time is inflated, the CPU time is not)." % (
                    t["wall"] / 60, t["cpu"] / 60, t["cores"], t["load"]))
