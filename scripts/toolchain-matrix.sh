@@ -3,7 +3,7 @@
 # clang++-19 at -O0, -O2, -O3, -O3 -march=native, FMA, -Ofast and x87, cross-validated at the
 # strict and the physical tier, plus a deliberately wrong port; rewrites the tables of
 # docs/toolchains.md. Not part of the default test run: about 25 builds of one program each.
-#   scripts/toolchain-matrix.sh [--work DIR] [--sets O0,O2,O3,O3n,fma,ofast,x87] [--no-docs] [--jobs N]
+#   scripts/toolchain-matrix.sh [--work DIR] [--sets O0,O2,O3,O3n,fma,ofast,x87] [--no-docs] [--jobs N] [--report-only]
 # Needs the packages of scripts/install-deps.sh (clang-19 and flang-19 among them).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)

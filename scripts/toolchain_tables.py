@@ -110,8 +110,8 @@ def time_table(cells, results):
            "|---|---|---:|---:|---:|---:|"]
     for key, c in cells.items():
         if "build_wall" in c:
-            out.append("| %s | `%s` | %.0f | %.0f | %.0f | %.0f |" % (
-                key, c.get("flags"), c["build_wall"], c["build_cpu"], c.get("run_wall", 0), c.get("run_cpu", 0)))
+            out.append("| %s | `%s` | %s |" % (key, c.get("flags"), " | ".join(
+                "-" if c.get(f) is None else "%.0f" % c[f] for f in ("build_wall", "build_cpu", "run_wall", "run_cpu"))))
     t = results["time"]
     out.append("")
     if t["wall"] is None:
