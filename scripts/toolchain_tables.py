@@ -49,7 +49,7 @@ def pair_table(results, flag_sets):
         for key, s in results["pairs"].items():
             if key.split("/")[0] != fs[0]:
                 continue
-            fc, cxx = key.split("/")[1].split("+")
+            fc, cxx = key.split("/")[1].split("+", 1)
             out.append("| %s | %s + %s | %s | %s | %s |" % (
                 fs[1], fc, cxx, *verdicts(s), " | ".join(worst_cells(s))))
     return "\n".join(out)
