@@ -18,6 +18,7 @@ add_executable(microimpact
   paper_figures.cpp
   gnuplot_text.cpp
   cor_figure.cpp
+  case_figure.cpp
   scatter_figure.cpp
   trajectory_figure.cpp
   gnuplot.cpp)
