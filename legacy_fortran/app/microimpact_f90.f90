@@ -200,7 +200,7 @@ contains
 
   subroutine usage()
     integer :: i
-    character(len=*), parameter :: lines(20) = [character(len=86) :: &
+    character(len=*), parameter :: lines(21) = [character(len=86) :: &
       'usage: microimpact_f90 sweep      DECK OUT', &
       '       microimpact_f90 thresholds DECK OUT', &
       '       microimpact_f90 run        DECK V0 OUT [TRACE]', &
