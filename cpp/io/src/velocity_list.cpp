@@ -53,7 +53,7 @@ VelocityList read_velocity_list(const std::string& path) {
     try {
         validate_velocity_count("v0", list.velocities.size());
     } catch (const ParameterError& e) {
-        throw InputError(path + ": " + describe(e, {&fortran_g0, &fortran_es10_3}));
+        throw InputError(path + ": " + describe(e, {&fortran_es24_16e3, &fortran_es10_3}));
     }
     for (std::size_t k = 0; k < list.velocities.size(); ++k) {
         try {
