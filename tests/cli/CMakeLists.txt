@@ -198,19 +198,19 @@ set(invalid_cases
   "v_min_tiny|v_min: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles"
   "v0_tiny|v0: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles"
   # The velocity grids (docs/model.md section 6.1); a list's velocity i is velocities[i] ("." for a bracket).
-  "velocities_descending|velocities.3.: must be greater than the velocity before it \\(got 0\\.20000000000000001 <= 0\\.50000000000000000\\)$"
-  "velocities_repeated|velocities.3.: must be greater than the velocity before it \\(got 0\\.50000000000000000 <= 0\\.50000000000000000\\)$"
+  "velocities_descending|velocities.3.: must be greater than the velocity before it \\(got 2\\.0000000000000001E-001 <= 5\\.0000000000000000E-001\\)$"
+  "velocities_repeated|velocities.3.: must be greater than the velocity before it \\(got 5\\.0000000000000000E-001 <= 5\\.0000000000000000E-001\\)$"
   "velocities_one|velocities: must hold at least 2 velocities \\(got 1\\)$"
-  "velocities_negative|velocities.1.: must be a finite number > 0 \\(got -0\\.50000000000000000\\)$"
-  "velocities_tiny|velocities.1.: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles \\(got 0\\.10000000000000001E-100\\)$"
+  "velocities_negative|velocities.1.: must be a finite number > 0 \\(got -5\\.0000000000000000E-001\\)$"
+  "velocities_tiny|velocities.1.: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles \\(got 1\\.0000000000000001E-101\\)$"
   "velocities_inf|velocities.2.: must be a finite number > 0 \\(got Inf\\)$"
-  "velocities_absurd|velocities.3.: an impact at 1000000\\.0000000000 m/s would overlap by about [0-9.]+E-0[0-9] m > R/2 = 3\\.000E-07 m. the contact model needs h << R$"
+  "velocities_absurd|velocities.3.: an impact at 1\\.0000000000000000E\\+006 m/s would overlap by about [0-9.]+E-0[0-9] m > R/2 = 3\\.000E-07 m. the contact model needs h << R$"
   "velocities_with_v_min|velocities: cannot be given together with v_min: a list is the whole grid$"
   "velocities_with_v_max|velocities: cannot be given together with v_max: a list is the whole grid$"
   "velocities_with_n_points|velocities: cannot be given together with n_points: a list is the whole grid$"
   "velocities_with_grid|velocities: cannot be given together with grid: a list is the whole grid$"
   "grid_unknown|grid: unknown value \"geometric\" \\(expected \"log\" or \"linear\"\\)$"
-  "grid_linear_empty_range|v_max: must be greater than v_min \\(got 1\\.0000000000000000 <= 1\\.0000000000000000\\)$")
+  "grid_linear_empty_range|v_max: must be greater than v_min \\(got 1\\.0000000000000000E\\+000 <= 1\\.0000000000000000E\\+000\\)$")
 foreach(entry IN LISTS invalid_cases)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
