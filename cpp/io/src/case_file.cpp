@@ -47,17 +47,17 @@ void assign(Case& c, std::optional<std::string>& law_text, const CaseSetting& s)
 AdhesionLaw adhesion_law(const std::string& text, const std::string& source) {
     if (text == "tomas") return AdhesionLaw::tomas;
     if (text == "plastic-core") return AdhesionLaw::plastic_core;
-    throw CaseValueError(fmt::format("{}: adhesion_law: unknown value \"{}\" (expected \"tomas\" or \"plastic-core\")",
-                                     source, printable(text)));
+    throw CaseValueError(with_source(
+        source, fmt::format("adhesion_law: unknown value \"{}\" (expected \"tomas\" or \"plastic-core\")", printable(text))));
 }
 
 }  // namespace
 
-Case parse_case(std::string_view text, const std::string& source) {
+Case case_from_settings(std::span<const CaseSetting> settings, const std::string& source) {
     Case c;
     std::optional<std::string> law_text;
     bool substrate_young_set = false, substrate_poisson_set = false;
-    for (const CaseSetting& s : case_settings(text, source)) {
+    for (const CaseSetting& s : settings) {
         assign(c, law_text, s);
         substrate_young_set = substrate_young_set || s.key->name == "substrate_young";
         substrate_poisson_set = substrate_poisson_set || s.key->name == "substrate_poisson";
@@ -72,6 +72,10 @@ Case parse_case(std::string_view text, const std::string& source) {
         throw CaseValueError(message(err, source));
     }
     return c;
+}
+
+Case parse_case(std::string_view text, const std::string& source) {
+    return case_from_settings(case_settings(text, source), source);
 }
 
 std::string read_case_text(const std::string& path) {

@@ -4,8 +4,12 @@
 
 namespace microimpact {
 
+std::string with_source(std::string_view source, std::string_view text) {
+    return source.empty() ? std::string(text) : std::string(source) + ": " + std::string(text);
+}
+
 std::string message(const ParameterError& e, std::string_view source) {
-    return std::string(source) + ": " + e.key + ": " + describe(e, {&fortran_g0, &fortran_es10_3});
+    return with_source(source, e.key + ": " + describe(e, {&fortran_g0, &fortran_es10_3}));
 }
 
 InputError input_error(const ParameterError& e, std::string_view source) { return InputError(message(e, source)); }

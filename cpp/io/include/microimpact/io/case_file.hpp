@@ -2,6 +2,7 @@
 // (cases/*.toml, or any file a user writes the same way); absent keys take their defaults.
 #pragma once
 
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -29,6 +30,15 @@ public:
 // InputError (CaseValueError for a value), or std::logic_error if toml++ reads the text
 // otherwise than the lexer (an internal error).
 Case parse_case(std::string_view text, const std::string& source);
+
+struct CaseSetting;  // case_syntax.hpp: a key of case_keys() with a value of a type it takes
+
+// The case of these settings, validated: each value stored into its key's slot, the second
+// body's `young` and `poisson` taken from the particle where not set, the adhesion law by name,
+// then validate_case. Throws CaseValueError ("SOURCE: KEY: description"; "KEY: description"
+// for an empty source). parse_case is case_settings then this; the Python module's
+// Case(**keys) makes its settings from keywords.
+Case case_from_settings(std::span<const CaseSetting> settings, const std::string& source);
 
 // The text of a case file, at most 1 MiB. Throws InputError (cannot open, is a directory,
 // too large), the message naming the file.

@@ -14,6 +14,9 @@
 
 namespace microimpact {
 
+// "SOURCE: TEXT", or TEXT alone for an empty source (a case made from keywords, not a file).
+std::string with_source(std::string_view source, std::string_view text);
+
 // "SOURCE: KEY: description", e.g. "cases/x.toml: mass: must be a finite number > 0 (got 0.0000000000000000)".
 std::string message(const ParameterError& e, std::string_view source);
 
