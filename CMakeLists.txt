@@ -41,6 +41,7 @@ find_package(Threads REQUIRED)
 pkg_check_modules(TOMLPLUSPLUS REQUIRED IMPORTED_TARGET tomlplusplus)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
+include(cmake/python.cmake)
 
 enable_testing()
 

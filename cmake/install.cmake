@@ -39,3 +39,15 @@ endif()
 file(RELATIVE_PATH MICROIMPACT_PC_TO_PREFIX /_prefix/${CMAKE_INSTALL_LIBDIR}/pkgconfig /_prefix)
 configure_file(${CMAKE_CURRENT_LIST_DIR}/microimpact.pc.in ${CMAKE_CURRENT_BINARY_DIR}/microimpact.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/microimpact.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The Python package (cmake/python.cmake): <prefix>/MICROIMPACT_PYTHON_INSTALL_DIR/microimpact.
+if(MICROIMPACT_WITH_PYTHON)
+  set(_python_package_dir ${MICROIMPACT_PYTHON_INSTALL_DIR}/microimpact)
+  install(TARGETS microimpact_python LIBRARY DESTINATION ${_python_package_dir})
+  install(FILES ${PROJECT_SOURCE_DIR}/cpp/python/microimpact/__init__.py DESTINATION ${_python_package_dir})
+  if(BUILD_SHARED_LIBS AND NOT IS_ABSOLUTE ${MICROIMPACT_PYTHON_INSTALL_DIR})
+    # The module finds the installed shared libraries from where it is.
+    file(RELATIVE_PATH _to_libdir /_prefix/${_python_package_dir} /_prefix/${CMAKE_INSTALL_LIBDIR})
+    set_target_properties(microimpact_python PROPERTIES INSTALL_RPATH "$ORIGIN/${_to_libdir}")
+  endif()
+endif()

@@ -4,8 +4,12 @@
 #   core     microimpact::core     parameters, integrators, report, sweeps, thresholds; + GSL
 #   io       microimpact_io        case files, number text, tables, all-or-nothing files; + toml++, fmt
 #   app      microimpact           the command line, progress, figures and gnuplot; + CLI11
+#            microimpact (Python)  the Python module over core and io (python/); + pybind11
 add_subdirectory(kernels)
 add_subdirectory(core)
 add_subdirectory(io)
 add_subdirectory(app)
 add_subdirectory(tools)
+if(MICROIMPACT_WITH_PYTHON)
+  add_subdirectory(python)
+endif()

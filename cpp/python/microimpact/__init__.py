@@ -1,0 +1,310 @@
+"""microimpact from Python: the normal impact of an adhesive, elastic-plastic micro-particle.
+
+The same core library as the ``microimpact`` program, numbers in and numpy arrays out::
+
+    import microimpact
+    case = microimpact.Case.from_file("cases/cor_pf500_d035.toml")
+    report = case.run(v0=1.0)            # the keys of `microimpact run --json`
+    curve = case.sweep()                 # the columns of `microimpact sweep`, as numpy arrays
+    print(report.cor, curve["cor"].max(), case.thresholds()["yield_velocity"])
+
+Every number is the command line's, bit for bit; every refusal is its message (ValueError or
+TypeError), every warning its warning (``warnings.warn``). SI units throughout. The API is
+described in docs/python.md, the model and every case key in docs/model.md.
+"""
+
+import collections.abc
+import json
+import numbers
+import os
+import sys
+import warnings
+
+import numpy as np
+
+from . import _core
+
+__version__ = _core.__version__
+__all__ = ["Case", "Report", "MicroimpactWarning", "NumericalFailureWarning", "NumericalFailure", "KEYS",
+           "COLUMNS", "TRACE_COLUMNS"]
+
+#: The case keys (docs/model.md section 1.1), in the order of the key table: name -> unit
+#: ("-" for a number without one, "" for a word).
+KEYS = {name: unit for name, unit, _ in _core.KEYS}
+_KEY_KINDS = {name: kind for name, _, kind in _core.KEYS}
+#: The columns of Case.sweep(), those of the CSV of `microimpact sweep` in its order: name -> unit.
+COLUMNS = {name: unit for name, unit in _core.COLUMNS}
+#: The columns of Case.run(trace=True).trace (the trace table of docs/formats.md): name -> unit.
+TRACE_COLUMNS = {"step": "", "t": "s", "h": "m", "v": "m/s", "F": "N", "F_d": "N", "branch": ""}
+_OUTCOMES = np.array(_core.OUTCOMES)
+_BRANCHES = np.array(_core.BRANCHES)
+_MAX_JOBS = 1024  # as the command line's --jobs
+
+
+class MicroimpactWarning(UserWarning):
+    """What the command line prints as ``microimpact: warning: ...`` or ``note: ...``."""
+
+
+class NumericalFailureWarning(MicroimpactWarning):
+    """An impact broke a validity check of docs/model.md section 4.3: it is marked ``failed``
+    and has no COR (the command line writes its outputs and exits with status 3)."""
+
+
+class NumericalFailure(RuntimeError):
+    """A threshold search met a failed impact, so no threshold is given (the command line
+    exits with status 3)."""
+
+
+class Report(dict):
+    """A dict with attribute access: ``report.cor`` is ``report["cor"]``. Case.run gives the
+    keys and values of ``microimpact run --json`` (None for null) and, with trace=True, the
+    trajectory as ``report.trace``; Case.thresholds those of ``microimpact thresholds --json``."""
+
+    trace = None
+
+    def __getattr__(self, name):
+        try:
+            return self[name]
+        except KeyError:
+            raise AttributeError(f"report has no key {name!r}") from None
+
+    def __dir__(self):
+        return list(super().__dir__()) + list(self.keys())
+
+
+def _warn(notices):
+    # stacklevel 3: the line of the user's code that called the Case method.
+    for kind, text in notices:
+        warnings.warn(text, NumericalFailureWarning if kind == "failure" else MicroimpactWarning, stacklevel=3)
+
+
+def _json_numbers(value, integers=()):
+    """The JSON of the command line writes a double without a fraction as 1, which json reads
+    as int: every number is a float again, but for the integer fields named."""
+    if isinstance(value, dict):
+        return {k: v if k in integers and isinstance(v, int) else _json_numbers(v, integers) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_json_numbers(v, integers) for v in value]
+    if isinstance(value, int) and not isinstance(value, bool):
+        return float(value)
+    return value
+
+
+def _from_json(text, integers):
+    report = Report(_json_numbers(json.loads(text), integers))
+    provenance = report.get("provenance")
+    if provenance is not None:
+        if provenance["case"] == "":
+            provenance["case"] = None  # a case made from keywords
+        provenance["inputs"] = {k: int(v) if _KEY_KINDS[k] == "integer" else v for k, v in provenance["inputs"].items()}
+    return report
+
+
+def _check_type(name, value, kind):
+    if kind is int and (isinstance(value, bool) or not isinstance(value, numbers.Integral)):
+        raise TypeError(f"{name}: expected an integer, got {type(value).__name__}")
+    if kind is not int and not isinstance(value, kind):
+        raise TypeError(f"{name}: expected {kind.__name__}, got {type(value).__name__}")
+    return value
+
+
+def _jobs(jobs):
+    jobs = int(_check_type("jobs", jobs, int))
+    if not 0 <= jobs <= _MAX_JOBS:
+        raise ValueError(f"jobs: must be an integer from 0 (all cores) to {_MAX_JOBS} (got {jobs})")
+    return jobs
+
+
+class _Bar:
+    """The command line's progress bar on sys.stderr: LABEL: [####....] done/total."""
+
+    def __init__(self, label):
+        self.label, self.percent, self.drawn = label, None, False
+
+    def __call__(self, done, total):
+        percent = done * 100 // total if total else 100
+        if percent == self.percent and done != total:
+            return
+        self.percent, filled = percent, done * 40 // total if total else 40
+        sys.stderr.write(f"\r{self.label}: [{'#' * filled}{'.' * (40 - filled)}] {done}/{total}")
+        self.drawn = True
+        if done == total:
+            self.finish()
+        sys.stderr.flush()
+
+    def finish(self):
+        if self.drawn:
+            sys.stderr.write("\n")
+            sys.stderr.flush()
+        self.drawn = False
+
+
+def _progress(progress, label):
+    """None: the bar when sys.stderr is a terminal (as the command line); True: the bar on
+    sys.stderr anyway (a notebook shows it); False: none; a callable: called (done, total)."""
+    if progress is None:
+        progress = bool(getattr(sys.stderr, "isatty", lambda: False)())
+    if isinstance(progress, bool):
+        return _Bar(label) if progress else None
+    if callable(progress):
+        return progress
+    raise TypeError(f"progress: expected None, True, False or a callable (done, total), got {type(progress).__name__}")
+
+
+def _velocities(v0):
+    if v0 is None:
+        return None
+    a = np.asarray(v0)
+    if a.dtype.kind not in "iuf":
+        raise TypeError(f"v0: expected a sequence of numbers, got {a.dtype} values")
+    if a.ndim != 1:
+        raise ValueError("v0: a sweep takes a sequence of velocities (one impact: case.run(v0))")
+    return a.astype(np.float64)
+
+
+def _run_with_bar(bar, work):
+    try:
+        return work()
+    finally:
+        if isinstance(bar, _Bar):
+            bar.finish()
+
+
+class Case(collections.abc.Mapping):
+    """A case: the keys of a case file (docs/model.md section 1.1), validated, with its derived
+    constants. ``Case(**keys)`` takes the case-file key names (absent keys take their defaults,
+    None leaves an optional key absent); ``Case.from_file(path)`` reads a case file. Both refuse
+    what the command line refuses, with its words (TypeError for an unknown key or a value of
+    the wrong type, ValueError for a value outside its range). A case is read-only: its keys
+    as attributes (``case.damping``) or as a mapping (``case["damping"]``, ``dict(case)``);
+    ``case.replace(damping=0.2)`` makes another."""
+
+    __slots__ = ("_data", "_values")
+
+    def __init__(self, **keys):
+        self._set(_core.case_from_keys(keys))
+
+    @classmethod
+    def from_file(cls, path):
+        """The case of a case file (``cases/*.toml`` or any file in the language of docs/model.md
+        section 1.3). FileNotFoundError or OSError when it cannot be read."""
+        case = cls.__new__(cls)
+        case._set(_core.case_from_file(os.fspath(path)))
+        return case
+
+    def _set(self, data):
+        object.__setattr__(self, "_data", data)
+        object.__setattr__(self, "_values", data.values())
+        _warn(data.notices())
+
+    def __setattr__(self, name, value):
+        raise AttributeError(f"a Case is read-only: case.replace({name}=...) makes another")
+
+    def __getattr__(self, name):
+        if not name.startswith("_") and name in self._values:
+            return self._values[name]
+        raise AttributeError(f"'Case' object has no attribute {name!r}")
+
+    def __getitem__(self, key):
+        return self._values[key]
+
+    def __iter__(self):
+        return iter(self._values)
+
+    def __len__(self):
+        return len(self._values)
+
+    def __dir__(self):
+        return list(super().__dir__()) + list(self._values)
+
+    def __repr__(self):
+        if self.path is not None:
+            return f"Case.from_file({self.path!r})"
+        return "Case(" + ", ".join(f"{k}={v!r}" for k, v in self.given.items()) + ")"
+
+    @property
+    def path(self):
+        """The case file, as given to from_file; None for a case made from keywords."""
+        return self._data.source or None
+
+    @property
+    def given(self):
+        """The keys given (in the file or as keywords), in their order, with their values."""
+        return self._data.given()
+
+    @property
+    def derived(self):
+        """The derived constants of docs/model.md section 1.2 that every table's header lists:
+        E_star [Pa], k_H [N/m^1.5], h_Y [m], F_Y [N], kappa_p [-], p_vdW [Pa], gamma [J/m^2],
+        s_c [m]; None where undefined (h_Y, F_Y, kappa_p of an elastic case)."""
+        return self._data.derived()
+
+    def replace(self, **changes):
+        """Another case: the keys given here with these changed (None removes a key), read as
+        Case(**keys). Keys not given keep following their defaults (substrate_young the
+        particle's young, ...)."""
+        keys = dict(self.given)
+        keys.update(changes)
+        return Case(**{k: v for k, v in keys.items() if v is not None})
+
+    def check(self):
+        """What ``microimpact check`` checks, without simulating: the pre-run checks of a sweep
+        over the grid and, with a v0 key, of an impact at v0 (ValueError; warnings as warned)."""
+        _warn(_core.check(self._data))
+
+    def run(self, v0=None, integrator="reference", trace=False):
+        """One impact at v0 [m/s] (default: the case's v0 key) with the reference scheme
+        (docs/model.md section 5, the Fortran's to the bit) or the adaptive one (section 8).
+        Returns a Report with the keys and values of ``microimpact run --json`` (None for null)
+        and, with trace=True (reference only), ``report.trace``: a dict of numpy arrays, one
+        entry per step from step 0 (TRACE_COLUMNS). An impact that fails a validity check
+        (docs/model.md section 4.3) has outcome "failed", no COR, and a NumericalFailureWarning."""
+        _check_type("integrator", integrator, str)
+        _check_type("trace", trace, bool)
+        text, trace_arrays, notices = _core.run(self._data, v0, integrator, trace)
+        report = _from_json(text, integers=("steps",))
+        if trace_arrays is not None:
+            trace_arrays["branch"] = _BRANCHES[trace_arrays["branch"]]
+            report.trace = trace_arrays
+        _warn(notices)
+        return report
+
+    def sweep(self, v0=None, jobs=0, progress=None, as_frame=False):
+        """The COR curve: one reference impact per velocity of the case's grid (v_min, v_max,
+        n_points), or of the velocities v0 [m/s] if given, on `jobs` threads (0: all cores;
+        the results do not depend on it). Returns the columns of ``microimpact sweep`` (COLUMNS)
+        as a dict of numpy arrays: float64 (NaN for null), ``outcome`` str, ``yielded`` bool,
+        ``steps`` int64; with as_frame=True a pandas DataFrame of them. Failed impacts are
+        marked (outcome "failed", NaN) with a NumericalFailureWarning. Ctrl-C stops it between
+        impacts (KeyboardInterrupt). progress: see docs/python.md."""
+        jobs = _jobs(jobs)
+        _check_type("as_frame", as_frame, bool)
+        if as_frame:
+            import pandas  # before the work: ImportError at once if pandas is missing
+        bar = _progress(progress, "sweep " + self._label())
+        table, notices = _run_with_bar(bar, lambda: _core.sweep(self._data, _velocities(v0), jobs, bar))
+        table["outcome"] = _OUTCOMES[table["outcome"]]
+        _warn(notices)
+        return pandas.DataFrame(table) if as_frame else table
+
+    def thresholds(self, jobs=0, progress=None):
+        """Every critical sticking velocity and the yield velocity (docs/model.md section 6.2),
+        located by bisection to 1e-6 relative: a Report with the keys of ``microimpact
+        thresholds --json`` (sticking_velocities, yield_velocity, sticking, provenance).
+        NumericalFailure when an impact of the search failed, RuntimeError when one ended
+        unfinished; Ctrl-C stops it between impacts."""
+        jobs = _jobs(jobs)
+        bar = _progress(progress, "thresholds " + self._label())
+        text, notices, error = _run_with_bar(bar, lambda: _core.thresholds(self._data, jobs, bar))
+        _warn(notices)
+        if error is not None:
+            kind, message = error
+            raise (NumericalFailure if kind == "failure" else RuntimeError)(message)
+        return _from_json(text, integers=())
+
+    # Hook for issue 14 (fitting, the scatter of thresholds): Case.fit(...) and
+    # Case.scatter(...) go here once the core has them, over _core.fit / _core.scatter
+    # (cpp/python/module.cpp says how), with the command line's arguments and words.
+
+    def _label(self):
+        return os.path.splitext(os.path.basename(self.path))[0] if self.path else "case"

@@ -1,0 +1,41 @@
+// microimpact._core: the extension module under the Python package microimpact
+// (cpp/python/microimpact/__init__.py, docs/python.md). Thin: it makes cases through io, runs
+// the core's impacts, sweeps and threshold searches without the GIL, and hands back the
+// command line's numbers and words; the package turns them into Python objects, warnings and
+// exceptions.
+//
+// Hook for fitting and the scatter of thresholds (issue 14): when the core has them, add
+// py_fit.cpp and py_scatter.cpp beside py_sweep.cpp, each with a bind_fit / bind_scatter
+// called below, running its work through run_interruptible (interruptible.hpp) like sweep;
+// then Case.fit / Case.scatter in __init__.py (marked there) and docs/python.md.
+#include <pybind11/pybind11.h>
+
+#include "py_bindings.hpp"
+#include "microimpact/io/case_file.hpp"
+#include "microimpact/io/messages.hpp"
+
+#ifndef MICROIMPACT_VERSION
+#define MICROIMPACT_VERSION "unknown"
+#endif
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(_core, m) {
+    m.doc() = "microimpact's core library (use the package microimpact, not this module)";
+    m.attr("__version__") = MICROIMPACT_VERSION;
+    // Safety nets: the bindings turn these into ValueError with the file named; none should
+    // reach Python otherwise, but a ParameterError must never show its plain-number text.
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const microimpact::ParameterError& e) {
+            PyErr_SetString(PyExc_ValueError, microimpact::message(e, "").c_str());
+        } catch (const microimpact::InputError& e) {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+    });
+    microimpact::python::bind_case(m);
+    microimpact::python::bind_run(m);
+    microimpact::python::bind_sweep(m);
+    // bind_fit(m); bind_scatter(m);   (issue 14, see above)
+}

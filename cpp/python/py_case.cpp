@@ -1,0 +1,217 @@
+#include "py_case.hpp"
+
+#include "py_bindings.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <span>
+#include <type_traits>
+#include <variant>
+
+#include "microimpact/core/case_keys.hpp"
+#include "microimpact/io/case_file.hpp"
+#include "microimpact/io/messages.hpp"
+
+namespace microimpact::python {
+namespace {
+
+// The derived constants, default mass note and all: what load_case of the command line does
+// after reading (cpp/app/cli_support.cpp).
+void derive(PyCase& pc) {
+    try {
+        pc.mat = derive_material(pc.c.material);
+    } catch (const ParameterError& e) {
+        pc.refuse(e);
+    }
+    if (const auto note = default_mass_note(pc.c.material)) pc.notices.push_back({Notice::Kind::note, pc.located(*note)});
+}
+
+std::string known_keys() {
+    std::string s;
+    for (const CaseKey& k : case_keys()) s += (s.empty() ? "" : ", ") + std::string(k.name);
+    return s;
+}
+
+[[noreturn]] void type_error(const std::string& text) { throw py::type_error(text); }
+
+std::string type_name(const py::handle& value) { return py::str(py::type::handle_of(value).attr("__name__")); }
+
+bool is_instance(const py::handle& value, const char* abc) {
+    return py::isinstance(value, py::module_::import("numbers").attr(abc));
+}
+
+// A Python value as a case file's value of the type the key takes, in the words of the case
+// file's type errors ("expected a number, got ..."): a real key takes any real number but a
+// bool, an integer key an integral number (not 1e6: int(1e6)), the adhesion law a str.
+CaseValue case_value(const CaseKey& key, const py::handle& value) {
+    const std::string name(key.name);
+    CaseValue v;
+    const bool boolean = PyBool_Check(value.ptr());
+    if (std::holds_alternative<AdhesionLawSlot>(key.slot)) {
+        if (!py::isinstance<py::str>(value))
+            type_error(name + ": expected a string (\"tomas\" or \"plastic-core\"), got " + type_name(value));
+        v.type = ValueType::string;
+        v.text = value.cast<std::string>();
+    } else if (std::holds_alternative<IntegerSlot>(key.slot)) {
+        if (boolean || !is_instance(value, "Integral"))
+            type_error(name + ": expected an integer, got " + type_name(value) +
+                       (is_instance(value, "Real") ? " (write the number as an int: 1000000, or int(1e6))" : ""));
+        int overflow = 0;
+        const long long n = PyLong_AsLongLongAndOverflow(py::int_(py::reinterpret_borrow<py::object>(value)).ptr(), &overflow);
+        if (overflow != 0) value_error(name + ": integer out of the 64-bit range");
+        v.type = ValueType::integer;
+        v.integer = n;
+        v.real = static_cast<double>(n);
+    } else {
+        if (boolean || !is_instance(value, "Real")) type_error(name + ": expected a number, got " + type_name(value));
+        // float() of an int is correctly rounded, as the reader reads an integer's text.
+        v.type = ValueType::real;
+        try {
+            v.real = py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
+        } catch (const py::error_already_set& e) {
+            if (!e.matches(PyExc_OverflowError)) throw;
+            value_error(name + ": beyond the range of a double");
+        }
+    }
+    return v;
+}
+
+bool optional_key(const CaseKey& key) { return std::holds_alternative<OptionalRealSlot>(key.slot); }
+
+// A given value as Python sees it: a real key's value as the float it was read as (an
+// integer's text too, -0 as -0.0).
+py::object python_value(const CaseSetting& s) {
+    const CaseValue& v = s.entry.value;
+    if (v.type == ValueType::string) return py::str(v.text);
+    if (std::holds_alternative<IntegerSlot>(s.key->slot)) return py::int_(v.integer);
+    return py::float_(v.real);
+}
+
+}  // namespace
+
+std::string PyCase::located(std::string_view text) const { return with_source(source, text); }
+
+void PyCase::refuse(const ParameterError& e) const { value_error(message(e, source)); }
+
+void value_error(const std::string& text) { throw py::value_error(text); }
+
+PyCase case_from_file(const std::string& path) {
+    PyCase pc;
+    pc.source = path;
+    std::string text;
+    try {
+        text = read_case_text(path);
+    } catch (const InputError& e) {
+        std::error_code ec;
+        PyErr_SetString(std::filesystem::exists(path, ec) ? PyExc_OSError : PyExc_FileNotFoundError, e.what());
+        throw py::error_already_set();
+    }
+    try {
+        pc.settings = case_settings(text, path);
+        pc.c = case_from_settings(pc.settings, path);
+    } catch (const InputError& e) {
+        value_error(e.what());
+    }
+    derive(pc);
+    return pc;
+}
+
+PyCase case_from_keys(const py::dict& keys) {
+    PyCase pc;
+    for (const auto& [name_object, value] : keys) {
+        const std::string name = py::str(name_object);
+        const CaseKey* key = find_case_key(name);
+        if (!key) type_error(name + ": unknown key (expected one of: " + known_keys() + ")");
+        if (value.is_none()) {
+            if (optional_key(*key)) continue;  // absent, as in a file without the key
+            type_error(name + ": expected a value, got None (only keys that may be absent take None)");
+        }
+        CaseEntry entry;
+        entry.key = name;
+        entry.value = case_value(*key, value);
+        pc.settings.push_back({key, std::move(entry)});
+    }
+    try {
+        pc.c = case_from_settings(pc.settings, pc.source);
+    } catch (const InputError& e) {
+        value_error(e.what());
+    }
+    derive(pc);
+    return pc;
+}
+
+py::dict case_values(const PyCase& pc) {
+    py::dict d;
+    Case& slots = const_cast<Case&>(pc.c);  // the slots are only read
+    for (const CaseKey& key : case_keys()) {
+        d[py::str(std::string(key.name))] = std::visit(
+            [&](auto get) -> py::object {
+                using T = std::remove_cvref_t<decltype(get(slots))>;
+                if constexpr (std::is_same_v<T, double>) return py::float_(get(slots));
+                else if constexpr (std::is_same_v<T, std::optional<double>>)
+                    return get(slots) ? py::object(py::float_(*get(slots))) : py::object(py::none());
+                else if constexpr (std::is_same_v<T, std::int64_t>) return py::int_(get(slots));
+                else {
+                    static_assert(std::is_same_v<T, AdhesionLaw>, "a new kind of key: say how Python sees it");
+                    return py::str(std::string(to_string(get(slots))));
+                }
+            },
+            key.slot);
+    }
+    return d;
+}
+
+py::dict given_values(const PyCase& pc) {
+    py::dict d;
+    for (const CaseSetting& s : pc.settings) d[py::str(std::string(s.key->name))] = python_value(s);
+    return d;
+}
+
+py::dict derived_constants(const PyCase& pc) {
+    const Material& m = pc.mat;
+    // The header of every table (write_material_comments): null where the model leaves it undefined.
+    const auto plastic = [&](double x) { return m.elastic ? py::object(py::none()) : py::object(py::float_(x)); };
+    py::dict d;
+    d["E_star"] = m.E_star;
+    d["k_H"] = m.k_H;
+    d["h_Y"] = plastic(m.h_Y);
+    d["F_Y"] = plastic(m.F_Y);
+    d["kappa_p"] = plastic(m.kappa_p);
+    d["p_vdW"] = m.p_vdW;
+    d["gamma"] = m.gamma;
+    d["s_c"] = m.s_c;
+    return d;
+}
+
+py::list notice_list(const Notices& notices) {
+    py::list l;
+    for (const Notice& n : notices) {
+        const char* kind = n.kind == Notice::Kind::note ? "note" : n.kind == Notice::Kind::warning ? "warning" : "failure";
+        l.append(py::make_tuple(kind, n.text));
+    }
+    return l;
+}
+
+void bind_case(py::module_& m) {
+    py::class_<PyCase>(m, "CaseData", "A validated case (use microimpact.Case)")
+        .def_readonly("source", &PyCase::source)
+        .def("values", &case_values, "every key, None where absent")
+        .def("given", &given_values, "the keys given, in order")
+        .def("derived", &derived_constants, "the derived constants of the tables' header")
+        .def("notices", [](const PyCase& pc) { return notice_list(pc.notices); });
+    m.def("case_from_file", &case_from_file, py::arg("path"));
+    m.def("case_from_keys", &case_from_keys, py::arg("keys"));
+    py::list keys;
+    for (const CaseKey& k : case_keys()) {
+        const char* kind = std::holds_alternative<IntegerSlot>(k.slot) ? "integer"
+                           : std::holds_alternative<AdhesionLawSlot>(k.slot) ? "word"
+                           : optional_key(k)                                   ? "optional real"
+                                                                               : "real";
+        keys.append(py::make_tuple(std::string(k.name), std::string(k.unit), kind));
+    }
+    m.attr("KEYS") = py::tuple(keys);
+}
+
+}  // namespace microimpact::python

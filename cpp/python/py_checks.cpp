@@ -1,0 +1,65 @@
+#include "py_checks.hpp"
+
+#include <string>
+
+#include "microimpact/core/impact_checks.hpp"
+#include "microimpact/core/sweep.hpp"
+#include "microimpact/io/messages.hpp"
+
+namespace microimpact::python {
+namespace {
+
+// As the command line's --jobs: a bound keeps a typo from starting a million threads.
+constexpr long long max_jobs = 1024;
+
+void add_warnings(const PyCase& pc, const std::vector<ImpactWarning>& warnings, Notices& notices) {
+    for (const ImpactWarning& w : warnings) notices.push_back({Notice::Kind::warning, pc.located(warning_text(w))});
+}
+
+}  // namespace
+
+double real_argument(std::string_view name, const py::handle& value) {
+    if (PyBool_Check(value.ptr()) || !py::isinstance(value, py::module_::import("numbers").attr("Real")))
+        throw py::type_error(std::string(name) + ": expected a number, got " +
+                             std::string(py::str(py::type::handle_of(value).attr("__name__"))));
+    return py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
+}
+
+void prepare_impact(const PyCase& pc, double v0, Notices& notices) {
+    try {
+        validate_speed("v0", v0);
+        check_velocity(pc.mat, v0, "v0");
+        check_impact(pc.mat, v0, pc.c.reference);
+    } catch (const ParameterError& e) {
+        pc.refuse(e);
+    }
+    add_warnings(pc, impact_warnings(pc.mat, v0, pc.c.reference), notices);
+}
+
+std::vector<double> prepare_sweep(const PyCase& pc, const std::optional<std::vector<double>>& v0s, Notices& notices) {
+    std::vector<double> velocities = v0s ? *v0s : velocity_grid(pc.c.grid);
+    try {
+        if (v0s) {
+            for (const double v0 : velocities) {
+                validate_speed("v0", v0);
+                check_velocity(pc.mat, v0, "v0");
+            }
+        } else {
+            check_velocity(pc.mat, pc.c.grid.v_max, "v_max");
+        }
+        check_sweep(pc.mat, velocities, pc.c.reference);
+    } catch (const ParameterError& e) {
+        pc.refuse(e);
+    }
+    add_warnings(pc, sweep_warnings(pc.mat, velocities, pc.c.reference), notices);
+    return velocities;
+}
+
+unsigned parse_jobs(long long jobs) {
+    if (jobs < 0 || jobs > max_jobs)
+        value_error("jobs: must be an integer from 0 (all cores) to " + std::to_string(max_jobs) + " (got " +
+                    std::to_string(jobs) + ")");
+    return static_cast<unsigned>(jobs);
+}
+
+}  // namespace microimpact::python

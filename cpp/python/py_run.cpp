@@ -1,0 +1,95 @@
+// Case.run and Case.check: one impact as `microimpact run --json` makes it (cpp/app/cmd_run.cpp),
+// the pre-run checks of `microimpact check` (cmd_check.cpp).
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "py_bindings.hpp"
+#include "py_checks.hpp"
+#include "microimpact/core/integrator.hpp"
+#include "microimpact/io/messages.hpp"
+#include "microimpact/io/tables.hpp"
+
+namespace microimpact::python {
+namespace {
+
+// Every step of a reference impact, kept for numpy (56 bytes a step).
+class TraceRows : public TraceSink {
+public:
+    void record(const TraceRow& row) override { rows.push_back(row); }
+    std::vector<TraceRow> rows;
+};
+
+// The trace table of docs/formats.md as arrays; branch as codes into BRANCHES.
+py::dict trace_arrays(const std::vector<TraceRow>& rows) {
+    py::dict d;
+    d["step"] = column_of<std::int64_t>(rows, [](const TraceRow& r) { return r.step; });
+    d["t"] = column_of<double>(rows, [](const TraceRow& r) { return r.t; });
+    d["h"] = column_of<double>(rows, [](const TraceRow& r) { return r.h; });
+    d["v"] = column_of<double>(rows, [](const TraceRow& r) { return r.v; });
+    d["F"] = column_of<double>(rows, [](const TraceRow& r) { return r.F; });
+    d["F_d"] = column_of<double>(rows, [](const TraceRow& r) { return r.F_d; });
+    d["branch"] = column_of<std::int8_t>(rows, [](const TraceRow& r) { return static_cast<std::int8_t>(r.branch); });
+    return d;
+}
+
+Integrator integrator_argument(const std::string& name) {
+    const std::optional<Integrator> integrator = parse_integrator(name);
+    if (!integrator) value_error("integrator: must be \"reference\" or \"adaptive\" (got \"" + name + "\")");
+    return *integrator;
+}
+
+double impact_velocity(const PyCase& pc, const py::object& v0) {
+    if (!v0.is_none()) return real_argument("v0", v0);
+    if (!pc.c.v0) value_error("v0: not given, and " + (pc.source.empty() ? std::string("the case") : pc.source) +
+                              " has no v0 key");
+    return *pc.c.v0;
+}
+
+// (report JSON, trace arrays or None, notices): the arguments are checked first, as the
+// command line checks its flags before the case.
+py::tuple run(const PyCase& pc, const py::object& v0_argument, const std::string& integrator_name, bool trace) {
+    const Integrator integrator = integrator_argument(integrator_name);
+    if (trace && integrator != Integrator::reference)
+        value_error("trace: only available with integrator=\"reference\" (the trace is of the fixed-step scheme)");
+    const double v0 = impact_velocity(pc, v0_argument);
+    Notices notices;
+    prepare_impact(pc, v0, notices);
+    ImpactReport rep;
+    TraceRows rows;
+    {
+        const py::gil_scoped_release nogil;
+        rep = trace ? simulate_impact(pc.mat, v0, pc.c.reference, &rows)
+                    : simulate_with(integrator, pc.mat, v0, pc.c.reference);
+    }
+    if (rep.outcome == Outcome::unfinished)
+        notices.push_back({Notice::Kind::warning, pc.located(unfinished_text(rep, pc.c.reference.max_steps))});
+    if (rep.outcome == Outcome::failed) notices.push_back({Notice::Kind::failure, pc.located(failure_text(rep))});
+    const Provenance provenance{"run", pc.source, pc.c, to_string(integrator)};
+    return py::make_tuple(report_json(rep, &provenance), trace ? py::object(trace_arrays(rows.rows)) : py::object(py::none()),
+                          notice_list(notices));
+}
+
+// What `microimpact check` checks: a sweep over the grid and, with a v0 key, an impact at it.
+py::list check(const PyCase& pc) {
+    Notices notices;
+    prepare_sweep(pc, std::nullopt, notices);
+    if (pc.c.v0) prepare_impact(pc, *pc.c.v0, notices);
+    return notice_list(notices);
+}
+
+}  // namespace
+
+void bind_run(py::module_& m) {
+    m.def("run", &run, py::arg("case"), py::arg("v0"), py::arg("integrator"), py::arg("trace"));
+    m.def("check", &check, py::arg("case"));
+    py::list branches;
+    for (const Branch b : {Branch::free, Branch::A, Branch::B, Branch::C}) {
+        if (static_cast<std::size_t>(b) != py::len(branches)) throw std::logic_error("Branch codes are not 0, 1, 2, 3");
+        branches.append(std::string(to_string(b)));
+    }
+    m.attr("BRANCHES") = py::tuple(branches);
+}
+
+}  // namespace microimpact::python

@@ -1,0 +1,201 @@
+// Case.sweep and Case.thresholds: the impacts of `microimpact sweep` and `microimpact
+// thresholds` (cpp/app/cmd_sweep.cpp, cmd_thresholds.cpp), each the core's simulate_impact at a
+// velocity, on the core's thread pool, without the GIL and stoppable by Ctrl-C between impacts.
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <mutex>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "interruptible.hpp"
+#include "py_bindings.hpp"
+#include "py_checks.hpp"
+#include "microimpact/core/parallel.hpp"
+#include "microimpact/core/thresholds.hpp"
+#include "microimpact/io/messages.hpp"
+#include "microimpact/io/tables.hpp"
+
+namespace microimpact::python {
+namespace {
+
+// The real columns of the impact table by name; null (and a number that is not finite, which
+// the tables also write as null) is NaN.
+using RealField = std::optional<double> (*)(const ImpactReport&);
+struct RealColumn {
+    std::string_view name;
+    RealField get;
+};
+const RealColumn real_columns[] = {
+    {"v0", [](const ImpactReport& r) -> std::optional<double> { return r.v0; }},
+    {"cor", [](const ImpactReport& r) { return r.cor; }},
+    {"h_U", [](const ImpactReport& r) -> std::optional<double> { return r.hist.h_U; }},
+    {"F_U", [](const ImpactReport& r) -> std::optional<double> { return r.hist.F_U; }},
+    {"F_HA", [](const ImpactReport& r) -> std::optional<double> { return r.hist.F_HA; }},
+    {"h_A", [](const ImpactReport& r) -> std::optional<double> { return r.hist.h_A; }},
+    {"contact_time", [](const ImpactReport& r) { return r.contact_time; }},
+    {"E_in", [](const ImpactReport& r) -> std::optional<double> { return r.E_in; }},
+    {"E_out", [](const ImpactReport& r) { return r.E_out; }},
+    {"W_damping", [](const ImpactReport& r) -> std::optional<double> { return r.W_damping; }},
+    {"W_contact", [](const ImpactReport& r) { return r.W_contact; }},
+    {"W_contact_closed_form", [](const ImpactReport& r) { return r.W_contact_closed_form; }},
+    {"W_plastic", [](const ImpactReport& r) { return r.W_plastic; }},
+    {"W_adhesion", [](const ImpactReport& r) { return r.W_adhesion; }},
+};
+
+double nan_for_null(const std::optional<double>& x) {
+    return x && std::isfinite(*x) ? *x : std::numeric_limits<double>::quiet_NaN();
+}
+
+struct TableColumn {
+    std::string name, unit;
+};
+
+// The columns of the impact table, from its CSV header (write_impact_header): "v0[m/s]" is
+// the column v0 in m/s. So the module has the CSV's columns, in its order, by construction.
+std::vector<TableColumn> impact_table_columns() {
+    std::ostringstream header;
+    write_impact_header(header);
+    std::vector<TableColumn> columns;
+    std::string text = header.str();
+    text.pop_back();  // the newline
+    std::istringstream fields(text);
+    for (std::string field; std::getline(fields, field, ',');) {
+        const std::size_t bracket = field.find('[');
+        if (bracket == std::string::npos) columns.push_back({field, ""});
+        else columns.push_back({field.substr(0, bracket), field.substr(bracket + 1, field.size() - bracket - 2)});
+    }
+    return columns;
+}
+
+py::object table_column(const std::string& name, const std::vector<ImpactReport>& reports) {
+    if (name == "outcome")  // codes into OUTCOMES
+        return column_of<std::int8_t>(reports, [](const ImpactReport& r) { return static_cast<int>(r.outcome); });
+    if (name == "yielded") return column_of<bool>(reports, [](const ImpactReport& r) { return r.hist.yielded; });
+    if (name == "steps") return column_of<std::int64_t>(reports, [](const ImpactReport& r) { return r.steps; });
+    for (const RealColumn& c : real_columns)
+        if (c.name == name)
+            return column_of<double>(reports, [&](const ImpactReport& r) { return nan_for_null(c.get(r)); });
+    throw std::logic_error("the impact table has a column the Python module does not know: " + name);
+}
+
+py::dict table_arrays(const std::vector<ImpactReport>& reports) {
+    py::dict d;
+    for (const TableColumn& c : impact_table_columns()) d[py::str(c.name)] = table_column(c.name, reports);
+    return d;
+}
+
+// What the command line says after a sweep (sweep_with_progress): unfinished and failed impacts.
+struct Tally {
+    std::size_t unfinished = 0, failed = 0;
+    std::optional<ImpactReport> first_failed;  // in grid order
+};
+
+Tally tally(const std::vector<ImpactReport>& reports) {
+    Tally t;
+    for (const ImpactReport& r : reports) {
+        if (r.outcome == Outcome::unfinished) ++t.unfinished;
+        if (r.outcome == Outcome::failed && t.failed++ == 0) t.first_failed = r;
+    }
+    return t;
+}
+
+void tally_notices(const PyCase& pc, const Tally& t, std::size_t points, Notices& notices) {
+    if (t.unfinished > 0)
+        notices.push_back({Notice::Kind::warning, pc.located(fmt::format("{} of {} impacts unfinished within max_steps = {}",
+                                                                         t.unfinished, points, pc.c.reference.max_steps))});
+    if (t.first_failed)
+        notices.push_back({Notice::Kind::failure,
+                           pc.located(fmt::format("{} of {} impacts failed (outcome failed, no COR); the first: {}",
+                                                  t.failed, points, failure_text(*t.first_failed)))});
+}
+
+// One reference impact per velocity, each in its own slot: no new one starts once stopped.
+std::vector<ImpactReport> impacts(const PyCase& pc, const std::vector<double>& v0s, unsigned jobs, WorkState& state) {
+    std::vector<ImpactReport> reports(v0s.size());
+    parallel_for(v0s.size(), jobs, [&](std::size_t i) {
+        if (state.stop) return;
+        reports[i] = simulate_impact(pc.mat, v0s[i], pc.c.reference);
+        ++state.done;
+    });
+    if (state.stop) throw Stopped();
+    return reports;
+}
+
+std::optional<std::vector<double>> velocities_argument(const py::object& v0) {
+    if (v0.is_none()) return std::nullopt;
+    const auto a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(v0);
+    if (!a || a.ndim() != 1) value_error("v0: must be a sequence of velocities (a 1-D array of numbers)");
+    return std::vector<double>(a.data(), a.data() + a.size());
+}
+
+// (table arrays, notices).
+py::tuple sweep(const PyCase& pc, const py::object& v0, long long jobs_argument, const py::object& progress) {
+    const unsigned jobs = parse_jobs(jobs_argument);
+    Notices notices;
+    const std::vector<double> v0s = prepare_sweep(pc, velocities_argument(v0), notices);
+    std::vector<ImpactReport> reports;
+    run_interruptible([&](WorkState& state) { reports = impacts(pc, v0s, jobs, state); }, v0s.size(), progress);
+    tally_notices(pc, tally(reports), reports.size(), notices);
+    return py::make_tuple(table_arrays(reports), notice_list(notices));
+}
+
+// (thresholds JSON or None, notices, None or (kind, text) of the error that stopped the search:
+// "failure" where the command line exits 3, "unfinished" where it exits 1).
+py::tuple thresholds(const PyCase& pc, long long jobs_argument, const py::object& progress) {
+    const unsigned jobs = parse_jobs(jobs_argument);
+    Notices notices;
+    const std::vector<double> v0s = prepare_sweep(pc, std::nullopt, notices);
+    Tally t;
+    Thresholds th;
+    std::optional<ImpactReport> stopped_search;
+    run_interruptible(
+        [&](WorkState& state) {
+            const std::vector<ImpactReport> reports = impacts(pc, v0s, jobs, state);
+            t = tally(reports);
+            if (t.first_failed) return;  // a threshold never rests on a failed impact
+            const ImpactFunction impact = [&](double v) {
+                if (state.stop) throw Stopped();
+                return simulate_impact(pc.mat, v, pc.c.reference);
+            };
+            try {
+                th = find_thresholds(pc.mat, impact, grid_points(reports));
+            } catch (const ThresholdSearchError& e) {
+                stopped_search = e.impact;
+            }
+        },
+        v0s.size(), progress);
+    tally_notices(pc, t, v0s.size(), notices);
+    py::object error = py::none();
+    if (t.first_failed) error = py::make_tuple("failure", pc.located(failure_text(*t.first_failed)));
+    else if (stopped_search && stopped_search->outcome == Outcome::failed)
+        error = py::make_tuple("failure", pc.located("threshold search: " + failure_text(*stopped_search)));
+    else if (stopped_search)
+        error = py::make_tuple("unfinished", pc.located("threshold search: " +
+                                                        unfinished_text(*stopped_search, pc.c.reference.max_steps)));
+    if (!error.is_none()) return py::make_tuple(py::none(), notice_list(notices), error);
+    const Provenance provenance{"thresholds", pc.source, pc.c};
+    return py::make_tuple(thresholds_json(th, &provenance), notice_list(notices), py::none());
+}
+
+}  // namespace
+
+void bind_sweep(py::module_& m) {
+    m.def("sweep", &sweep, py::arg("case"), py::arg("v0"), py::arg("jobs"), py::arg("progress"));
+    m.def("thresholds", &thresholds, py::arg("case"), py::arg("jobs"), py::arg("progress"));
+    py::list columns, outcomes;
+    for (const TableColumn& c : impact_table_columns()) columns.append(py::make_tuple(c.name, c.unit));
+    m.attr("COLUMNS") = py::tuple(columns);
+    for (const Outcome o : {Outcome::rebound, Outcome::stick, Outcome::unfinished, Outcome::failed}) {
+        if (static_cast<std::size_t>(o) != py::len(outcomes)) throw std::logic_error("Outcome codes are not 0, 1, 2, 3");
+        outcomes.append(std::string(to_string(o)));
+    }
+    m.attr("OUTCOMES") = py::tuple(outcomes);
+}
+
+}  // namespace microimpact::python
