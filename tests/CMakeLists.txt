@@ -11,7 +11,9 @@
 #   figures  the committed figure numbers are current
 #   install    cmake --install, then an external project builds and runs against it
 #   structure  the layers point down only; functions and files fit on a screen
-foreach(dir fortran compare unit cli xval validity figures install structure guards files)
+#   python     the Python module (tests/python/, pytest): the command line's numbers bit for bit,
+#              its words in exceptions and warnings, numpy types, threads, Ctrl-C, the example
+foreach(dir fortran compare unit cli xval validity figures install structure guards files python)
   if(dir STREQUAL "fortran" AND NOT MICROIMPACT_WITH_FORTRAN)
     continue()
   endif()

@@ -1,8 +1,10 @@
 # The install test (label install): `cmake --install` into a temporary prefix, then a small
 # external project built against it twice, with find_package(microimpact CONFIG) and with
 # pkg-config, and both programs must print what `microimpact run` says of the same impact.
+# With -DPYTHON=<interpreter> -DPYTHON_DIR=<MICROIMPACT_PYTHON_INSTALL_DIR> also the Python
+# package: imported from the prefix alone, it must give the installed program's report.
 #   cmake -DBUILD=<build dir> -DWORK=<scratch dir> -DSOURCE=<tests/install> -DMI=<microimpact>
-#         -DCASE=<a case with p_f = 500 MPa> -P run_install_test.cmake
+#         -DCASE=<a case with p_f = 500 MPa> [-DPYTHON=... -DPYTHON_DIR=...] -P run_install_test.cmake
 file(REMOVE_RECURSE ${WORK})
 set(prefix ${WORK}/prefix)
 
@@ -75,3 +77,21 @@ foreach(out IN ITEMS "${cmake_output}" "${pc_output}")
   endif()
 endforeach()
 message(STATUS "installed library and program agree: ${outcome}, COR ${cor}, ${steps} steps")
+
+if(PYTHON)
+  if(IS_ABSOLUTE "${PYTHON_DIR}")
+    message(STATUS "the Python package goes to ${PYTHON_DIR}, outside the prefix: not tested here")
+    return()
+  endif()
+  set(site ${prefix}/${PYTHON_DIR})
+  foreach(f __init__.py)
+    if(NOT EXISTS ${site}/microimpact/${f})
+      message(FATAL_ERROR "not installed: ${PYTHON_DIR}/microimpact/${f}")
+    endif()
+  endforeach()
+  file(WRITE ${WORK}/expected.json "${run_output}")
+  # From the scratch folder, with the prefix alone on the path (no user site, no build tree).
+  run(${CMAKE_COMMAND} -E chdir ${WORK} ${CMAKE_COMMAND} -E env PYTHONPATH=${site} PYTHONDONTWRITEBYTECODE=1
+      ${PYTHON} -s ${SOURCE}/python_consumer.py ${CASE} ${WORK}/expected.json ${site})
+  message(STATUS "installed Python package: ${run_output}")
+endif()

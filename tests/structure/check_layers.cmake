@@ -31,6 +31,15 @@ check("cpp/core/*" "#include[ \t]*\"microimpact/io/" "core must not use io")
 check("cpp/core/*" "#include[ \t]*${io_headers}" "no I/O, streams or processes in the core")
 check("cpp/core/*" "#include[ \t]*${io_libraries}" "no fmt, toml++ or CLI11 in the core")
 check("cpp/io/*" "#include[ \t]*(<CLI/|\"(cli_support|commands|progress|gnuplot)\\.hpp\")" "io must not use the app")
+# The Python module (cpp/python) is an app beside the command line: only it includes pybind11
+# or Python, and it does not build on the command line's own files.
+set(python_headers "<(pybind11/|Python\\.h)")
+foreach(layer kernels core io app)
+  check("cpp/${layer}/*" "#include[ \t]*${python_headers}" "only cpp/python binds to Python")
+endforeach()
+check("cpp/python/*"
+      "#include[ \t]*(<CLI/|\"(\\.\\./app/|cli_support|commands|progress|gnuplot|trace_output|paper_|reproduce|figure_))"
+      "the Python module uses core and io, not the command line's files")
 # Fortran: kernels use no other layer; core no io; neither reads or writes anything.
 check("legacy_fortran/kernels/*.f90" "^[ \t]*use[ \t]+(case_data|impact|sweep|case_input|messages|report_io|output_files)"
       "kernels use no other layer")
@@ -41,4 +50,5 @@ check("legacy_fortran/core/*.f90" "^[ \t]*(write|read|open|close|print)[ \t]*[(*
 if(failures)
   message(FATAL_ERROR "layering broken:${failures}")
 endif()
-message(STATUS "layers: kernels use only the standard library, core no I/O, io not the app, in both languages")
+message(STATUS "layers: kernels use only the standard library, core no I/O, io not the app, in both languages; "
+               "only cpp/python binds to Python")

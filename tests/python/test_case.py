@@ -1,0 +1,170 @@
+"""Cases: read from files and made from keywords through the one key table, refused with the
+command line's words, readable as attributes and as a mapping."""
+import subprocess
+import warnings
+
+import numpy as np
+import pytest
+
+import microimpact
+from conftest import CASES, CLI, SOURCE, cli, cli_lines, same_value
+
+ALL_CASE_FILES = sorted(SOURCE.glob("cases/**/*.toml")) + sorted(SOURCE.glob("tests/**/*.toml"))
+
+
+def header_values(comments, prefix):
+    """`# PREFIX NAME[UNIT] = VALUE` lines of a table header: NAME -> text."""
+    out = {}
+    for line in comments:
+        if line.startswith(prefix) and " = " in line:
+            name, value = line[len(prefix):].split(" = ", 1)
+            out[name.split("[", 1)[0]] = value
+    return out
+
+
+def header_number(text):
+    return None if text in ("null", "") else float(text)
+
+
+@pytest.mark.parametrize("path", sorted(CASES.glob("**/*.toml")), ids=lambda p: p.stem)
+def test_every_key_and_constant_as_the_command_line_reads_it(path, scratch):
+    out = scratch / "report.csv"
+    cli("run", path, "--v0", "1", "--out", out)
+    comments = out.read_text().splitlines()
+    inputs = header_values(comments, "# input: ")
+    case = microimpact.Case.from_file(path)
+    assert list(case) == list(inputs) == list(microimpact.KEYS)
+    for key, text in inputs.items():
+        if microimpact._KEY_KINDS[key] == "word":
+            assert case[key] == text
+        elif microimpact._KEY_KINDS[key] == "integer":
+            assert case[key] == int(text) and type(case[key]) is int
+        else:
+            assert same_value(case[key], header_number(text)) or (case[key] is None and text == "null"), key
+    derived = header_values(comments, "# ")
+    for name, value in case.derived.items():
+        expected = header_number(derived[name])
+        assert (value is None and expected is None) or same_value(value, expected), name
+
+
+@pytest.mark.parametrize("path", sorted(CASES.glob("**/*.toml")), ids=lambda p: p.stem)
+def test_keywords_make_the_same_case_as_the_file(path):
+    from_file = microimpact.Case.from_file(path)
+    from_keys = microimpact.Case(**from_file.given)
+    assert all(same_value(from_file[k], from_keys[k]) or from_file[k] == from_keys[k] for k in microimpact.KEYS)
+    assert from_keys.path is None and from_file.path == str(path)
+
+
+def test_keys_as_attributes_and_as_a_mapping():
+    case = microimpact.Case(damping=0.35, yield_strength=500e6)
+    assert case.damping == case["damping"] == 0.35
+    assert case.yield_strength == 5e8 and case.mass is None and case.adhesion_law == "tomas"
+    assert dict(case)["n_points"] == 120 and len(case) == len(microimpact.KEYS) and "radius" in case
+    assert case.given == {"damping": 0.35, "yield_strength": 5e8}
+    assert repr(case) == "Case(damping=0.35, yield_strength=500000000.0)"
+    with pytest.raises(AttributeError, match="has no attribute 'dampin'"):
+        case.dampin
+    with pytest.raises(AttributeError, match="read-only"):
+        case.damping = 0.1
+    assert microimpact.Case().given == {}
+
+
+def test_the_substrate_follows_the_particle_unless_given():
+    assert microimpact.Case(young=1e9, poisson=0.3).substrate_young == 1e9
+    assert microimpact.Case(young=1e9, poisson=0.3).substrate_poisson == 0.3
+    case = microimpact.Case(young=1e9, substrate_young=2e9)
+    assert case.substrate_young == 2e9
+    assert case.replace(young=3e9).substrate_young == 2e9
+    assert case.replace(substrate_young=None).substrate_young == 1e9
+    assert microimpact.Case(young=1e9).replace(young=4e9).substrate_young == 4e9
+
+
+def test_python_numbers_of_the_right_kind_are_taken():
+    case = microimpact.Case(radius=np.float64(1e-6), mass=np.float32(0.5) * 1e-14, n_points=np.int64(7),
+                            young=100_000_000_000, v0=1)
+    assert type(case.young) is float and case.young == 1e11 and case.n_points == 7 and case.v0 == 1.0
+    assert case.mass == float(np.float32(0.5) * 1e-14)
+
+
+@pytest.mark.parametrize("keys, message", [
+    ({"radius_um": 0.6}, r"^radius_um: unknown key \(expected one of: radius, mass, density, "),
+    ({"Radius": 0.6}, r"^Radius: unknown key"),
+    ({"radius": "1e-6"}, r"^radius: expected a number, got str$"),
+    ({"damping": True}, r"^damping: expected a number, got bool$"),
+    ({"n_points": 12.0}, r"^n_points: expected an integer, got float \(write the number as an int"),
+    ({"max_steps": 1e9}, r"^max_steps: expected an integer, got float"),
+    ({"n_points": True}, r"^n_points: expected an integer, got bool"),
+    ({"adhesion_law": 1}, r'^adhesion_law: expected a string \("tomas" or "plastic-core"\), got int$'),
+    ({"radius": None}, r"^radius: expected a value, got None"),
+    ({"radius": [1e-6]}, r"^radius: expected a number, got list$"),
+])
+def test_unknown_keys_and_wrong_types_are_type_errors_naming_the_key(keys, message):
+    with pytest.raises(TypeError, match=message):
+        microimpact.Case(**keys)
+
+
+# Values the reader refuses: the same message from a file and from keywords (after "FILE: ").
+BAD_VALUES = [
+    "radius = -1e-6", "radius = 1", "poisson = 0.5", "substrate_poisson = -1", "mass = 0",
+    "yield_strength = 6e7", 'adhesion_law = "johnson"', "tail_eps = 0", "tail_eps = 2",
+    "n_points = 1", "n_hertz = 49", "damping = 2.5", "mass = 1e-320", "v_min = 1\nv_max = 0.5",
+    "mass = 1e-15\ndensity = 2000", "density2 = 2000", "adhesion_force = 1", "v0 = -1", "v0 = nan",
+    "young = inf", "n_points = 1000001", "hamaker = 1e-16",
+]
+
+
+def keywords(text):
+    out = {}
+    for line in text.splitlines():
+        key, value = (part.strip() for part in line.split("=", 1))
+        out[key] = value.strip('"') if value.startswith('"') else (int(value) if value.lstrip("-").isdigit()
+                                                                  else float(value))
+    return out
+
+
+@pytest.mark.parametrize("text", BAD_VALUES, ids=lambda t: t.replace("\n", ";"))
+def test_value_errors_have_the_command_lines_words(text, scratch):
+    path = scratch / "bad.toml"
+    path.write_text(text + "\n")
+    [message] = cli_lines(cli("check", path, expect=2).stderr, "error")
+    with pytest.raises(ValueError) as from_file:
+        microimpact.Case.from_file(path)
+    assert str(from_file.value) == message
+    with pytest.raises(ValueError) as from_keys:
+        microimpact.Case(**keywords(text))
+    assert f"{path}: {from_keys.value}" == message
+
+
+@pytest.mark.parametrize("path", ALL_CASE_FILES, ids=lambda p: str(p.relative_to(SOURCE)))
+def test_every_case_file_gets_the_verdict_of_microimpact_check(path):
+    done = subprocess.run([CLI, "check", str(path)], capture_output=True, text=True)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            microimpact.Case.from_file(path).check()
+            verdict, message = 0, None
+        except (ValueError, OSError) as e:
+            verdict, message = 2, str(e)
+    assert verdict == done.returncode, done.stderr
+    if verdict == 2:
+        assert [message] == cli_lines(done.stderr, "error")
+    said = [str(w.message) for w in caught if issubclass(w.category, microimpact.MicroimpactWarning)]
+    assert said == cli_lines(done.stderr, "note") + cli_lines(done.stderr, "warning")
+
+
+def test_files_that_cannot_be_read(scratch):
+    missing = scratch / "missing.toml"
+    with pytest.raises(FileNotFoundError, match=f"^{missing}: cannot open: No such file or directory$"):
+        microimpact.Case.from_file(missing)
+    with pytest.raises(OSError, match=f"^{scratch}: cannot open: is a directory$"):
+        microimpact.Case.from_file(scratch)
+    with pytest.raises(TypeError):
+        microimpact.Case.from_file(42)
+
+
+def test_the_default_mass_note_is_a_warning():
+    with pytest.warns(microimpact.MicroimpactWarning, match=r"^mass: not given, so the default 0\.18000000000000001E-14 kg is used"):
+        microimpact.Case(radius=1e-6)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        microimpact.Case(radius=1e-6, density=2000.0)
