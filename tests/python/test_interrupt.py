@@ -1,7 +1,6 @@
 """Ctrl-C: SIGINT to a Python process in the middle of a long sweep or threshold search raises
-KeyboardInterrupt once the impacts under way have finished; no new impact starts, and the
-module goes on working."""
-import os
+KeyboardInterrupt once the impacts under way have finished; the work does not run on to its
+end, and the module goes on working."""
 import signal
 import subprocess
 import sys
@@ -11,50 +10,66 @@ import pytest
 
 from conftest import CASES
 
-# A long sweep: the paper's curve on a grid ten times as fine.
-CHILD = textwrap.dedent("""
+POINTS = 12000  # the paper's curve on a grid a hundred times as fine: seconds of work
+CHILD = textwrap.dedent(f"""
     import sys
+    import threading
+    import time
     import microimpact
 
-    case = microimpact.Case.from_file(sys.argv[1]).replace(n_points=12000)
-    seen = []
+    what, callback, mode = sys.argv[2:5]
+    case = microimpact.Case.from_file(sys.argv[1]).replace(n_points={POINTS})
+    seen = {{}}
+    if callback == "python":   # Python code runs in the callback, where the signal shows too
+        def progress(done, total):
+            seen[done] = total
+    else:                       # no Python code runs in it: only the module's own check sees the signal
+        progress = seen.__setitem__
 
-    def progress(done, total):
-        seen.append(done)
-        if len(seen) == 2:            # running: the parent may interrupt now
-            print("running", flush=True)
+    def announce():             # another thread: Python runs signal handlers on the main thread only
+        while not seen:
+            time.sleep(0.01)
+        print("running", flush=True)
 
+    threading.Thread(target=announce, daemon=True).start()
     try:
-        getattr(case, sys.argv[2])(jobs=2, progress=progress)
-        print("finished")
+        getattr(case, what)(jobs=2, progress=progress)
+        print("finished after", max(seen), flush=True)
     except KeyboardInterrupt:
-        print("interrupted after", seen[-1], "of 12000 impacts", flush=True)
-        if sys.argv[3] == "uncaught":
+        print("interrupted after", max(seen), flush=True)
+        if mode == "uncaught":
             raise
         small = microimpact.Case(v_min=0.1, v_max=1.0, n_points=5).sweep()
         print("then a sweep of", len(small["cor"]), "impacts")
 """)
 
 
-def interrupt(what, mode):
-    child = subprocess.Popen([sys.executable, "-c", CHILD, str(CASES / "cor_pf500_d035.toml"), what, mode],
-                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=os.environ)
-    assert child.stdout.readline() == "running\n"
+def interrupt(what, callback, mode):
+    """Start the child, send SIGINT once its work is running; its exit status and lines."""
+    child = subprocess.Popen([sys.executable, "-c", CHILD, str(CASES / "cor_pf500_d035.toml"), what, callback, mode],
+                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    first = child.stdout.readline()
+    assert first == "running\n", first + child.stderr.read()
     child.send_signal(signal.SIGINT)
     out, err = child.communicate(timeout=600)
-    return child.returncode, out, err
+    return child.returncode, out.splitlines(), err
+
+
+def assert_stopped_before_the_end(lines):
+    assert lines[0].startswith("interrupted after "), f"not interrupted: {lines}"
+    assert int(lines[0].split()[2]) < POINTS, f"the work ran to its end: {lines}"
 
 
 @pytest.mark.parametrize("what", ["sweep", "thresholds"])
-def test_ctrl_c_stops_the_work_and_the_module_goes_on(what):
-    rc, out, err = interrupt(what, "caught")
+@pytest.mark.parametrize("callback", ["c", "python"])
+def test_ctrl_c_stops_the_work_and_the_module_goes_on(what, callback):
+    rc, lines, err = interrupt(what, callback, "caught")
     assert rc == 0, err
-    lines = out.splitlines()
-    assert lines[0].startswith("interrupted after ") and "finished" not in out, out
-    assert int(lines[0].split()[2]) < 12000
-    assert lines[1] == "then a sweep of 5 impacts"
+    assert_stopped_before_the_end(lines)
+    assert lines[-1] == "then a sweep of 5 impacts"
 
 
 def test_an_uncaught_ctrl_c_ends_python_as_ctrl_c_does():
-    rc, out, err = interrupt("sweep", "uncaught")
-    assert rc == -signal.SIGINT and "KeyboardInterrupt" in err, (rc, out, err)
+    rc, lines, err = interrupt("sweep", "c", "uncaught")
+    assert rc == -signal.SIGINT and "KeyboardInterrupt" in err, (rc, lines, err)
+    assert_stopped_before_the_end(lines)

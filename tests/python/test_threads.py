@@ -1,6 +1,9 @@
 """Python threads: sweeps and impacts release the GIL, run at the same time, and give the same
 numbers as one at a time."""
 import threading
+import time
+
+import pytest
 
 import microimpact
 from conftest import COR_CASES
@@ -36,11 +39,37 @@ def test_two_threads_sweeping_at_once_give_the_serial_results():
     together, events = run_in_threads(lambda i, progress: cases[i].sweep(jobs=1, progress=progress))
     for alone, parallel in zip(serial, together):
         assert all(alone[k].tobytes() == parallel[k].tobytes() for k in alone)
-    # Each sweep reports its progress while it runs (a few times a second). Had a sweep held
-    # the GIL, the other thread could not have started its own before the first ended, and
-    # the events would come in two blocks; with the GIL released they interleave.
-    first_of_1, last_of_0 = events.index(1), len(events) - 1 - events[::-1].index(0)
-    assert first_of_1 < last_of_0, events
+    assert set(events) == {0, 1}
+
+
+@pytest.mark.filterwarnings("ignore::microimpact.MicroimpactWarning")
+@pytest.mark.parametrize("work", ["sweep", "thresholds", "run"])
+def test_python_threads_run_while_the_module_works(work):
+    """Another Python thread keeps running during a sweep, a threshold search and one long
+    impact: the GIL is released. (Were it held, the other thread, waking every 10 ms, could not
+    take it back before the call returned, and would tick at most once during it.)"""
+    fine = microimpact.Case.from_file(CURVES[0]).replace(n_points=1000)  # about a second of work each
+    calls = {"sweep": lambda: fine.sweep(jobs=1, progress=False),
+             "thresholds": lambda: fine.thresholds(jobs=1, progress=False),
+             "run": lambda: fine.replace(n_hertz=5_000_000).run(1.0)}
+    ticks, done = [], threading.Event()
+
+    def tick():
+        while not done.is_set():
+            ticks.append(1)
+            time.sleep(0.01)
+
+    ticker = threading.Thread(target=tick)
+    ticker.start()
+    try:
+        time.sleep(0.05)
+        before = len(ticks)
+        calls[work]()
+        during = len(ticks) - before
+    finally:
+        done.set()
+        ticker.join()
+    assert during >= 5, f"the other thread ticked {during} times during the call"
 
 
 def test_the_same_case_in_two_threads():
