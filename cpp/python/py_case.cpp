@@ -118,8 +118,9 @@ PyCase case_from_file(const std::string& path) {
     return pc;
 }
 
-PyCase case_from_keys(const py::dict& keys) {
+PyCase case_from_keys(const py::dict& keys, const std::string& source) {
     PyCase pc;
+    pc.source = source;
     for (const auto& [name_object, value] : keys) {
         const std::string name = py::str(name_object);
         const CaseKey* key = find_case_key(name);
@@ -202,7 +203,7 @@ void bind_case(py::module_& m) {
         .def("derived", &derived_constants, "the derived constants of the tables' header")
         .def("notices", [](const PyCase& pc) { return notice_list(pc.notices); });
     m.def("case_from_file", &case_from_file, py::arg("path"));
-    m.def("case_from_keys", &case_from_keys, py::arg("keys"));
+    m.def("case_from_keys", &case_from_keys, py::arg("keys"), py::arg("source") = "");
     py::list keys;
     for (const CaseKey& k : case_keys()) {
         const char* kind = std::holds_alternative<IntegerSlot>(k.slot) ? "integer"

@@ -47,8 +47,9 @@ struct PyCase {
 // the file cannot be read, ValueError for anything the reader refuses).
 PyCase case_from_file(const std::string& path);
 // Case(**keys): keys of case_keys() with Python values of the types they take (TypeError
-// naming the key otherwise), then the reader's rules (ValueError with its words).
-PyCase case_from_keys(const py::dict& keys);
+// naming the key otherwise), then the reader's rules (ValueError with its words). `source`
+// names the file the keys were read from, for a case unpickled (empty: keywords).
+PyCase case_from_keys(const py::dict& keys, const std::string& source);
 
 // Every key (None where absent), the keys given, the derived constants of the tables' header.
 py::dict case_values(const PyCase& pc);

@@ -69,6 +69,16 @@ def test_keys_as_attributes_and_as_a_mapping():
     assert microimpact.Case().given == {}
 
 
+def test_a_case_pickles_and_copies_with_its_file(scratch):
+    import copy
+    import pickle
+    case = microimpact.Case.from_file(CASES / "cor_pf500_d035.toml")
+    for again in (pickle.loads(pickle.dumps(case)), copy.deepcopy(case)):
+        assert again == case and again.path == case.path and again.given == case.given
+    keywords = microimpact.Case(damping=0.2)
+    assert pickle.loads(pickle.dumps(keywords)).path is None
+
+
 def test_the_substrate_follows_the_particle_unless_given():
     assert microimpact.Case(young=1e9, poisson=0.3).substrate_young == 1e9
     assert microimpact.Case(young=1e9, poisson=0.3).substrate_poisson == 0.3

@@ -170,6 +170,12 @@ def _run_with_bar(bar, work):
             bar.finish()
 
 
+def _restore_case(given, source):
+    case = Case.__new__(Case)
+    case._set(_core.case_from_keys(given, source))
+    return case
+
+
 class Case(collections.abc.Mapping):
     """A case: the keys of a case file (docs/model.md section 1.1), validated, with its derived
     constants. ``Case(**keys)`` takes the case-file key names (absent keys take their defaults,
@@ -191,6 +197,10 @@ class Case(collections.abc.Mapping):
         case = cls.__new__(cls)
         case._set(_core.case_from_file(os.fspath(path)))
         return case
+
+    def __reduce__(self):
+        # pickle, copy, multiprocessing: the keys given and the file they came from.
+        return _restore_case, (self.given, self.path or "")
 
     def _set(self, data):
         object.__setattr__(self, "_data", data)
