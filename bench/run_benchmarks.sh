@@ -4,7 +4,8 @@
 #     p_f = 500 MPa (Google Benchmark, reference scheme and adaptive mode);
 #  2. the wall time of the whole `microimpact reproduce` (with and without figures);
 #  3. the C++ reference scheme against the Fortran reference on the same sweep, serial, as a
-#     ratio of wall times (best of 5), and the C++ sweep on all cores.
+#     ratio of wall times (best of 5), and the C++ sweep on all cores;
+#  4. the same sweep through the Python module (Case.sweep), serial, against the program.
 #   bench/run_benchmarks.sh [BUILD_DIR]     (default: build/)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -57,4 +58,20 @@ if [[ -x $bin/microimpact_f90 ]]; then
   "$bin/microimpact-compare" --quiet "$work/long.csv" "$work/long_par.csv" | tail -1
 else
   echo "no Fortran build: ratio not measured"
+fi
+
+echo
+echo "## 4. The Python module, the same sweep (Case.sweep, serial)"
+python=$(sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' "$build/CMakeCache.txt")
+if [[ -f $build/python/microimpact/__init__.py && -n $python ]]; then
+  sweep_py='import sys, microimpact; microimpact.Case.from_file(sys.argv[1]).sweep(jobs=1, progress=False)'
+  ti=$(best_of 5 env PYTHONPATH="$build/python" "$python" -W ignore -c 'import microimpact')
+  ts=$(best_of 5 env PYTHONPATH="$build/python" "$python" -W ignore -c "$sweep_py" "$work/long.toml")
+  tc=$(best_of 5 "$bin/microimpact" sweep "$work/long.toml" --jobs 1 --out "$work/long.csv")
+  echo "python -c 'import microimpact':       $ti s"
+  echo "the import and Case.sweep (serial):  $ts s"
+  echo "microimpact sweep --jobs 1:          $tc s"
+  echo "(sweep - import)/program ratio:      $(awk -v s="$ts" -v i="$ti" -v c="$tc" 'BEGIN { printf "%.3f", (s - i) / c }')"
+else
+  echo "no Python module in $build: not measured"
 fi

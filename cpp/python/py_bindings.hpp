@@ -4,10 +4,6 @@
 // each (py_fit.cpp, py_scatter.cpp) once the core has them: see module.cpp.
 #pragma once
 
-#include <cstddef>
-#include <vector>
-
-#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 namespace microimpact::python {
@@ -17,14 +13,5 @@ namespace py = pybind11;
 void bind_case(py::module_& m);
 void bind_run(py::module_& m);
 void bind_sweep(py::module_& m);
-
-// One numpy array of get(row) over the rows.
-template <typename T, typename Row, typename Get>
-py::array_t<T> column_of(const std::vector<Row>& rows, Get get) {
-    py::array_t<T> a(static_cast<py::ssize_t>(rows.size()));
-    T* out = a.mutable_data();
-    for (std::size_t i = 0; i < rows.size(); ++i) out[i] = static_cast<T>(get(rows[i]));
-    return a;
-}
 
 }  // namespace microimpact::python

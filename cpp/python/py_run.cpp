@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include <pybind11/numpy.h>
+
 #include "py_bindings.hpp"
 #include "py_checks.hpp"
 #include "microimpact/core/integrator.hpp"
@@ -20,6 +22,14 @@ public:
     void record(const TraceRow& row) override { rows.push_back(row); }
     std::vector<TraceRow> rows;
 };
+
+template <typename T, typename Get>
+py::array_t<T> column_of(const std::vector<TraceRow>& rows, Get get) {
+    py::array_t<T> a(static_cast<py::ssize_t>(rows.size()));
+    T* out = a.mutable_data();
+    for (std::size_t i = 0; i < rows.size(); ++i) out[i] = static_cast<T>(get(rows[i]));
+    return a;
+}
 
 // The trace table of docs/formats.md as arrays; branch as codes into BRANCHES.
 py::dict trace_arrays(const std::vector<TraceRow>& rows) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <pybind11/numpy.h>
 
 #include "interruptible.hpp"
 #include "py_bindings.hpp"
@@ -73,37 +74,66 @@ std::vector<TableColumn> impact_table_columns() {
     return columns;
 }
 
-py::object table_column(const std::string& name, const std::vector<ImpactReport>& reports) {
-    if (name == "outcome")  // codes into OUTCOMES
-        return column_of<std::int8_t>(reports, [](const ImpactReport& r) { return static_cast<int>(r.outcome); });
-    if (name == "yielded") return column_of<bool>(reports, [](const ImpactReport& r) { return r.hist.yielded; });
-    if (name == "steps") return column_of<std::int64_t>(reports, [](const ImpactReport& r) { return r.steps; });
-    for (const RealColumn& c : real_columns)
-        if (c.name == name)
-            return column_of<double>(reports, [&](const ImpactReport& r) { return nan_for_null(c.get(r)); });
-    throw std::logic_error("the impact table has a column the Python module does not know: " + name);
-}
+// The impact table as numpy arrays of n rows, made with the GIL and filled without it, each
+// row by one worker: a sweep holds nothing but its result (about 130 bytes a point).
+class ImpactTable {
+public:
+    explicit ImpactTable(std::size_t n) {
+        for (const TableColumn& c : impact_table_columns()) {
+            if (c.name == "outcome") outcome_ = add<std::int8_t>(c.name, n);  // codes into OUTCOMES
+            else if (c.name == "yielded") yielded_ = add<bool>(c.name, n);
+            else if (c.name == "steps") steps_ = add<std::int64_t>(c.name, n);
+            else reals_.push_back({add<double>(c.name, n), real_field(c.name)});
+        }
+    }
+    void set(std::size_t i, const ImpactReport& r) {
+        outcome_[i] = static_cast<std::int8_t>(r.outcome);
+        yielded_[i] = r.hist.yielded;
+        steps_[i] = r.steps;
+        for (const auto& [data, get] : reals_) data[i] = nan_for_null(get(r));
+    }
+    const py::dict& arrays() const { return arrays_; }
 
-py::dict table_arrays(const std::vector<ImpactReport>& reports) {
-    py::dict d;
-    for (const TableColumn& c : impact_table_columns()) d[py::str(c.name)] = table_column(c.name, reports);
-    return d;
-}
-
-// What the command line says after a sweep (sweep_with_progress): unfinished and failed impacts.
-struct Tally {
-    std::size_t unfinished = 0, failed = 0;
-    std::optional<ImpactReport> first_failed;  // in grid order
+private:
+    template <typename T>
+    T* add(const std::string& name, std::size_t n) {
+        py::array_t<T> a(static_cast<py::ssize_t>(n));
+        arrays_[py::str(name)] = a;
+        return a.mutable_data();
+    }
+    static RealField real_field(const std::string& name) {
+        for (const RealColumn& c : real_columns)
+            if (c.name == name) return c.get;
+        throw std::logic_error("the impact table has a column the Python module does not know: " + name);
+    }
+    py::dict arrays_;
+    std::int8_t* outcome_ = nullptr;
+    bool* yielded_ = nullptr;
+    std::int64_t* steps_ = nullptr;
+    std::vector<std::pair<double*, RealField>> reals_;
 };
 
-Tally tally(const std::vector<ImpactReport>& reports) {
-    Tally t;
-    for (const ImpactReport& r : reports) {
-        if (r.outcome == Outcome::unfinished) ++t.unfinished;
-        if (r.outcome == Outcome::failed && t.failed++ == 0) t.first_failed = r;
+// What the command line says after a sweep (sweep_with_progress): unfinished and failed impacts.
+class Tally {
+public:
+    void record(std::size_t i, const ImpactReport& r) {
+        if (r.outcome != Outcome::unfinished && r.outcome != Outcome::failed) return;
+        const std::lock_guard lock(mutex_);
+        if (r.outcome == Outcome::unfinished) ++unfinished;
+        if (r.outcome != Outcome::failed) return;
+        ++failed;
+        if (!first_failed || i < first_index_) {
+            first_failed = r;
+            first_index_ = i;
+        }
     }
-    return t;
-}
+    std::size_t unfinished = 0, failed = 0;
+    std::optional<ImpactReport> first_failed;  // in grid order
+
+private:
+    std::size_t first_index_ = 0;
+    std::mutex mutex_;
+};
 
 void tally_notices(const PyCase& pc, const Tally& t, std::size_t points, Notices& notices) {
     if (t.unfinished > 0)
@@ -115,16 +145,19 @@ void tally_notices(const PyCase& pc, const Tally& t, std::size_t points, Notices
                                                   t.failed, points, failure_text(*t.first_failed)))});
 }
 
-// One reference impact per velocity, each in its own slot: no new one starts once stopped.
-std::vector<ImpactReport> impacts(const PyCase& pc, const std::vector<double>& v0s, unsigned jobs, WorkState& state) {
-    std::vector<ImpactReport> reports(v0s.size());
+// One reference impact per velocity, each handed to keep(i, report) and to the tally; no new
+// one starts once stopped.
+template <typename Keep>
+void impacts(const PyCase& pc, const std::vector<double>& v0s, unsigned jobs, WorkState& state, Tally& tally,
+             Keep keep) {
     parallel_for(v0s.size(), jobs, [&](std::size_t i) {
         if (state.stop) return;
-        reports[i] = simulate_impact(pc.mat, v0s[i], pc.c.reference);
+        const ImpactReport r = simulate_impact(pc.mat, v0s[i], pc.c.reference);
+        tally.record(i, r);
+        keep(i, r);
         ++state.done;
     });
     if (state.stop) throw Stopped();
-    return reports;
 }
 
 std::optional<std::vector<double>> velocities_argument(const py::object& v0) {
@@ -139,10 +172,15 @@ py::tuple sweep(const PyCase& pc, const py::object& v0, long long jobs_argument,
     const unsigned jobs = parse_jobs(jobs_argument);
     Notices notices;
     const std::vector<double> v0s = prepare_sweep(pc, velocities_argument(v0), notices);
-    std::vector<ImpactReport> reports;
-    run_interruptible([&](WorkState& state) { reports = impacts(pc, v0s, jobs, state); }, v0s.size(), progress);
-    tally_notices(pc, tally(reports), reports.size(), notices);
-    return py::make_tuple(table_arrays(reports), notice_list(notices));
+    ImpactTable table(v0s.size());
+    Tally tally;
+    run_interruptible(
+        [&](WorkState& state) {
+            impacts(pc, v0s, jobs, state, tally, [&](std::size_t i, const ImpactReport& r) { table.set(i, r); });
+        },
+        v0s.size(), progress);
+    tally_notices(pc, tally, v0s.size(), notices);
+    return py::make_tuple(table.arrays(), notice_list(notices));
 }
 
 // (thresholds JSON or None, notices, None or (kind, text) of the error that stopped the search:
@@ -156,15 +194,16 @@ py::tuple thresholds(const PyCase& pc, long long jobs_argument, const py::object
     std::optional<ImpactReport> stopped_search;
     run_interruptible(
         [&](WorkState& state) {
-            const std::vector<ImpactReport> reports = impacts(pc, v0s, jobs, state);
-            t = tally(reports);
+            // What the search needs of each point, 16 bytes, not its report.
+            std::vector<GridPoint> points(v0s.size());
+            impacts(pc, v0s, jobs, state, t, [&](std::size_t i, const ImpactReport& r) { points[i] = grid_point(r); });
             if (t.first_failed) return;  // a threshold never rests on a failed impact
             const ImpactFunction impact = [&](double v) {
                 if (state.stop) throw Stopped();
                 return simulate_impact(pc.mat, v, pc.c.reference);
             };
             try {
-                th = find_thresholds(pc.mat, impact, grid_points(reports));
+                th = find_thresholds(pc.mat, impact, points);
             } catch (const ThresholdSearchError& e) {
                 stopped_search = e.impact;
             }
