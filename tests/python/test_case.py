@@ -173,8 +173,11 @@ def test_files_that_cannot_be_read(scratch):
 
 
 def test_the_default_mass_note_is_a_warning():
-    with pytest.warns(microimpact.MicroimpactWarning, match=r"^mass: not given, so the default 0\.18000000000000001E-14 kg is used"):
-        microimpact.Case(radius=1e-6)
+    note = r"^mass: not given, so the default 0\.18000000000000001E-14 kg is used"
+    for make in (lambda: microimpact.Case(radius=1e-6), lambda: microimpact.Case().replace(radius=1e-6)):
+        with pytest.warns(microimpact.MicroimpactWarning, match=note) as caught:
+            make()
+        assert caught[0].filename == __file__  # the caller's line, not the module's
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         microimpact.Case(radius=1e-6, density=2000.0)

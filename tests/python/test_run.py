@@ -106,6 +106,7 @@ def test_warnings_are_the_command_lines(scratch):
     with pytest.warns(microimpact.MicroimpactWarning) as caught:
         report = microimpact.Case.from_file(path).run(50.0)
     assert [str(w.message) for w in caught] == cli_lines(done.stderr, "warning")
+    assert {w.filename for w in caught} == {__file__}
     assert_same_report(report, json.loads(done.stdout))
 
 

@@ -72,10 +72,12 @@ class Report(dict):
         return list(super().__dir__()) + list(self.keys())
 
 
-def _warn(notices):
-    # stacklevel 3: the line of the user's code that called the Case method.
+def _warn(notices, stacklevel=2):
+    """Each notice as a warning; stacklevel as warnings.warn's, counted from the caller of
+    _warn (2, for a Case method: the line of the user's code that called it)."""
     for kind, text in notices:
-        warnings.warn(text, NumericalFailureWarning if kind == "failure" else MicroimpactWarning, stacklevel=3)
+        category = NumericalFailureWarning if kind == "failure" else MicroimpactWarning
+        warnings.warn(text, category, stacklevel=stacklevel + 1)
 
 
 def _json_numbers(value, integers=()):
@@ -172,7 +174,7 @@ def _run_with_bar(bar, work):
 
 def _restore_case(given, source):
     case = Case.__new__(Case)
-    case._set(_core.case_from_keys(given, source))
+    case._set(_core.case_from_keys(given, source), 2)
     return case
 
 
@@ -188,24 +190,24 @@ class Case(collections.abc.Mapping):
     __slots__ = ("_data", "_values")
 
     def __init__(self, **keys):
-        self._set(_core.case_from_keys(keys))
+        self._set(_core.case_from_keys(keys), 2)
 
     @classmethod
     def from_file(cls, path):
         """The case of a case file (``cases/*.toml`` or any file in the language of docs/model.md
         section 1.3). FileNotFoundError or OSError when it cannot be read."""
         case = cls.__new__(cls)
-        case._set(_core.case_from_file(os.fspath(path)))
+        case._set(_core.case_from_file(os.fspath(path)), 2)
         return case
 
     def __reduce__(self):
         # pickle, copy, multiprocessing: the keys given and the file they came from.
         return _restore_case, (self.given, self.path or "")
 
-    def _set(self, data):
+    def _set(self, data, stacklevel):
         object.__setattr__(self, "_data", data)
         object.__setattr__(self, "_values", data.values())
-        _warn(data.notices())
+        _warn(data.notices(), stacklevel + 1)
 
     def __setattr__(self, name, value):
         raise AttributeError(f"a Case is read-only: case.replace({name}=...) makes another")
@@ -255,7 +257,9 @@ class Case(collections.abc.Mapping):
         particle's young, ...)."""
         keys = dict(self.given)
         keys.update(changes)
-        return Case(**{k: v for k, v in keys.items() if v is not None})
+        case = Case.__new__(Case)
+        case._set(_core.case_from_keys({k: v for k, v in keys.items() if v is not None}), 2)
+        return case
 
     def check(self):
         """What ``microimpact check`` checks, without simulating: the pre-run checks of a sweep
