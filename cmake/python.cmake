@@ -29,8 +29,12 @@ if(MICROIMPACT_WITH_PYTHON AND NOT (Python3_Development.Module_FOUND AND pybind1
                       "(development files: ${Python3_Development.Module_FOUND}), pybind11: ${pybind11_FOUND}")
 endif()
 if(NOT MICROIMPACT_WITH_PYTHON)
-  message(STATUS "Python module: not built (needs Python 3 development files and pybind11: "
-                 "apt-get install python3-dev pybind11-dev, or scripts/install-deps.sh); its tests report SKIP")
+  if(Python3_Development.Module_FOUND AND pybind11_FOUND)
+    message(STATUS "Python module: not built (MICROIMPACT_WITH_PYTHON is OFF); its tests report SKIP")
+  else()
+    message(STATUS "Python module: not built (needs Python 3 development files and pybind11: "
+                   "apt-get install python3-dev pybind11-dev, or scripts/install-deps.sh); its tests report SKIP")
+  endif()
   return()
 endif()
 message(STATUS "Python module: built for ${Python3_EXECUTABLE} (${Python3_VERSION}), pybind11 ${pybind11_VERSION}")
