@@ -1,14 +1,13 @@
 #include "py_case.hpp"
 
-#include "py_bindings.hpp"
-
-#include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <optional>
-#include <span>
 #include <type_traits>
 #include <variant>
+
+#include "py_bindings.hpp"
 
 #include "microimpact/core/case_keys.hpp"
 #include "microimpact/io/case_file.hpp"
@@ -65,15 +64,8 @@ CaseValue case_value(const CaseKey& key, const py::handle& value) {
         v.integer = n;
         v.real = static_cast<double>(n);
     } else {
-        if (boolean || !is_instance(value, "Real")) type_error(name + ": expected a number, got " + type_name(value));
-        // float() of an int is correctly rounded, as the reader reads an integer's text.
         v.type = ValueType::real;
-        try {
-            v.real = py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
-        } catch (const py::error_already_set& e) {
-            if (!e.matches(PyExc_OverflowError)) throw;
-            value_error(name + ": beyond the range of a double");
-        }
+        v.real = real_argument(name, value);
     }
     return v;
 }
@@ -91,6 +83,18 @@ py::object python_value(const CaseSetting& s) {
 
 }  // namespace
 
+double real_argument(std::string_view name, const py::handle& value) {
+    if (PyBool_Check(value.ptr()) || !is_instance(value, "Real"))
+        type_error(std::string(name) + ": expected a number, got " + type_name(value));
+    // float() of an int is correctly rounded, as the reader reads an integer's text.
+    try {
+        return py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
+    } catch (const py::error_already_set& e) {
+        if (!e.matches(PyExc_OverflowError)) throw;
+        value_error(std::string(name) + ": beyond the range of a double");
+    }
+}
+
 std::string PyCase::located(std::string_view text) const { return with_source(source, text); }
 
 void PyCase::refuse(const ParameterError& e) const { value_error(message(e, source)); }
@@ -104,8 +108,15 @@ PyCase case_from_file(const std::string& path) {
     try {
         text = read_case_text(path);
     } catch (const InputError& e) {
+        // The reader's reasons, as Python's errors: missing, a directory, not readable, or
+        // readable but no case file (larger than a case file can be: /dev/zero).
         std::error_code ec;
-        PyErr_SetString(std::filesystem::exists(path, ec) ? PyExc_OSError : PyExc_FileNotFoundError, e.what());
+        const std::filesystem::file_status status = std::filesystem::status(path, ec);
+        PyObject* type = !std::filesystem::exists(status)      ? PyExc_FileNotFoundError
+                         : std::filesystem::is_directory(status) ? PyExc_IsADirectoryError
+                         : std::ifstream(path)                   ? PyExc_ValueError
+                                                                 : PyExc_OSError;
+        PyErr_SetString(type, e.what());
         throw py::error_already_set();
     }
     try {

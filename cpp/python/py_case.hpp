@@ -51,6 +51,10 @@ PyCase case_from_file(const std::string& path);
 // names the file the keys were read from, for a case unpickled (empty: keywords).
 PyCase case_from_keys(const py::dict& keys, const std::string& source);
 
+// A Python real number (not a bool) as a double; TypeError naming `name` otherwise, ValueError
+// beyond the range of a double.
+double real_argument(std::string_view name, const py::handle& value);
+
 // Every key (None where absent), the keys given, the derived constants of the tables' header.
 py::dict case_values(const PyCase& pc);
 py::dict given_values(const PyCase& pc);

@@ -18,13 +18,6 @@ void add_warnings(const PyCase& pc, const std::vector<ImpactWarning>& warnings, 
 
 }  // namespace
 
-double real_argument(std::string_view name, const py::handle& value) {
-    if (PyBool_Check(value.ptr()) || !py::isinstance(value, py::module_::import("numbers").attr("Real")))
-        throw py::type_error(std::string(name) + ": expected a number, got " +
-                             std::string(py::str(py::type::handle_of(value).attr("__name__"))));
-    return py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
-}
-
 void prepare_impact(const PyCase& pc, double v0, Notices& notices) {
     try {
         validate_speed("v0", v0);

@@ -4,15 +4,11 @@
 #pragma once
 
 #include <optional>
-#include <string_view>
 #include <vector>
 
 #include "py_case.hpp"
 
 namespace microimpact::python {
-
-// A Python real number (not a bool) as a double; TypeError naming `name` otherwise.
-double real_argument(std::string_view name, const py::handle& value);
 
 // One impact at v0 (the argument or the key v0): the key's rule, the overlap guard and the
 // scheme's limits (docs/model.md sections 1.4, 5.2); its warnings appended to `notices`.

@@ -166,8 +166,12 @@ def test_files_that_cannot_be_read(scratch):
     missing = scratch / "missing.toml"
     with pytest.raises(FileNotFoundError, match=f"^{missing}: cannot open: No such file or directory$"):
         microimpact.Case.from_file(missing)
-    with pytest.raises(OSError, match=f"^{scratch}: cannot open: is a directory$"):
+    with pytest.raises(IsADirectoryError, match=f"^{scratch}: cannot open: is a directory$"):
         microimpact.Case.from_file(scratch)
+    [message] = cli_lines(cli("check", "/dev/zero", expect=2).stderr, "error")
+    with pytest.raises(ValueError) as not_a_case:
+        microimpact.Case.from_file("/dev/zero")
+    assert str(not_a_case.value) == message
     with pytest.raises(TypeError):
         microimpact.Case.from_file(42)
 
