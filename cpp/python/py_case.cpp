@@ -5,6 +5,7 @@
 #include <fstream>
 #include <optional>
 #include <type_traits>
+#include <utility>
 #include <variant>
 
 #include "py_bindings.hpp"
@@ -37,6 +38,24 @@ std::string known_keys() {
 
 std::string type_name(const py::handle& value) { return py::str(py::type::handle_of(value).attr("__name__")); }
 
+// What a key takes, from its slot: a new kind of slot does not compile until it is said here
+// how Python gives and shows its values.
+enum class KeyKind { real, optional_real, integer, word };
+KeyKind kind_of(const CaseKey& key) {
+    return std::visit(
+        [](auto get) {
+            using T = std::remove_cvref_t<decltype(get(std::declval<Case&>()))>;
+            if constexpr (std::is_same_v<T, double>) return KeyKind::real;
+            else if constexpr (std::is_same_v<T, std::optional<double>>) return KeyKind::optional_real;
+            else if constexpr (std::is_same_v<T, std::int64_t>) return KeyKind::integer;
+            else {
+                static_assert(std::is_same_v<T, AdhesionLaw>, "a new kind of key: say how Python gives and shows it");
+                return KeyKind::word;
+            }
+        },
+        key.slot);
+}
+
 bool is_instance(const py::handle& value, const char* abc) {
     return py::isinstance(value, py::module_::import("numbers").attr(abc));
 }
@@ -48,12 +67,13 @@ CaseValue case_value(const CaseKey& key, const py::handle& value) {
     const std::string name(key.name);
     CaseValue v;
     const bool boolean = PyBool_Check(value.ptr());
-    if (std::holds_alternative<AdhesionLawSlot>(key.slot)) {
+    const KeyKind kind = kind_of(key);
+    if (kind == KeyKind::word) {
         if (!py::isinstance<py::str>(value))
             type_error(name + ": expected a string (\"tomas\" or \"plastic-core\"), got " + type_name(value));
         v.type = ValueType::string;
         v.text = value.cast<std::string>();
-    } else if (std::holds_alternative<IntegerSlot>(key.slot)) {
+    } else if (kind == KeyKind::integer) {
         if (boolean || !is_instance(value, "Integral"))
             type_error(name + ": expected an integer, got " + type_name(value) +
                        (is_instance(value, "Real") ? " (write the number as an int: 1000000, or int(1e6))" : ""));
@@ -70,14 +90,14 @@ CaseValue case_value(const CaseKey& key, const py::handle& value) {
     return v;
 }
 
-bool optional_key(const CaseKey& key) { return std::holds_alternative<OptionalRealSlot>(key.slot); }
+bool optional_key(const CaseKey& key) { return kind_of(key) == KeyKind::optional_real; }
 
 // A given value as Python sees it: a real key's value as the float it was read as (an
 // integer's text too, -0 as -0.0).
 py::object python_value(const CaseSetting& s) {
     const CaseValue& v = s.entry.value;
     if (v.type == ValueType::string) return py::str(v.text);
-    if (std::holds_alternative<IntegerSlot>(s.key->slot)) return py::int_(v.integer);
+    if (kind_of(*s.key) == KeyKind::integer) return py::int_(v.integer);
     return py::float_(v.real);
 }
 
@@ -217,10 +237,8 @@ void bind_case(py::module_& m) {
     m.def("case_from_keys", &case_from_keys, py::arg("keys"), py::arg("source") = "");
     py::list keys;
     for (const CaseKey& k : case_keys()) {
-        const char* kind = std::holds_alternative<IntegerSlot>(k.slot) ? "integer"
-                           : std::holds_alternative<AdhesionLawSlot>(k.slot) ? "word"
-                           : optional_key(k)                                   ? "optional real"
-                                                                               : "real";
+        constexpr const char* names[] = {"real", "optional real", "integer", "word"};
+        const char* kind = names[static_cast<int>(kind_of(k))];
         keys.append(py::make_tuple(std::string(k.name), std::string(k.unit), kind));
     }
     m.attr("KEYS") = py::tuple(keys);
