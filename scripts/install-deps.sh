@@ -3,23 +3,29 @@
 # (fonts-dejavu-core: the font the figures name, so their text renders on a bare machine;
 # python3-dev, pybind11-dev: the Python module; python3-numpy: what it returns; python3-pytest:
 # its tests; python3-matplotlib, python3-pandas: what the example draws with and what
-# Case.sweep(as_frame=True) gives, so that no test of the module is skipped).
+# Case.sweep(as_frame=True) gives, so that no test of the module is skipped),
+# and the LAMMPS headers pair_style microimpact is built against (lammps/, docs/lammps.md):
+# Debian's lammps and liblammps-dev, MPI, and scripts/get-lammps-headers.sh, which enables
+# deb-src from the machine's own apt sources and unpacks the headers of the installed LAMMPS
+# version from its source package into /usr/local/src/lammps-headers. Quick when all is there.
 set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
 packages=(cmake make g++ gfortran pkg-config
           libgsl-dev libboost-test-dev libtomlplusplus-dev libcli11-dev libfmt-dev
           libbenchmark-dev gnuplot-nox fonts-dejavu-core python3
           python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
-          python3-matplotlib python3-pandas)
+          python3-matplotlib python3-pandas
+          lammps liblammps-dev python3-lammps mpi-default-dev mpi-default-bin dpkg-dev xz-utils)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
-if ((${#missing[@]} == 0)); then
-  exit 0
-fi
-echo "installing: ${missing[*]}"
 sudo=""
 if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
-export DEBIAN_FRONTEND=noninteractive
-$sudo apt-get update -qq
-$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+if ((${#missing[@]} > 0)); then
+  echo "installing: ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  $sudo apt-get update -qq
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+$sudo "$here/get-lammps-headers.sh"

@@ -40,6 +40,9 @@ endforeach()
 check("cpp/python/*"
       "#include[ \t]*(<CLI/|\"(\\.\\./app/|cli_support|commands|progress|gnuplot|trace_output|paper_|reproduce|figure_))"
       "the Python module uses core and io, not the command line's files")
+# The LAMMPS pair style (lammps/): the kernels only, never the core or io (GSL is GPL-3.0, LAMMPS GPL-2.0).
+check("lammps/src/*" "#include[ \t]*[<\"](microimpact/(core|io)/|gsl/)" "the LAMMPS pair style uses only the kernels")
+check("lammps/CMakeLists.txt" "^[^#]*(microimpact(::|_)(core|io)|GSL)" "the LAMMPS plugin links only the kernels")
 # Fortran: kernels use no other layer; core no io; neither reads or writes anything.
 check("legacy_fortran/kernels/*.f90" "^[ \t]*use[ \t]+(case_data|impact|sweep|case_input|messages|report_io|output_files)"
       "kernels use no other layer")
@@ -51,4 +54,4 @@ if(failures)
   message(FATAL_ERROR "layering broken:${failures}")
 endif()
 message(STATUS "layers: kernels use only the standard library, core no I/O, io not the app, in both languages; "
-               "only cpp/python binds to Python")
+               "only cpp/python binds to Python, the LAMMPS pair style only the kernels")
