@@ -7,6 +7,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -184,4 +185,20 @@ BOOST_AUTO_TEST_CASE(threshold_classes) {
     t.yield_velocity = 0.1;
     BOOST_TEST((classify_rebound_onset(t) == ThresholdClass::located));
     BOOST_TEST((classify_yield_velocity(t) == ThresholdClass::located));
+}
+
+// ScatterOptions::stop (the Python module's Ctrl-C): raised after the first sample, no other
+// sample starts and the scatter has no result.
+BOOST_AUTO_TEST_CASE(a_raised_stop_starts_no_new_sample) {
+    const Case c = paper_case(6);
+    const std::vector<Variation> vary{parse_variation("damping=uniform:0.3:0.4")};
+    std::atomic<bool> stop{false};
+    std::size_t calls = 0;
+    const auto raise_stop = [&](std::size_t, std::size_t) {
+        ++calls;
+        stop = true;
+    };
+    BOOST_CHECK_THROW(run_scatter(c, vary, draw_samples(c, vary, 5, 1), {Integrator::adaptive, 1, &stop}, raise_stop),
+                      ScatterStopped);
+    BOOST_TEST(calls == 1u);
 }

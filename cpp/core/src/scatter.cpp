@@ -167,7 +167,9 @@ ScatterResult run_scatter(const Case& nominal, const std::vector<Variation>& var
     std::mutex progress_mutex;
     // Task 0 is the nominal case, task k the sample k - 1; each writes its own slot, so the
     // order is the samples' whatever the threads.
+    const auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
     parallel_for(n + 1, options.jobs, [&](std::size_t k) {
+        if (stopped()) return;
         if (k == 0) {
             r.nominal = simulate_sample(nominal, r.velocities, options.integrator);
             return;
@@ -178,6 +180,7 @@ ScatterResult run_scatter(const Case& nominal, const std::vector<Variation>& var
         ++done;
         if (progress) progress(done, n);
     });
+    if (stopped()) throw ScatterStopped();
     r.bands = cor_bands(r.velocities, r.samples, r.nominal);
     r.rebound_onset = rebound_onset_distribution(r.samples);
     r.yield_velocity = yield_velocity_distribution(r.samples);

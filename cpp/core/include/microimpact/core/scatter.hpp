@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <stdexcept>
@@ -167,6 +168,15 @@ ThresholdDistribution yield_velocity_distribution(const std::vector<SampleResult
 struct ScatterOptions {
     Integrator integrator = Integrator::adaptive;
     unsigned jobs = 0;   // 0: all cores
+    // Raised by another thread to stop early (the Python module's Ctrl-C): no new sample
+    // starts, and run_scatter throws ScatterStopped once the samples under way have finished.
+    const std::atomic<bool>* stop = nullptr;
+};
+
+// A scatter stopped through ScatterOptions::stop: it has no result.
+class ScatterStopped : public std::runtime_error {
+public:
+    ScatterStopped() : std::runtime_error("scatter stopped") {}
 };
 
 struct ScatterResult {
