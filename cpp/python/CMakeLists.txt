@@ -8,6 +8,7 @@ pybind11_add_module(microimpact_python NO_EXTRAS
   py_checks.cpp
   py_run.cpp
   py_sweep.cpp
+  py_scatter.cpp
   interruptible.cpp)
 set_target_properties(microimpact_python PROPERTIES
   OUTPUT_NAME _core

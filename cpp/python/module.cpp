@@ -4,10 +4,10 @@
 // command line's numbers and words; the package turns them into Python objects, warnings and
 // exceptions.
 //
-// Hook for fitting and the scatter of thresholds (issue 14): when the core has them, add
-// py_fit.cpp and py_scatter.cpp beside py_sweep.cpp, each with a bind_fit / bind_scatter
-// called below, running its work through run_interruptible (interruptible.hpp) like sweep;
-// then Case.fit / Case.scatter in __init__.py (marked there) and docs/python.md.
+// Hook for fitting (issue 14): when the core has it, add py_fit.cpp beside py_scatter.cpp,
+// with a bind_fit called below, running its work through run_interruptible
+// (interruptible.hpp) like sweep and scatter; then Case.fit in __init__.py (marked there) and
+// docs/python.md.
 #include <pybind11/pybind11.h>
 
 #include "py_bindings.hpp"
@@ -37,5 +37,6 @@ PYBIND11_MODULE(_core, m) {
     microimpact::python::bind_case(m);
     microimpact::python::bind_run(m);
     microimpact::python::bind_sweep(m);
-    // bind_fit(m); bind_scatter(m);   (issue 14, see above)
+    microimpact::python::bind_scatter(m);
+    // bind_fit(m);   (issue 14, see above)
 }

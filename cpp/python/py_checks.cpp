@@ -3,6 +3,7 @@
 #include <string>
 
 #include "microimpact/core/impact_checks.hpp"
+#include "microimpact/core/integrator.hpp"
 #include "microimpact/core/sweep.hpp"
 #include "microimpact/io/messages.hpp"
 
@@ -46,6 +47,12 @@ std::vector<double> prepare_sweep(const PyCase& pc, const std::optional<std::vec
     }
     add_warnings(pc, sweep_warnings(pc.mat, velocities, pc.c.reference), notices);
     return velocities;
+}
+
+Integrator integrator_argument(const std::string& name) {
+    const std::optional<Integrator> integrator = parse_integrator(name);
+    if (!integrator) value_error("integrator: must be \"reference\" or \"adaptive\" (got \"" + name + "\")");
+    return *integrator;
 }
 
 unsigned parse_jobs(long long jobs) {

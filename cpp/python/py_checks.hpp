@@ -4,9 +4,11 @@
 #pragma once
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "py_case.hpp"
+#include "microimpact/core/integrator.hpp"
 
 namespace microimpact::python {
 
@@ -17,6 +19,9 @@ void prepare_impact(const PyCase& pc, double v0, Notices& notices);
 // The velocities of a sweep: the case's grid (guard at v_max), or the given ones (each by
 // the rule of the key v0 and the guard); checked at every one, each kind of warning once.
 std::vector<double> prepare_sweep(const PyCase& pc, const std::optional<std::vector<double>>& v0s, Notices& notices);
+
+// "reference" or "adaptive".
+Integrator integrator_argument(const std::string& name);
 
 // jobs: 0 (all cores) to the command line's bound of --jobs.
 unsigned parse_jobs(long long jobs);

@@ -44,12 +44,6 @@ py::dict trace_arrays(const std::vector<TraceRow>& rows) {
     return d;
 }
 
-Integrator integrator_argument(const std::string& name) {
-    const std::optional<Integrator> integrator = parse_integrator(name);
-    if (!integrator) value_error("integrator: must be \"reference\" or \"adaptive\" (got \"" + name + "\")");
-    return *integrator;
-}
-
 double impact_velocity(const PyCase& pc, const py::object& v0) {
     if (!v0.is_none()) return real_argument("v0", v0);
     if (!pc.c.v0) value_error("v0: not given, and " + (pc.source.empty() ? std::string("the case") : pc.source) +

@@ -1,4 +1,4 @@
-"""Ctrl-C: SIGINT to a Python process in the middle of a long sweep or threshold search raises
+"""Ctrl-C: SIGINT to a Python process in the middle of a long sweep, threshold search or scatter raises
 KeyboardInterrupt once the impacts under way have finished; the work does not run on to its
 end, and the module goes on working."""
 import signal
@@ -10,7 +10,7 @@ import pytest
 
 from conftest import CASES
 
-POINTS = 12000  # the paper's curve on a grid a hundred times as fine: seconds of work
+POINTS = 12000  # the paper's curve on a grid a hundred times as fine, or as many scatter samples: seconds of work
 CHILD = textwrap.dedent(f"""
     import sys
     import threading
@@ -18,7 +18,11 @@ CHILD = textwrap.dedent(f"""
     import microimpact
 
     what, callback, mode = sys.argv[2:5]
-    case = microimpact.Case.from_file(sys.argv[1]).replace(n_points={POINTS})
+    case = microimpact.Case.from_file(sys.argv[1])
+    if what == "scatter":     # as many samples, each a curve of the paper's grid and its thresholds
+        work = lambda **kw: case.scatter({{"damping": ("uniform", 0.3, 0.4)}}, {POINTS}, 1, **kw)
+    else:
+        work = getattr(case.replace(n_points={POINTS}), what)
     seen = {{}}
     if callback == "python":   # Python code runs in the callback, where the signal shows too
         def progress(done, total):
@@ -33,7 +37,7 @@ CHILD = textwrap.dedent(f"""
 
     threading.Thread(target=announce, daemon=True).start()
     try:
-        getattr(case, what)(jobs=2, progress=progress)
+        work(jobs=2, progress=progress)
         print("finished after", max(seen), flush=True)
     except KeyboardInterrupt:
         print("interrupted after", max(seen), flush=True)
@@ -60,7 +64,7 @@ def assert_stopped_before_the_end(lines):
     assert int(lines[0].split()[2]) < POINTS, f"the work ran to its end: {lines}"
 
 
-@pytest.mark.parametrize("what", ["sweep", "thresholds"])
+@pytest.mark.parametrize("what", ["sweep", "thresholds", "scatter"])
 @pytest.mark.parametrize("callback", ["c", "python"])
 def test_ctrl_c_stops_the_work_and_the_module_goes_on(what, callback):
     rc, lines, err = interrupt(what, callback, "caught")

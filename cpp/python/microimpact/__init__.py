@@ -26,7 +26,7 @@ from . import _core
 
 __version__ = _core.__version__
 __all__ = ["Case", "Report", "MicroimpactWarning", "NumericalFailureWarning", "NumericalFailure", "KEYS",
-           "COLUMNS", "TRACE_COLUMNS"]
+           "COLUMNS", "TRACE_COLUMNS", "THRESHOLD_CLASSES"]
 
 #: The case keys (docs/model.md section 1.1), in the order of the key table: name -> unit
 #: ("-" for a number without one, "" for a word).
@@ -170,6 +170,56 @@ def _run_with_bar(bar, work):
     finally:
         if isinstance(bar, _Bar):
             bar.finish()
+
+
+#: The classes of a sample's threshold in Case.scatter (docs/model.md section 11.3).
+THRESHOLD_CLASSES = tuple(_core.THRESHOLD_CLASSES)
+_THRESHOLD_CLASSES = np.array(THRESHOLD_CLASSES)
+# The counts of `microimpact scatter --json` (every other number is a float).
+_SCATTER_INTEGERS = ("samples_used", "unfinished", "failed", "located", "below_grid", "none_on_grid", "undetermined",
+                     "further_transitions", "seed", "samples", "made", "rejected")
+_PERCENTILES = ("p05", "p25", "p50", "p75", "p95")
+
+
+def _vary_texts(vary):
+    """The command line's --vary texts, KEY=DIST: a number as repr writes it (the shortest text
+    that reads back to the same double, which is what the core's reader gets)."""
+    if isinstance(vary, str):
+        raise TypeError("vary: expected a dict {key: (distribution, a, b)} or a list of \"KEY=DIST\", got str")
+    if not isinstance(vary, collections.abc.Mapping):
+        texts = list(vary)
+        for t in texts:
+            _check_type("vary", t, str)
+        return texts
+    texts = []
+    for key, dist in vary.items():
+        _check_type("vary", key, str)
+        if not isinstance(dist, str):
+            if isinstance(dist, (bytes, collections.abc.Mapping)) or not isinstance(dist, collections.abc.Sequence) \
+                    or len(dist) != 3 or not isinstance(dist[0], str):
+                raise TypeError(f"vary: {key}: expected (distribution, a, b) or \"distribution:a:b\", got {dist!r}")
+            values = [_check_type(f"vary: {key}", x, numbers.Real) for x in dist[1:]]
+            if any(isinstance(x, bool) for x in values):
+                raise TypeError(f"vary: {key}: expected a number, got bool")
+            dist = ":".join([dist[0]] + [repr(float(x)) for x in values])
+        texts.append(f"{key}={dist}")
+    return texts
+
+
+def _band_table(bands):
+    """bands.csv as numpy arrays from the report's bands: v0, the counts (int64), cor_p05 ...
+    cor_p95, p_stick, p_stick_se, nominal_cor (float64, NaN for null)."""
+    def reals(get):
+        return np.array([np.nan if get(b) is None else get(b) for b in bands], dtype=np.float64)
+
+    table = {"v0": reals(lambda b: b["v0"])}
+    for name in ("samples_used", "unfinished", "failed"):
+        table[name] = np.array([b[name] for b in bands], dtype=np.int64)
+    for p in _PERCENTILES:
+        table["cor_" + p] = reals(lambda b: b["cor"] and b["cor"][p])
+    for name in ("p_stick", "p_stick_se", "nominal_cor"):
+        table[name] = reals(lambda b: b[name])
+    return table
 
 
 def _restore_case(given, source):
@@ -316,9 +366,40 @@ class Case(collections.abc.Mapping):
             raise (NumericalFailure if kind == "failure" else RuntimeError)(message)
         return _from_json(text, integers=())
 
-    # Hook for issue 14 (fitting, the scatter of thresholds): Case.fit(...) and
-    # Case.scatter(...) go here once the core has them, over _core.fit / _core.scatter
-    # (cpp/python/module.cpp says how), with the command line's arguments and words.
+    def scatter(self, vary, samples, seed, integrator="adaptive", jobs=0, progress=None):
+        """The scatter of a material (docs/model.md section 11), as ``microimpact scatter``:
+        `samples` cases drawn with GSL's mt19937 seeded by `seed` (1 to 4294967295), each real
+        key of `vary` from its distribution, one COR curve over the case's grid and one
+        threshold search per sample, with `integrator` ("adaptive", the command's default, or
+        "reference"), on `jobs` threads (the results do not depend on it). `vary`: a dict
+        {key: (distribution, a, b)} or {key: "distribution:a:b"}, or a list of the command
+        line's "KEY=DIST" (normal:MEAN:SD, lognormal:MEDIAN:SIGMA, uniform:LO:HI). Returns a
+        Report with the keys of ``microimpact scatter --json`` (bands, thresholds, provenance),
+        ``report.band_table`` (bands.csv as numpy arrays) and ``report.sample_table``
+        (samples.csv). Failed impacts are counted, with a NumericalFailureWarning; Ctrl-C
+        stops it between samples."""
+        texts = _vary_texts(vary)
+        samples = int(_check_type("samples", samples, int))
+        seed = int(_check_type("seed", seed, int))
+        _check_type("integrator", integrator, str)
+        jobs = _jobs(jobs)
+        if not -2**63 <= samples < 2**63:
+            raise ValueError(f"samples: must be an integer from 1 to 1000000 (got {samples})")
+        if not 0 <= seed < 2**64:
+            raise ValueError(f"seed: must be an integer from 1 to 4294967295 (got {seed})")
+        bar = _progress(progress, "scatter " + self._label())
+        text, table, notices = _run_with_bar(
+            bar, lambda: _core.scatter(self._data, texts, samples, seed, integrator, jobs, bar))
+        _warn(notices)
+        report = _from_json(text, integers=_SCATTER_INTEGERS)
+        report.band_table = _band_table(report["bands"])
+        for name in ("v_c_status", "v_Y_status"):
+            table[name] = _THRESHOLD_CLASSES[table[name]]
+        report.sample_table = table
+        return report
+
+    # Hook for issue 14 (fitting): Case.fit(...) goes here once the core has it, over
+    # _core.fit (cpp/python/module.cpp says how), with the command line's arguments and words.
 
     def _label(self):
         return os.path.splitext(os.path.basename(self.path))[0] if self.path else "case"
