@@ -14,28 +14,38 @@ namespace {
 // (then the impacts under way finish), and a progress callback is called at most this often.
 constexpr auto poll_interval = std::chrono::milliseconds(100);
 
+// What a poll found that asks the work to stop, and whether it came from the callback.
+struct StopRequest {
+    std::exception_ptr error;
+    bool from_callback = false;
+};
+
 // With the GIL: Python's signal handlers, then the progress callback if the count has moved.
-// Returns what asks the work to stop (KeyboardInterrupt, an exception of the callback).
-std::exception_ptr poll(const WorkState& state, std::size_t total, const py::object& progress, std::size_t& reported) {
+StopRequest poll(const WorkState& state, std::size_t total, const py::object& progress, std::size_t& reported) {
     const py::gil_scoped_acquire gil;
     try {
         if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    } catch (...) {
+        return {std::current_exception(), false};
+    }
+    try {
         const std::size_t done = state.done.load();
         if (!progress.is_none() && done != reported) {
             reported = done;
             progress(done, total);
         }
     } catch (...) {
-        return std::current_exception();
+        return {std::current_exception(), true};
     }
-    return nullptr;
+    return {};
 }
 
 }  // namespace
 
 void run_interruptible(const std::function<void(WorkState&)>& work, std::size_t total, const py::object& progress) {
     WorkState state;
-    std::exception_ptr stopped_by, failure;
+    StopRequest stopped_by;
+    std::exception_ptr failure;
     std::size_t reported = std::numeric_limits<std::size_t>::max();  // the first poll reports 0 done
     {
         const py::gil_scoped_release nogil;
@@ -56,18 +66,30 @@ void run_interruptible(const std::function<void(WorkState&)>& work, std::size_t 
         });
         std::unique_lock lock(mutex);
         while (!finished_cv.wait_for(lock, poll_interval, [&] { return finished; })) {
-            if (stopped_by) continue;  // stopping: wait for the impacts under way
+            if (stopped_by.error) continue;  // stopping: wait for the impacts under way
             lock.unlock();
             stopped_by = poll(state, total, progress, reported);
-            if (stopped_by) state.stop = true;
+            if (stopped_by.error) state.stop = true;
             lock.lock();
         }
         lock.unlock();
         worker.join();
     }
-    if (stopped_by) std::rethrow_exception(stopped_by);
+    const bool report_end = !progress.is_none() && !stopped_by.from_callback && state.done.load() != reported;
+    if (stopped_by.error) {
+        // Where Ctrl-C stopped the work, the impacts under way included; what stopped it is
+        // what is raised, whatever the callback does now.
+        if (report_end) {
+            try {
+                progress(state.done.load(), total);
+            } catch (const py::error_already_set&) {
+                // the exception of Ctrl-C is the one to raise
+            }
+        }
+        std::rethrow_exception(stopped_by.error);
+    }
     if (failure) std::rethrow_exception(failure);
-    if (!progress.is_none() && state.done.load() != reported) progress(state.done.load(), total);
+    if (report_end) progress(state.done.load(), total);
 }
 
 }  // namespace microimpact::python

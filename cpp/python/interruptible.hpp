@@ -32,7 +32,8 @@ public:
 };
 
 // Runs work(state) as described above; `progress` (None, or a callable taking done and total)
-// is called with the GIL whenever the count has moved, and once at the end. Called with the
+// is called with the GIL whenever the count has moved, and once at the end, also after Ctrl-C
+// (with the impacts done; not after an exception of the callback itself). Called with the
 // GIL held; rethrows what stopped the work, else any exception of the work.
 void run_interruptible(const std::function<void(WorkState&)>& work, std::size_t total, const py::object& progress);
 

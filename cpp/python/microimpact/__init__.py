@@ -23,6 +23,7 @@ import warnings
 import numpy as np
 
 from . import _core
+from ._scatter import SCATTER_INTEGERS as _SCATTER_INTEGERS, band_table as _band_table, vary_texts as _vary_texts
 
 __version__ = _core.__version__
 __all__ = ["Case", "Report", "MicroimpactWarning", "NumericalFailureWarning", "NumericalFailure", "KEYS",
@@ -175,51 +176,6 @@ def _run_with_bar(bar, work):
 #: The classes of a sample's threshold in Case.scatter (docs/model.md section 11.3).
 THRESHOLD_CLASSES = tuple(_core.THRESHOLD_CLASSES)
 _THRESHOLD_CLASSES = np.array(THRESHOLD_CLASSES)
-# The counts of `microimpact scatter --json` (every other number is a float).
-_SCATTER_INTEGERS = ("samples_used", "unfinished", "failed", "located", "below_grid", "none_on_grid", "undetermined",
-                     "further_transitions", "seed", "samples", "made", "rejected")
-_PERCENTILES = ("p05", "p25", "p50", "p75", "p95")
-
-
-def _vary_texts(vary):
-    """The command line's --vary texts, KEY=DIST: a number as repr writes it (the shortest text
-    that reads back to the same double, which is what the core's reader gets)."""
-    if isinstance(vary, str):
-        raise TypeError("vary: expected a dict {key: (distribution, a, b)} or a list of \"KEY=DIST\", got str")
-    if not isinstance(vary, collections.abc.Mapping):
-        texts = list(vary)
-        for t in texts:
-            _check_type("vary", t, str)
-        return texts
-    texts = []
-    for key, dist in vary.items():
-        _check_type("vary", key, str)
-        if not isinstance(dist, str):
-            if isinstance(dist, (bytes, collections.abc.Mapping)) or not isinstance(dist, collections.abc.Sequence) \
-                    or len(dist) != 3 or not isinstance(dist[0], str):
-                raise TypeError(f"vary: {key}: expected (distribution, a, b) or \"distribution:a:b\", got {dist!r}")
-            values = [_check_type(f"vary: {key}", x, numbers.Real) for x in dist[1:]]
-            if any(isinstance(x, bool) for x in values):
-                raise TypeError(f"vary: {key}: expected a number, got bool")
-            dist = ":".join([dist[0]] + [repr(float(x)) for x in values])
-        texts.append(f"{key}={dist}")
-    return texts
-
-
-def _band_table(bands):
-    """bands.csv as numpy arrays from the report's bands: v0, the counts (int64), cor_p05 ...
-    cor_p95, p_stick, p_stick_se, nominal_cor (float64, NaN for null)."""
-    def reals(get):
-        return np.array([np.nan if get(b) is None else get(b) for b in bands], dtype=np.float64)
-
-    table = {"v0": reals(lambda b: b["v0"])}
-    for name in ("samples_used", "unfinished", "failed"):
-        table[name] = np.array([b[name] for b in bands], dtype=np.int64)
-    for p in _PERCENTILES:
-        table["cor_" + p] = reals(lambda b: b["cor"] and b["cor"][p])
-    for name in ("p_stick", "p_stick_se", "nominal_cor"):
-        table[name] = reals(lambda b: b[name])
-    return table
 
 
 def _restore_case(given, source):

@@ -1,0 +1,55 @@
+"""What Case.scatter needs besides the core (docs/python.md, "Material scatter"): the request
+as the command line's --vary texts, and the report's bands as numpy arrays."""
+
+import collections.abc
+import numbers
+
+import numpy as np
+
+#: The counts of `microimpact scatter --json`: ints (every other number is a float).
+SCATTER_INTEGERS = ("samples_used", "unfinished", "failed", "located", "below_grid", "none_on_grid", "undetermined",
+                    "further_transitions", "seed", "samples", "made", "rejected")
+_PERCENTILES = ("p05", "p25", "p50", "p75", "p95")
+
+
+def _expect(name, value, kind):
+    if isinstance(value, bool) or not isinstance(value, kind):
+        raise TypeError(f"{name}: expected {kind.__name__}, got {type(value).__name__}")
+    return value
+
+
+def vary_texts(vary):
+    """The command line's --vary texts, KEY=DIST, from a dict {key: (distribution, a, b)} or
+    {key: "distribution:a:b"}, or a list of such texts. A number is written as repr writes it:
+    the shortest text that reads back to the same double, which is what the core's reader gets."""
+    if isinstance(vary, str):
+        raise TypeError("vary: expected a dict {key: (distribution, a, b)} or a list of \"KEY=DIST\", got str")
+    if not isinstance(vary, collections.abc.Mapping):
+        return [_expect("vary", text, str) for text in vary]
+    texts = []
+    for key, dist in vary.items():
+        _expect("vary", key, str)
+        if not isinstance(dist, str):
+            if isinstance(dist, (bytes, collections.abc.Mapping)) or not isinstance(dist, collections.abc.Sequence) \
+                    or len(dist) != 3 or not isinstance(dist[0], str):
+                raise TypeError(f"vary: {key}: expected (distribution, a, b) or \"distribution:a:b\", got {dist!r}")
+            values = [_expect(f"vary: {key}", x, numbers.Real) for x in dist[1:]]
+            dist = ":".join([dist[0]] + [repr(float(x)) for x in values])
+        texts.append(f"{key}={dist}")
+    return texts
+
+
+def band_table(bands):
+    """bands.csv as numpy arrays from the report's bands: v0, the counts (int64), cor_p05 ...
+    cor_p95, p_stick, p_stick_se, nominal_cor (float64, NaN for null)."""
+    def reals(get):
+        return np.array([np.nan if get(b) is None else get(b) for b in bands], dtype=np.float64)
+
+    table = {"v0": reals(lambda b: b["v0"])}
+    for name in ("samples_used", "unfinished", "failed"):
+        table[name] = np.array([b[name] for b in bands], dtype=np.int64)
+    for p in _PERCENTILES:
+        table["cor_" + p] = reals(lambda b: b["cor"] and b["cor"][p])
+    for name in ("p_stick", "p_stick_se", "nominal_cor"):
+        table[name] = reals(lambda b: b[name])
+    return table
