@@ -7,6 +7,9 @@
 #include <type_traits>
 #include <utility>
 #include <variant>
+#include <vector>
+
+#include <pybind11/stl.h>
 
 #include "py_bindings.hpp"
 
@@ -40,7 +43,7 @@ std::string type_name(const py::handle& value) { return py::str(py::type::handle
 
 // What a key takes, from its slot: a new kind of slot does not compile until it is said here
 // how Python gives and shows its values.
-enum class KeyKind { real, optional_real, integer, word };
+enum class KeyKind { real, optional_real, integer, word, velocity_list };
 KeyKind kind_of(const CaseKey& key) {
     return std::visit(
         [](auto get) {
@@ -48,16 +51,42 @@ KeyKind kind_of(const CaseKey& key) {
             if constexpr (std::is_same_v<T, double>) return KeyKind::real;
             else if constexpr (std::is_same_v<T, std::optional<double>>) return KeyKind::optional_real;
             else if constexpr (std::is_same_v<T, std::int64_t>) return KeyKind::integer;
+            else if constexpr (std::is_same_v<T, AdhesionLaw> || std::is_same_v<T, GridSpacing>) return KeyKind::word;
             else {
-                static_assert(std::is_same_v<T, AdhesionLaw>, "a new kind of key: say how Python gives and shows it");
-                return KeyKind::word;
+                static_assert(std::is_same_v<T, std::vector<double>>, "a new kind of key: say how Python gives and shows it");
+                return KeyKind::velocity_list;
             }
         },
         key.slot);
 }
 
+// The words a word key takes, as the reader's type error says them.
+std::string word_choices(const CaseKey& key) {
+    return std::holds_alternative<GridSpacingSlot>(key.slot) ? "\"log\" or \"linear\"" : "\"tomas\" or \"plastic-core\"";
+}
+
 bool is_instance(const py::handle& value, const char* abc) {
     return py::isinstance(value, py::module_::import("numbers").attr(abc));
+}
+
+// A sequence of real numbers (a list, a tuple, a 1-D numpy array) as the items of an array
+// value, each the float it is (velocities = [...] of a case file).
+std::vector<CaseValue> velocity_items(const std::string& name, const py::handle& value) {
+    const auto expected = [&] {
+        type_error(name + ": expected a sequence of velocities (velocities=[0.1, 0.5, 2]), got " + type_name(value));
+    };
+    if (py::isinstance<py::str>(value) || py::isinstance<py::bytes>(value) || !py::hasattr(value, "__len__") ||
+        !py::hasattr(value, "__getitem__"))
+        expected();
+    if (py::hasattr(value, "ndim") && value.attr("ndim").cast<int>() != 1) expected();
+    std::vector<CaseValue> items;
+    for (const py::handle item : py::iter(value)) {
+        CaseValue x;
+        x.type = ValueType::real;
+        x.real = real_argument(name + "[" + std::to_string(items.size() + 1) + "]", item);
+        items.push_back(std::move(x));
+    }
+    return items;
 }
 
 // A Python value as a case file's value of the type the key takes, in the words of the case
@@ -70,9 +99,12 @@ CaseValue case_value(const CaseKey& key, const py::handle& value) {
     const KeyKind kind = kind_of(key);
     if (kind == KeyKind::word) {
         if (!py::isinstance<py::str>(value))
-            type_error(name + ": expected a string (\"tomas\" or \"plastic-core\"), got " + type_name(value));
+            type_error(name + ": expected a string (" + word_choices(key) + "), got " + type_name(value));
         v.type = ValueType::string;
         v.text = value.cast<std::string>();
+    } else if (kind == KeyKind::velocity_list) {
+        v.type = ValueType::array;
+        v.items = velocity_items(name, value);
     } else if (kind == KeyKind::integer) {
         if (boolean || !is_instance(value, "Integral"))
             type_error(name + ": expected an integer, got " + type_name(value) +
@@ -90,13 +122,21 @@ CaseValue case_value(const CaseKey& key, const py::handle& value) {
     return v;
 }
 
-bool optional_key(const CaseKey& key) { return kind_of(key) == KeyKind::optional_real; }
+// A key that may be absent (None): an optional real, or the list (absent: a computed grid).
+bool optional_key(const CaseKey& key) {
+    return kind_of(key) == KeyKind::optional_real || kind_of(key) == KeyKind::velocity_list;
+}
 
 // A given value as Python sees it: a real key's value as the float it was read as (an
 // integer's text too, -0 as -0.0).
 py::object python_value(const CaseSetting& s) {
     const CaseValue& v = s.entry.value;
     if (v.type == ValueType::string) return py::str(v.text);
+    if (v.type == ValueType::array) {
+        py::list l;
+        for (const CaseValue& x : v.items) l.append(py::float_(x.real));
+        return l;
+    }
     if (kind_of(*s.key) == KeyKind::integer) return py::int_(v.integer);
     return py::float_(v.real);
 }
@@ -185,9 +225,12 @@ py::dict case_values(const PyCase& pc) {
                 else if constexpr (std::is_same_v<T, std::optional<double>>)
                     return get(slots) ? py::object(py::float_(*get(slots))) : py::object(py::none());
                 else if constexpr (std::is_same_v<T, std::int64_t>) return py::int_(get(slots));
-                else {
-                    static_assert(std::is_same_v<T, AdhesionLaw>, "a new kind of key: say how Python sees it");
+                else if constexpr (std::is_same_v<T, AdhesionLaw> || std::is_same_v<T, GridSpacing>)
                     return py::str(std::string(to_string(get(slots))));
+                else {
+                    static_assert(std::is_same_v<T, std::vector<double>>, "a new kind of key: say how Python sees it");
+                    if (get(slots).empty()) return py::none();  // a computed grid
+                    return py::cast(get(slots));
                 }
             },
             key.slot);
@@ -237,7 +280,7 @@ void bind_case(py::module_& m) {
     m.def("case_from_keys", &case_from_keys, py::arg("keys"), py::arg("source") = "");
     py::list keys;
     for (const CaseKey& k : case_keys()) {
-        constexpr const char* names[] = {"real", "optional real", "integer", "word"};
+        constexpr const char* names[] = {"real", "optional real", "integer", "word", "velocity list"};
         const char* kind = names[static_cast<int>(kind_of(k))];
         keys.append(py::make_tuple(std::string(k.name), std::string(k.unit), kind));
     }

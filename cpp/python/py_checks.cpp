@@ -39,7 +39,10 @@ std::vector<double> prepare_sweep(const PyCase& pc, const std::optional<std::vec
                 check_velocity(pc.mat, v0, "v0");
             }
         } else {
-            check_velocity(pc.mat, pc.c.grid.v_max, "v_max");
+            // The guard at the largest velocity, the grid's last, named as the command line names it.
+            const bool list = pc.c.grid.spacing == GridSpacing::list;
+            check_velocity(pc.mat, velocities.back(),
+                           list ? "velocities[" + std::to_string(velocities.size()) + "]" : std::string("v_max"));
         }
         check_sweep(pc.mat, velocities, pc.c.reference);
     } catch (const ParameterError& e) {
