@@ -39,6 +39,10 @@ def test_every_key_and_constant_as_the_command_line_reads_it(path, scratch):
             assert case[key] == text
         elif microimpact._KEY_KINDS[key] == "integer":
             assert case[key] == int(text) and type(case[key]) is int
+        elif microimpact._KEY_KINDS[key] == "velocity list":
+            expected = None if text == "null" else [float(t) for t in text.strip("[]").split(",")]
+            assert case[key] == expected
+            assert expected is None or all(same_value(a, b) for a, b in zip(case[key], expected))
         else:
             assert same_value(case[key], header_number(text)) or (case[key] is None and text == "null"), key
     derived = header_values(comments, "# ")
@@ -107,6 +111,11 @@ def test_python_numbers_of_the_right_kind_are_taken():
     ({"adhesion_law": 1}, r'^adhesion_law: expected a string \("tomas" or "plastic-core"\), got int$'),
     ({"radius": None}, r"^radius: expected a value, got None"),
     ({"radius": [1e-6]}, r"^radius: expected a number, got list$"),
+    ({"grid": 1}, r'^grid: expected a string \("log" or "linear"\), got int$'),
+    ({"velocities": "0.1, 1"}, r"^velocities: expected a sequence of velocities \(velocities=\[0.1, 0.5, 2\]\), got str$"),
+    ({"velocities": 0.1}, r"^velocities: expected a sequence of velocities"),
+    ({"velocities": np.ones((2, 2))}, r"^velocities: expected a sequence of velocities"),
+    ({"velocities": [0.1, "1"]}, r"^velocities\[2\]: expected a number, got str$"),
 ])
 def test_unknown_keys_and_wrong_types_are_type_errors_naming_the_key(keys, message):
     with pytest.raises(TypeError, match=message):
@@ -120,6 +129,8 @@ BAD_VALUES = [
     "n_points = 1", "n_hertz = 49", "damping = 2.5", "mass = 1e-320", "v_min = 1\nv_max = 0.5",
     "mass = 1e-15\ndensity = 2000", "density2 = 2000", "adhesion_force = 1", "v0 = -1", "v0 = nan",
     "young = inf", "n_points = 1000001", "hamaker = 1e-16",
+    'grid = "cubic"', "velocities = [1, 0.5]", "velocities = [0.1, -1]", "velocities = [0.1]",
+    "velocities = [0.1, 1]\nv_min = 0.01", 'velocities = [0.1, 1]\ngrid = "linear"',
 ]
 
 
@@ -127,9 +138,22 @@ def keywords(text):
     out = {}
     for line in text.splitlines():
         key, value = (part.strip() for part in line.split("=", 1))
-        out[key] = value.strip('"') if value.startswith('"') else (int(value) if value.lstrip("-").isdigit()
-                                                                  else float(value))
+        if value.startswith("["):
+            out[key] = [float(x) for x in value.strip("[]").split(",") if x.strip()]
+        else:
+            out[key] = value.strip('"') if value.startswith('"') else (int(value) if value.lstrip("-").isdigit()
+                                                                      else float(value))
     return out
+
+
+def test_a_list_grid_from_keywords():
+    path = CASES / "grids" / "cor_pf300_d000_list.toml"
+    listed = microimpact.Case(**dict(microimpact.Case.from_file(path).given))
+    assert listed.grid == "list" and listed.n_points == len(listed.velocities) and listed.v_max == listed.velocities[-1]
+    assert microimpact.Case(velocities=np.array([0.1, 1.0])).velocities == [0.1, 1.0]
+    assert microimpact.Case().velocities is None and microimpact.Case(velocities=None).grid == "log"
+    with pytest.raises(ValueError, match=r"^velocities: must hold at least 2 velocities \(got 0\)$"):
+        microimpact.Case(velocities=[])
 
 
 @pytest.mark.parametrize("text", BAD_VALUES, ids=lambda t: t.replace("\n", ";"))

@@ -43,15 +43,17 @@ def test_two_threads_sweeping_at_once_give_the_serial_results():
 
 
 @pytest.mark.filterwarnings("ignore::microimpact.MicroimpactWarning")
-@pytest.mark.parametrize("work", ["sweep", "thresholds", "run"])
+@pytest.mark.parametrize("work", ["sweep", "thresholds", "run", "scatter"])
 def test_python_threads_run_while_the_module_works(work):
-    """Another Python thread keeps running during a sweep, a threshold search and one long
-    impact: the GIL is released. (Were it held, the other thread, waking every 10 ms, could not
+    """Another Python thread keeps running during a sweep, a threshold search, one long
+    impact and a scatter: the GIL is released. (Were it held, the other thread, waking every 10 ms, could not
     take it back before the call returned, and would tick at most once during it.)"""
     fine = microimpact.Case.from_file(CURVES[0]).replace(n_points=1000)  # about a second of work each
     calls = {"sweep": lambda: fine.sweep(jobs=1, progress=False),
              "thresholds": lambda: fine.thresholds(jobs=1, progress=False),
-             "run": lambda: fine.replace(n_hertz=5_000_000).run(1.0)}
+             "run": lambda: fine.replace(n_hertz=5_000_000).run(1.0),
+             "scatter": lambda: fine.scatter({"damping": ("uniform", 0.1, 0.2)}, 16, 1, jobs=1,
+                                             progress=False)}
     ticks, done = [], threading.Event()
 
     def tick():
@@ -80,3 +82,6 @@ def test_the_same_case_in_two_threads():
     assert reports[0] == reports[1]
     found, _ = run_in_threads(lambda i, progress: case.thresholds(jobs=1, progress=progress))
     assert found[0] == found[1]
+    scattered, _ = run_in_threads(lambda i, progress: case.scatter({"damping": ("uniform", 0.1, 0.2)}, 4, 1, jobs=1,
+                                                                    progress=progress))
+    assert scattered[0] == scattered[1] and scattered[0] == case.scatter({"damping": ("uniform", 0.1, 0.2)}, 4, 1)
