@@ -201,7 +201,7 @@ def test_files_that_cannot_be_read(scratch):
 
 
 def test_the_default_mass_note_is_a_warning():
-    note = r"^mass: not given, so the default 0\.18000000000000001E-14 kg is used"
+    note = r"^mass: not given, so the default 1\.8000000000000001E-015 kg is used"
     for make in (lambda: microimpact.Case(radius=1e-6), lambda: microimpact.Case().replace(radius=1e-6)):
         with pytest.warns(microimpact.MicroimpactWarning, match=note) as caught:
             make()

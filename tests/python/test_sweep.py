@@ -60,9 +60,9 @@ def test_given_velocities_are_single_impacts():
 
 
 @pytest.mark.parametrize("v0, error, message", [
-    ([1.0, -1.0], ValueError, r"^v0: must be a finite number > 0 \(got -1\.0000000000000000\)$"),
+    ([1.0, -1.0], ValueError, r"^v0: must be a finite number > 0 \(got -1\.0000000000000000E\+000\)$"),
     ([float("nan")], ValueError, r"^v0: must be a finite number > 0 \(got NaN\)$"),
-    ([1e6], ValueError, r"^v0: an impact at 1000000\.0000000000 m/s would overlap by about "),
+    ([1e6], ValueError, r"^v0: an impact at 1\.0000000000000000E\+006 m/s would overlap by about "),
     (1.0, ValueError, r"^v0: a sweep takes a sequence of velocities"),
     ([[1.0]], ValueError, r"^v0: a sweep takes a sequence of velocities"),
     (["1"], TypeError, r"^v0: expected a sequence of numbers"),
