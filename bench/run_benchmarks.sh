@@ -7,6 +7,7 @@
 #     ratio of wall times (best of 5), and the C++ sweep on all cores;
 #  4. `microimpact scatter` of 10 000 samples x 60 velocities on 2 cores with the adaptive
 #     integrator (issue 14's target: under 60 s), wall and CPU (user) time, and the load.
+#  5. the same sweep through the Python module (Case.sweep), serial, against the program.
 #  (1. includes whole paper curves per integrator and scatter samples: bench_curves.cpp.)
 #   bench/run_benchmarks.sh [BUILD_DIR]     (default: build/)
 set -euo pipefail
@@ -72,3 +73,19 @@ TIMEFORMAT='%R s wall, %U s user CPU, %S s system'
     --vary damping=uniform:0.25:0.45 --samples 10000 --seed 1 --jobs 2 --out "$work/scatter" --no-figures \
     >/dev/null 2>&1; } 2>&1
 echo "load average after:  $(cut -d' ' -f1-3 /proc/loadavg)"
+
+echo
+echo "## 5. The Python module, the same sweep (Case.sweep, serial)"
+python=$(sed -n 's/^Python3_EXECUTABLE:FILEPATH=//p' "$build/CMakeCache.txt")
+if [[ -f $build/python/microimpact/__init__.py && -n $python ]]; then
+  sweep_py='import sys, microimpact; microimpact.Case.from_file(sys.argv[1]).sweep(jobs=1, progress=False)'
+  ti=$(best_of 5 env PYTHONPATH="$build/python" "$python" -W ignore -c 'import microimpact')
+  ts=$(best_of 5 env PYTHONPATH="$build/python" "$python" -W ignore -c "$sweep_py" "$work/long.toml")
+  tc=$(best_of 5 "$bin/microimpact" sweep "$work/long.toml" --jobs 1 --out "$work/long.csv")
+  echo "python -c 'import microimpact':       $ti s"
+  echo "the import and Case.sweep (serial):  $ts s"
+  echo "microimpact sweep --jobs 1:          $tc s"
+  echo "(sweep - import)/program ratio:      $(awk -v s="$ts" -v i="$ti" -v c="$tc" 'BEGIN { printf "%.3f", (s - i) / c }')"
+else
+  echo "no Python module in $build: not measured"
+fi

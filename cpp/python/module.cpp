@@ -1,0 +1,42 @@
+// microimpact._core: the extension module under the Python package microimpact
+// (cpp/python/microimpact/__init__.py, docs/python.md). Thin: it makes cases through io, runs
+// the core's impacts, sweeps and threshold searches without the GIL, and hands back the
+// command line's numbers and words; the package turns them into Python objects, warnings and
+// exceptions.
+//
+// Hook for fitting (issue 14): when the core has it, add py_fit.cpp beside py_scatter.cpp,
+// with a bind_fit called below, running its work through run_interruptible
+// (interruptible.hpp) like sweep and scatter; then Case.fit in __init__.py (marked there) and
+// docs/python.md.
+#include <pybind11/pybind11.h>
+
+#include "py_bindings.hpp"
+#include "microimpact/io/case_file.hpp"
+#include "microimpact/io/messages.hpp"
+
+#ifndef MICROIMPACT_VERSION
+#define MICROIMPACT_VERSION "unknown"
+#endif
+
+namespace py = pybind11;
+
+PYBIND11_MODULE(_core, m) {
+    m.doc() = "microimpact's core library (use the package microimpact, not this module)";
+    m.attr("__version__") = MICROIMPACT_VERSION;
+    // Safety nets: the bindings turn these into ValueError with the file named; none should
+    // reach Python otherwise, but a ParameterError must never show its plain-number text.
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const microimpact::ParameterError& e) {
+            PyErr_SetString(PyExc_ValueError, microimpact::message(e, "").c_str());
+        } catch (const microimpact::InputError& e) {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+    });
+    microimpact::python::bind_case(m);
+    microimpact::python::bind_run(m);
+    microimpact::python::bind_sweep(m);
+    microimpact::python::bind_scatter(m);
+    // bind_fit(m);   (issue 14, see above)
+}
