@@ -31,6 +31,15 @@ check("cpp/core/*" "#include[ \t]*\"microimpact/io/" "core must not use io")
 check("cpp/core/*" "#include[ \t]*${io_headers}" "no I/O, streams or processes in the core")
 check("cpp/core/*" "#include[ \t]*${io_libraries}" "no fmt, toml++ or CLI11 in the core")
 check("cpp/io/*" "#include[ \t]*(<CLI/|\"(cli_support|commands|progress|gnuplot)\\.hpp\")" "io must not use the app")
+# The Python module (cpp/python) is an app beside the command line: only it includes pybind11
+# or Python, and it does not build on the command line's own files.
+set(python_headers "<(pybind11/|Python\\.h)")
+foreach(layer kernels core io app)
+  check("cpp/${layer}/*" "#include[ \t]*${python_headers}" "only cpp/python binds to Python")
+endforeach()
+check("cpp/python/*"
+      "#include[ \t]*(<CLI/|\"(\\.\\./app/|cli_support|commands|progress|gnuplot|trace_output|paper_|reproduce|figure_))"
+      "the Python module uses core and io, not the command line's files")
 # The LAMMPS pair style (lammps/): the kernels only, never the core or io (GSL is GPL-3.0, LAMMPS GPL-2.0).
 check("lammps/src/*" "#include[ \t]*[<\"](microimpact/(core|io)/|gsl/)" "the LAMMPS pair style uses only the kernels")
 check("lammps/CMakeLists.txt" "^[^#]*(microimpact(::|_)(core|io)|GSL)" "the LAMMPS plugin links only the kernels")
@@ -45,4 +54,4 @@ if(failures)
   message(FATAL_ERROR "layering broken:${failures}")
 endif()
 message(STATUS "layers: kernels use only the standard library, core no I/O, io not the app, in both languages; "
-               "the LAMMPS pair style only the kernels")
+               "only cpp/python binds to Python, the LAMMPS pair style only the kernels")

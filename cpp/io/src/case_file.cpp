@@ -60,15 +60,15 @@ void assign(Case& c, WordTexts& words, const CaseSetting& s) {
 AdhesionLaw adhesion_law(const std::string& text, const std::string& source) {
     if (text == "tomas") return AdhesionLaw::tomas;
     if (text == "plastic-core") return AdhesionLaw::plastic_core;
-    throw CaseValueError(fmt::format("{}: adhesion_law: unknown value \"{}\" (expected \"tomas\" or \"plastic-core\")",
-                                     source, printable(text)));
+    throw CaseValueError(with_source(
+        source, fmt::format("adhesion_law: unknown value \"{}\" (expected \"tomas\" or \"plastic-core\")", printable(text))));
 }
 
 GridSpacing grid_spacing(const std::string& text, const std::string& source) {
     if (text == "log") return GridSpacing::log;
     if (text == "linear") return GridSpacing::linear;
     throw CaseValueError(
-        fmt::format("{}: grid: unknown value \"{}\" (expected \"log\" or \"linear\")", source, printable(text)));
+        with_source(source, fmt::format("grid: unknown value \"{}\" (expected \"log\" or \"linear\")", printable(text))));
 }
 
 // A list is the whole grid: it excludes the keys of a computed one (docs/model.md section 1.4).
@@ -82,11 +82,10 @@ void refuse_grid_keys_with_list(const std::vector<std::string_view>& given, cons
 
 }  // namespace
 
-Case parse_case(std::string_view text, const std::string& source) {
+Case case_from_settings(std::span<const CaseSetting> settings, const std::string& source) {
     Case c;
     WordTexts words;
     std::vector<std::string_view> given;
-    const std::vector<CaseSetting> settings = case_settings(text, source);
     for (const CaseSetting& s : settings) {
         assign(c, words, s);
         given.push_back(s.key->name);
@@ -107,6 +106,10 @@ Case parse_case(std::string_view text, const std::string& source) {
         throw CaseValueError(message(err, source));
     }
     return c;
+}
+
+Case parse_case(std::string_view text, const std::string& source) {
+    return case_from_settings(case_settings(text, source), source);
 }
 
 std::string read_text_file(const std::string& path, std::size_t max_bytes, std::string_view what) {
