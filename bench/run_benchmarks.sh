@@ -8,6 +8,7 @@
 #  4. `microimpact scatter` of 10 000 samples x 60 velocities on 2 cores with the adaptive
 #     integrator (issue 14's target: under 60 s), wall and CPU (user) time, and the load.
 #  5. the same sweep through the Python module (Case.sweep), serial, against the program.
+#  6. a 3-parameter fit to 30 points (microimpact-fit-timing), CPU and wall time.
 #  (1. includes whole paper curves per integrator and scatter samples: bench_curves.cpp.)
 #   bench/run_benchmarks.sh [BUILD_DIR]     (default: build/)
 set -euo pipefail
@@ -89,3 +90,8 @@ if [[ -f $build/python/microimpact/__init__.py && -n $python ]]; then
 else
   echo "no Python module in $build: not measured"
 fi
+
+echo
+echo "## 6. fit: 3 free keys (yield_strength, damping, adhesion_force) to 30 points (cpp/tools/fit_timing.cpp)"
+"$bin/microimpact-fit-timing" --jobs 1,2
+"$bin/microimpact-fit-timing" --integrator reference --jobs 2

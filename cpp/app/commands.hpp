@@ -20,5 +20,6 @@ Command add_scatter_command(CLI::App& parent);
 Command add_reproduce_command(CLI::App& parent);
 Command add_check_command(CLI::App& parent);
 Command add_deck_command(CLI::App& parent);
+Command add_fit_command(CLI::App& parent);
 
 }  // namespace microimpact

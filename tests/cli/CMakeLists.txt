@@ -291,7 +291,7 @@ add_test(NAME cli.sweep_jobs_do_not_change_results
 # ---- the command line itself ---------------------------------------------------------
 cli_output(NAME help REGEX "Subcommands:\n +run +[^\n]+\n +sweep +[^\n]+\n +thresholds +[^\n]+\n +reproduce +.*docs/"
            COMMAND --help)
-foreach(sub run sweep thresholds reproduce check deck scatter)
+foreach(sub run sweep thresholds reproduce check deck scatter fit)
   cli_output(NAME help_${sub} REGEX "Usage: microimpact ${sub} .*Exit status" COMMAND ${sub} --help)
 endforeach()
 cli_output(NAME version REGEX "^microimpact ${PROJECT_VERSION}\n$" COMMAND --version)
@@ -361,6 +361,7 @@ add_test(NAME cli.write_fails_halfway
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/grids.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/scatter_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/fit_tests.cmake)
 
 get_property(_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_tests} PROPERTIES LABELS cli)
