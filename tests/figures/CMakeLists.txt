@@ -59,7 +59,8 @@ add_test(NAME figures.scatter_example_numbers
 set_tests_properties(figures.scatter_example_numbers PROPERTIES FIXTURES_SETUP scatter_fresh LABELS "figures")
 add_test(NAME figures.scatter_example_current
          COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:microimpact-compare> -DCOMMITTED=${_committed}/scatter
-                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/scatter -P ${CMAKE_CURRENT_SOURCE_DIR}/check_scatter_example.cmake)
+                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/scatter -DNAME=scatter "-DTABLES=bands.csv;thresholds.csv;samples.csv"
+                 -DSCRIPT=scatter.gp -DCOMMITTED_ONLY=scatter.png -P ${CMAKE_CURRENT_SOURCE_DIR}/check_example.cmake)
 set_tests_properties(figures.scatter_example_current PROPERTIES FIXTURES_REQUIRED scatter_fresh LABELS "figures")
 
 # The fit example of the README (docs/figures/fit/, docs/figures/README.md) is current: the
@@ -71,5 +72,6 @@ add_test(NAME figures.fit_example_numbers
 set_tests_properties(figures.fit_example_numbers PROPERTIES FIXTURES_SETUP fit_fresh LABELS "figures")
 add_test(NAME figures.fit_example_current
          COMMAND ${CMAKE_COMMAND} -DCOMPARE=$<TARGET_FILE:microimpact-compare> -DCOMMITTED=${_committed}/fit
-                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/fit -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fit_example.cmake)
+                 -DFRESH=${CMAKE_CURRENT_BINARY_DIR}/fit -DNAME=fit "-DTABLES=fit.csv;fit_points.csv;fit_curve.csv"
+                 -DSCRIPT=fit.gp "-DCOMMITTED_ONLY=fit.png;fit.json;report.txt" -P ${CMAKE_CURRENT_SOURCE_DIR}/check_example.cmake)
 set_tests_properties(figures.fit_example_current PROPERTIES FIXTURES_REQUIRED fit_fresh LABELS "figures")
