@@ -45,7 +45,7 @@ if(MICROIMPACT_WITH_PYTHON)
   set(_python_package_dir ${MICROIMPACT_PYTHON_INSTALL_DIR}/microimpact)
   install(TARGETS microimpact_python LIBRARY DESTINATION ${_python_package_dir})
   install(FILES ${PROJECT_SOURCE_DIR}/cpp/python/microimpact/__init__.py ${PROJECT_SOURCE_DIR}/cpp/python/microimpact/_scatter.py
-          DESTINATION ${_python_package_dir})
+                ${PROJECT_SOURCE_DIR}/cpp/python/microimpact/_fit.py DESTINATION ${_python_package_dir})
   if(BUILD_SHARED_LIBS AND NOT IS_ABSOLUTE ${MICROIMPACT_PYTHON_INSTALL_DIR})
     # The module finds the installed shared libraries from where it is.
     file(RELATIVE_PATH _to_libdir /_prefix/${_python_package_dir} /_prefix/${CMAKE_INSTALL_LIBDIR})

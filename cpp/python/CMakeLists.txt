@@ -9,6 +9,7 @@ pybind11_add_module(microimpact_python NO_EXTRAS
   py_run.cpp
   py_sweep.cpp
   py_scatter.cpp
+  py_fit.cpp
   interruptible.cpp)
 set_target_properties(microimpact_python PROPERTIES
   OUTPUT_NAME _core
@@ -17,7 +18,7 @@ target_link_libraries(microimpact_python PRIVATE microimpact_io fmt::fmt Threads
                                                  microimpact_numerics microimpact_warnings)
 target_compile_definitions(microimpact_python PRIVATE MICROIMPACT_VERSION="${PROJECT_VERSION}")
 
-set(_package_sources microimpact/__init__.py microimpact/_scatter.py)
+set(_package_sources microimpact/__init__.py microimpact/_scatter.py microimpact/_fit.py)
 set(_package_copies "")
 foreach(f IN LISTS _package_sources)
   add_custom_command(OUTPUT ${MICROIMPACT_PYTHON_BUILD_DIR}/${f}

@@ -3,11 +3,6 @@
 // the core's impacts, sweeps and threshold searches without the GIL, and hands back the
 // command line's numbers and words; the package turns them into Python objects, warnings and
 // exceptions.
-//
-// Hook for fitting (issue 14): when the core has it, add py_fit.cpp beside py_scatter.cpp,
-// with a bind_fit called below, running its work through run_interruptible
-// (interruptible.hpp) like sweep and scatter; then Case.fit in __init__.py (marked there) and
-// docs/python.md.
 #include <pybind11/pybind11.h>
 
 #include "py_bindings.hpp"
@@ -38,5 +33,5 @@ PYBIND11_MODULE(_core, m) {
     microimpact::python::bind_run(m);
     microimpact::python::bind_sweep(m);
     microimpact::python::bind_scatter(m);
-    // bind_fit(m);   (issue 14, see above)
+    microimpact::python::bind_fit(m);
 }

@@ -23,6 +23,7 @@ import warnings
 import numpy as np
 
 from . import _core
+from ._fit import FIT_INTEGERS as _FIT_INTEGERS, fit_arguments as _fit_arguments
 from ._scatter import SCATTER_INTEGERS as _SCATTER_INTEGERS, band_table as _band_table, vary_texts as _vary_texts
 
 __version__ = _core.__version__
@@ -354,8 +355,21 @@ class Case(collections.abc.Mapping):
         report.sample_table = table
         return report
 
-    # Hook for issue 14 (fitting): Case.fit(...) goes here once the core has it, over
-    # _core.fit (cpp/python/module.cpp says how), with the command line's arguments and words.
+    def fit(self, data, free, bounds=None, integrator="adaptive", starts=8, seed=1, jobs=0):
+        """Fits the keys `free` (a list, or the command line's "KEY,KEY") to measured COR data
+        (docs/model.md section 12), as ``microimpact fit CASE --data ... --json``: `data` is the
+        path of a COR data CSV (docs/formats.md) or a mapping with the columns v0 [m/s], cor
+        [-] and optionally sigma [-]; `bounds` a dict {key: (lo, hi)} in the key's unit (the
+        defaults otherwise); integrator, starts, seed, jobs as the command's flags (the result
+        does not depend on jobs). Returns a Report with the keys of ``fit --json``
+        (parameters with value, stderr, ci95; chi2_reduced, converged, degenerate, thresholds,
+        points, request, provenance). Refusals are ValueError with the command's words; Ctrl-C
+        stops it after a solver iteration."""
+        args = _fit_arguments(data, free, bounds, integrator, starts, seed) + (_jobs(jobs),)
+        report = _from_json(_core.fit(self._data, *args), integers=_FIT_INTEGERS)
+        if args[1] is not None:
+            report["request"]["data"] = None  # columns given, no file
+        return report
 
     def _label(self):
         return os.path.splitext(os.path.basename(self.path))[0] if self.path else "case"

@@ -1,0 +1,75 @@
+"""What Case.fit needs besides the core (docs/python.md, "Fitting"): the arguments of
+`microimpact fit` from Python values, with the command line's words where it has some."""
+
+import collections.abc
+import numbers
+import os
+
+import numpy as np
+
+#: The counts of `microimpact fit --json`: ints (every other number is a float).
+FIT_INTEGERS = ("n", "p", "n_stuck_both", "dof", "iterations", "total_iterations", "screened", "probes", "starts",
+                "invalid_points", "yield_cells", "impacts", "seed", "max_iterations")
+
+
+def _expect(name, value, kind):
+    if isinstance(value, bool) or not isinstance(value, kind):
+        raise TypeError(f"{name}: expected {kind.__name__}, got {type(value).__name__}")
+    return value
+
+
+def _free(free):
+    if isinstance(free, str):
+        return free.split(",")  # the command line's KEY,KEY
+    return [_expect("free", key, str) for key in free]
+
+
+def _bounds(bounds):
+    if bounds is None:
+        return {}
+    if not isinstance(bounds, collections.abc.Mapping):
+        raise TypeError(f"bounds: expected a dict {{key: (lo, hi)}}, got {type(bounds).__name__}")
+    out = {}
+    for key, b in bounds.items():
+        _expect("bounds", key, str)
+        if isinstance(b, (str, bytes)) or not isinstance(b, collections.abc.Sequence) or len(b) != 2:
+            raise TypeError(f"bounds: {key}: expected (lo, hi), got {b!r}")
+        out[key] = tuple(float(_expect(f"bounds: {key}", x, numbers.Real)) for x in b)
+    return out
+
+
+def _columns(data):
+    """v0, cor, sigma (empty when absent) as lists of floats."""
+    if not isinstance(data, collections.abc.Mapping):
+        raise TypeError(f"data: expected a path or a mapping with v0, cor (and sigma), got {type(data).__name__}")
+    for name in data:
+        if name not in ("v0", "cor", "sigma"):
+            raise ValueError(f"data: {name}: not a column of COR data (v0, cor, sigma)")
+    columns = []
+    for name in ("v0", "cor", "sigma"):
+        if name not in data:
+            if name != "sigma":
+                raise ValueError(f"data: no column {name}")
+            columns.append([])
+            continue
+        a = np.asarray(data[name])
+        if a.dtype.kind not in "iuf" or a.ndim != 1:
+            raise TypeError(f"data: {name}: expected a sequence of numbers")
+        columns.append(a.astype(np.float64).tolist())
+    return columns
+
+
+def fit_arguments(data, free, bounds, integrator, starts, seed):
+    """(data_path, columns, free, bounds, integrator, starts, seed) for _core.fit: a path
+    (columns None) or the columns (path empty)."""
+    free, bounds = _free(free), _bounds(bounds)
+    _expect("integrator", integrator, str)
+    starts, seed = int(_expect("starts", starts, numbers.Integral)), int(_expect("seed", seed, numbers.Integral))
+    # Beyond what the core's ints hold (the core checks the rest, after the data, as the command line).
+    if not -2**31 <= starts < 2**31:
+        raise ValueError(f"starts: must be an integer from 1 to 1000 (got {starts})")
+    if not -2**63 <= seed < 2**63:
+        raise ValueError(f"seed: must be an integer >= 0 (got {seed})")
+    if isinstance(data, (str, os.PathLike)):
+        return os.fspath(data), None, free, bounds, integrator, starts, seed
+    return "", _columns(data), free, bounds, integrator, starts, seed

@@ -1,0 +1,130 @@
+// Case.fit: `microimpact fit` (cpp/app/cmd_fit.cpp) over the core's fit_cor and
+// fitted_thresholds (core fit.hpp): the arguments checked in the command line's order with its
+// words (the argument's name where the command line names its flag), the JSON of `fit --json`;
+// without the GIL, and stoppable by Ctrl-C after a solver iteration.
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
+#include <pybind11/stl.h>
+
+#include "interruptible.hpp"
+#include "py_bindings.hpp"
+#include "py_checks.hpp"
+#include "microimpact/core/fit.hpp"
+#include "microimpact/core/impact_checks.hpp"
+#include "microimpact/io/cor_data.hpp"
+#include "microimpact/io/fit_tables.hpp"
+#include "microimpact/io/messages.hpp"
+
+namespace microimpact::python {
+namespace {
+
+// The data: a file (read as the command line reads it) or the columns given (validated by
+// the core's rules; `data: COLUMN[i]: ...` names the point, 0-based).
+CorData fit_data(const std::string& path, const std::optional<std::vector<std::vector<double>>>& columns) {
+    if (!columns) return read_cor_data(path);
+    CorData d{(*columns)[0], (*columns)[1], (*columns)[2]};
+    if (d.cor.size() != d.v0.size())
+        value_error(fmt::format("data: v0 and cor differ in length ({} and {})", d.v0.size(), d.cor.size()));
+    try {
+        validate_cor_data(d);
+    } catch (const FitInputError& e) {
+        value_error(e.key.empty() ? fmt::format("data: {}", e.what())
+                                  : fmt::format("data: {}[{}]: {}", e.key, e.point, e.what()));
+    }
+    return d;
+}
+
+// The free keys with their bounds (the given ones, else the defaults), as cmd_fit.cpp's
+// free_keys does.
+std::vector<FreeKey> free_keys(const PyCase& pc, const std::vector<std::string>& free,
+                               const std::map<std::string, std::pair<double, double>>& bounds) {
+    for (const auto& [key, b] : bounds)
+        if (std::find(free.begin(), free.end(), key) == free.end())
+            throw FitInputError(FitInputError::Input::bounds, key, "not a free key (name it in free)");
+    std::vector<FreeKey> keys;
+    for (const std::string& name : free) {
+        if (name.empty()) value_error("free: an empty key name");
+        const auto b = bounds.find(name);
+        if (b == bounds.end()) keys.push_back(default_free_key(pc.c, name));
+        else keys.push_back({name, b->second.first, b->second.second, fit_scale(name).value_or(KeyScale::linear)});
+    }
+    validate_free_keys(pc.c, keys);
+    return keys;
+}
+
+FitOptions fit_options(const std::string& integrator, int starts, long long seed, long long jobs) {
+    FitOptions f;
+    f.integrator = integrator_argument(integrator);
+    if (starts < 1 || starts > 1000) value_error(fmt::format("starts: must be an integer from 1 to 1000 (got {})", starts));
+    f.starts = starts;
+    if (seed < 0) value_error(fmt::format("seed: must be an integer >= 0 (got {})", seed));
+    f.seed = static_cast<std::uint64_t>(seed);
+    f.jobs = parse_jobs(jobs);
+    return f;
+}
+
+// The checks before the search, in the command line's order, with its words.
+std::vector<FreeKey> checked_keys(const PyCase& pc, const CorData& data, const std::string& data_name,
+                                  const std::vector<std::string>& free,
+                                  const std::map<std::string, std::pair<double, double>>& bounds) {
+    try {
+        std::vector<FreeKey> keys = free_keys(pc, free, bounds);
+        if (data.v0.size() <= keys.size())
+            value_error(fmt::format("{}: {} data points for {} free keys: at least {} are needed", data_name,
+                                    data.v0.size(), keys.size(), keys.size() + 1));
+        for (const double v0 : data.v0) try {
+                check_velocity(pc.mat, v0, "v0");
+            } catch (const ParameterError& e) {
+                value_error(message(e, data_name));
+            }
+        return keys;
+    } catch (const FitInputError& e) {
+        const std::string key = e.key.empty() ? "" : e.key + ": ";
+        const char* name = e.input == FitInputError::Input::bounds ? "bounds" : "free";
+        value_error(fmt::format("{}: {}{}", e.input == FitInputError::Input::data ? data_name : name, key, e.what()));
+    }
+}
+
+// The JSON of `microimpact fit --json`. data_path: the file, or empty with `columns`.
+std::string fit(const PyCase& pc, const std::string& data_path,
+                const std::optional<std::vector<std::vector<double>>>& columns, const std::vector<std::string>& free,
+                const std::map<std::string, std::pair<double, double>>& bounds, const std::string& integrator,
+                int starts, long long seed, long long jobs) {
+    const CorData data = fit_data(data_path, columns);
+    FitOptions f = fit_options(integrator, starts, seed, jobs);
+    const std::string data_name = columns ? "data" : data_path;
+    const std::vector<FreeKey> keys = checked_keys(pc, data, data_name, free, bounds);
+    FitResult r;
+    std::optional<FittedThresholds> th;
+    run_interruptible(
+        [&](WorkState& state) {
+            f.progress = [&state](const FitProgress&) {
+                if (state.stop) throw Stopped();
+            };
+            try {
+                r = fit_cor(pc.c, data, keys, f);
+            } catch (const FitStartError& e) {
+                throw InputError(fmt::format("{}: {}", data_name, e.what()));
+            }
+            th = fitted_thresholds(r.fitted, f.integrator, f.jobs);
+        },
+        0, py::none());
+    f.progress = nullptr;
+    const Provenance provenance{"fit", pc.source, pc.c, to_string(f.integrator)};
+    return fit_json(r, *th, {data_path, f}, provenance);
+}
+
+}  // namespace
+
+void bind_fit(py::module_& m) {
+    m.def("fit", &fit, py::arg("case"), py::arg("data_path"), py::arg("columns"), py::arg("free"), py::arg("bounds"),
+          py::arg("integrator"), py::arg("starts"), py::arg("seed"), py::arg("jobs"));
+}
+
+}  // namespace microimpact::python

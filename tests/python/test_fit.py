@@ -1,0 +1,63 @@
+"""Case.fit: the report of `microimpact fit --json` key for key and bit for bit on the README's
+example (examples/fit), from the file and from the columns, and a refusal in the command's words."""
+import pytest
+
+import microimpact
+from conftest import SOURCE, cli, cli_json, same_value
+
+EXAMPLE = SOURCE / "examples" / "fit"
+FREE = ["yield_strength", "damping"]
+COUNTS = set(microimpact._fit.FIT_INTEGERS)
+
+
+def assert_same_json(value, expected, where, key=""):
+    """The same keys in the same order, the same values bit for bit, counts as int, other
+    numbers as float (the case's inputs: test_run.py)."""
+    if isinstance(expected, dict):
+        assert list(value) == list(expected), where
+        for k in expected:
+            if k != "inputs":
+                assert_same_json(value[k], expected[k], f"{where}.{k}", k)
+    elif isinstance(expected, list):
+        assert len(value) == len(expected), where
+        for i, (a, b) in enumerate(zip(value, expected)):
+            assert_same_json(a, b, f"{where}[{i}]", key)
+    else:
+        assert same_value(value, expected), (where, value, expected)
+        if isinstance(expected, (int, float)) and not isinstance(expected, bool):
+            assert isinstance(value, int if key in COUNTS else float), where
+
+
+@pytest.fixture(scope="module")
+def expected():
+    return cli_json("fit", EXAMPLE / "start.toml", "--data", EXAMPLE / "data.csv", "--free", ",".join(FREE),
+                    "--jobs", "2", "--json")
+
+
+def test_the_example_is_the_command_lines_bit_for_bit(expected):
+    report = microimpact.Case.from_file(EXAMPLE / "start.toml").fit(str(EXAMPLE / "data.csv"), FREE, jobs=2)
+    assert_same_json(report, expected, "fit")
+    assert list(report.parameters) == report.keys == FREE
+    assert report.converged and not report.degenerate
+
+
+def test_the_columns_give_the_same_fit(expected):
+    """The data as arrays (read back from the CSV's 17 digits) fit alike; only request.data differs."""
+    lines = [l for l in (EXAMPLE / "data.csv").read_text().splitlines() if not l.startswith("#")][1:]
+    v0, cor, sigma = zip(*([float(x) for x in l.split(",")] for l in lines))
+    report = microimpact.Case.from_file(EXAMPLE / "start.toml").fit({"v0": v0, "cor": cor, "sigma": sigma},
+                                                                    "yield_strength,damping", jobs=1)
+    assert report.request["data"] is None
+    report["request"]["data"] = expected["request"]["data"]
+    assert_same_json(report, expected, "fit")
+
+
+def test_a_bound_of_a_key_not_free_is_refused_in_the_command_lines_words():
+    done = cli("fit", EXAMPLE / "start.toml", "--data", EXAMPLE / "data.csv", "--free", "damping", "--bounds",
+               "radius=1e-7:1e-6", expect=2)
+    assert "--bounds: radius: not a free key (name it in --free)" in done.stderr
+    case = microimpact.Case.from_file(EXAMPLE / "start.toml")
+    with pytest.raises(ValueError, match=r"^bounds: radius: not a free key \(name it in free\)$"):
+        case.fit(EXAMPLE / "data.csv", ["damping"], bounds={"radius": (1e-7, 1e-6)})
+    with pytest.raises(ValueError, match=r"^data: cor\[1\]: must be in \[0, 1\] \(got 1.5\)"):
+        case.fit({"v0": [1.0, 2.0, 3.0], "cor": [0.5, 1.5, 0.5]}, ["damping"])
