@@ -1,5 +1,9 @@
 """Case.fit: the report of `microimpact fit --json` key for key and bit for bit on the README's
 example (examples/fit), from the file and from the columns, and a refusal in the command's words."""
+import subprocess
+import sys
+import textwrap
+
 import pytest
 
 import microimpact
@@ -37,7 +41,7 @@ def expected():
 def test_the_example_is_the_command_lines_bit_for_bit(expected):
     report = microimpact.Case.from_file(EXAMPLE / "start.toml").fit(str(EXAMPLE / "data.csv"), FREE, jobs=2)
     assert_same_json(report, expected, "fit")
-    assert list(report.parameters) == report.keys == FREE
+    assert list(report.parameters) == report["keys"] == FREE  # report.keys is dict.keys
     assert report.converged and not report.degenerate
 
 
@@ -61,3 +65,26 @@ def test_a_bound_of_a_key_not_free_is_refused_in_the_command_lines_words():
         case.fit(EXAMPLE / "data.csv", ["damping"], bounds={"radius": (1e-7, 1e-6)})
     with pytest.raises(ValueError, match=r"^data: cor\[1\]: must be in \[0, 1\] \(got 1.5\)"):
         case.fit({"v0": [1.0, 2.0, 3.0], "cor": [0.5, 1.5, 0.5]}, ["damping"])
+
+
+# A fit of 1000 starts (a minute or more) that SIGINT stops after a solver iteration; then the
+# module fits again.
+CHILD = textwrap.dedent("""
+    import os, signal, sys, threading
+    import microimpact
+    case = microimpact.Case.from_file(sys.argv[1])
+    threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    try:
+        case.fit(sys.argv[2], ["yield_strength", "damping"], starts=1000, jobs=2)
+        print("finished")
+    except KeyboardInterrupt:
+        print("interrupted")
+    print("then", case.fit(sys.argv[2], ["damping"], starts=1, jobs=2)["converged"])
+""")
+
+
+def test_ctrl_c_stops_a_fit():
+    done = subprocess.run([sys.executable, "-c", CHILD, str(EXAMPLE / "start.toml"), str(EXAMPLE / "data.csv")],
+                          capture_output=True, text=True, timeout=800)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.splitlines() == ["interrupted", "then True"]
