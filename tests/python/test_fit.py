@@ -67,8 +67,9 @@ def test_a_bound_of_a_key_not_free_is_refused_in_the_command_lines_words():
         case.fit({"v0": [1.0, 2.0, 3.0], "cor": [0.5, 1.5, 0.5]}, ["damping"])
 
 
-# A fit of 1000 starts (a minute or more) that SIGINT stops after a solver iteration; then the
-# module fits again.
+# SIGINT during a fit is a KeyboardInterrupt, and the module fits again after it. That the fit
+# stops early (after a solver iteration, not at its end) is not seen here without timing it:
+# by hand, 1.0 s with the stop against 3.8 s without (a loaded machine).
 CHILD = textwrap.dedent("""
     import os, signal, sys, threading
     import microimpact
@@ -83,7 +84,7 @@ CHILD = textwrap.dedent("""
 """)
 
 
-def test_ctrl_c_stops_a_fit():
+def test_ctrl_c_during_a_fit_is_a_keyboard_interrupt():
     done = subprocess.run([sys.executable, "-c", CHILD, str(EXAMPLE / "start.toml"), str(EXAMPLE / "data.csv")],
                           capture_output=True, text=True, timeout=800)
     assert done.returncode == 0, done.stderr
