@@ -49,6 +49,24 @@ def same_value(a, b):
     return a == b
 
 
+def assert_same_json(value, expected, where, counts, key=""):
+    """The same keys in the same order, the same values bit for bit, the keys in `counts` as
+    int, other numbers as float (the case's inputs: test_run.py)."""
+    if isinstance(expected, dict):
+        assert list(value) == list(expected), where
+        for k in expected:
+            if k != "inputs":
+                assert_same_json(value[k], expected[k], f"{where}.{k}", counts, k)
+    elif isinstance(expected, list):
+        assert len(value) == len(expected), where
+        for i, (a, b) in enumerate(zip(value, expected)):
+            assert_same_json(a, b, f"{where}[{i}]", counts, key)
+    else:
+        assert same_value(value, expected), (where, value, expected)
+        if isinstance(expected, (int, float)) and not isinstance(expected, bool):
+            assert isinstance(value, int if key in counts else float), where
+
+
 def csv_table(text):
     """The comment lines and the columns of a CSV table of the command line (docs/formats.md)."""
     lines = text.splitlines()

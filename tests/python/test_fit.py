@@ -7,29 +7,11 @@ import textwrap
 import pytest
 
 import microimpact
-from conftest import SOURCE, cli, cli_json, same_value
+from conftest import assert_same_json, SOURCE, cli, cli_json, same_value
 
 EXAMPLE = SOURCE / "examples" / "fit"
 FREE = ["yield_strength", "damping"]
 COUNTS = set(microimpact._fit.FIT_INTEGERS)
-
-
-def assert_same_json(value, expected, where, key=""):
-    """The same keys in the same order, the same values bit for bit, counts as int, other
-    numbers as float (the case's inputs: test_run.py)."""
-    if isinstance(expected, dict):
-        assert list(value) == list(expected), where
-        for k in expected:
-            if k != "inputs":
-                assert_same_json(value[k], expected[k], f"{where}.{k}", k)
-    elif isinstance(expected, list):
-        assert len(value) == len(expected), where
-        for i, (a, b) in enumerate(zip(value, expected)):
-            assert_same_json(a, b, f"{where}[{i}]", key)
-    else:
-        assert same_value(value, expected), (where, value, expected)
-        if isinstance(expected, (int, float)) and not isinstance(expected, bool):
-            assert isinstance(value, int if key in COUNTS else float), where
 
 
 @pytest.fixture(scope="module")
@@ -40,7 +22,7 @@ def expected():
 
 def test_the_example_is_the_command_lines_bit_for_bit(expected):
     report = microimpact.Case.from_file(EXAMPLE / "start.toml").fit(str(EXAMPLE / "data.csv"), FREE, jobs=2)
-    assert_same_json(report, expected, "fit")
+    assert_same_json(report, expected, "fit", COUNTS)
     assert list(report.parameters) == report["keys"] == FREE  # report.keys is dict.keys
     assert report.converged and not report.degenerate
 
@@ -53,7 +35,7 @@ def test_the_columns_give_the_same_fit(expected):
                                                                     "yield_strength,damping", jobs=1)
     assert report.request["data"] is None
     report["request"]["data"] = expected["request"]["data"]
-    assert_same_json(report, expected, "fit")
+    assert_same_json(report, expected, "fit", COUNTS)
 
 
 def test_a_bound_of_a_key_not_free_is_refused_in_the_command_lines_words():

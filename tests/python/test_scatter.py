@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import microimpact
-from conftest import COR_CASES, SOURCE, cli, cli_lines, column_name, csv_reals, csv_table, same_value
+from conftest import assert_same_json, COR_CASES, SOURCE, cli, cli_lines, column_name, csv_reals, csv_table, same_value
 
 SCATTER_CASES = SOURCE / "tests" / "cli" / "data" / "scatter"
 VARY = {"yield_strength": ("lognormal", 500e6, 0.3), "damping": "uniform:0.25:0.45"}
@@ -41,26 +41,8 @@ COUNTS = {"samples_used", "unfinished", "failed", "located", "below_grid", "none
           "further_transitions", "seed", "samples", "made", "rejected"}
 
 
-def assert_same_json(value, expected, where, key=""):
-    """The same keys in the same order, the same values bit for bit, counts as int, other
-    numbers as float (the case's inputs: test_run.py)."""
-    if isinstance(expected, dict):
-        assert list(value) == list(expected), where
-        for k in expected:
-            if k != "inputs":
-                assert_same_json(value[k], expected[k], f"{where}.{k}", k)
-    elif isinstance(expected, list):
-        assert len(value) == len(expected), where
-        for i, (a, b) in enumerate(zip(value, expected)):
-            assert_same_json(a, b, f"{where}[{i}]", key)
-    else:
-        assert same_value(value, expected), (where, value, expected)
-        if isinstance(expected, (int, float)) and not isinstance(expected, bool):
-            assert isinstance(value, int if key in COUNTS else float), where
-
-
 def assert_scatter_is_the_command_lines(report, expected, out):
-    assert_same_json(report, expected, "scatter")
+    assert_same_json(report, expected, "scatter", COUNTS)
     assert_same_columns(report.band_table, (out / "bands.csv").read_text())
     assert_same_columns(report.sample_table, (out / "samples.csv").read_text(), ("v_c_status", "v_Y_status"))
 
