@@ -7,6 +7,10 @@ module (LAMMPS without the PLUGIN package):
 LOADER.so is build/lammps/liblmp_plugin_loader.so, PLUGIN.so build/lammps/microimpactplugin.so.
 /usr/bin/python3: the module is in Debian's dist-packages, which another python3 on PATH
 (pyenv, venv) may not see.
+
+The LAMMPS instance is finalized (lammps.finalize: lammps_close, then MPI_Finalize) on every
+exit, an error included: without mpi4py nothing else calls MPI_Finalize, and mpirun reports
+the rank's exit as improper.
 """
 import ctypes
 import sys
@@ -19,12 +23,14 @@ def main():
         sys.exit(__doc__)
     loader, plugin, script = sys.argv[1:4]
     lmp = lammps(cmdargs=["-log", "none"] + sys.argv[4:])
-    lib = ctypes.CDLL(loader, mode=ctypes.RTLD_GLOBAL)
-    lib.lmp_plugin_load.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
-    if lib.lmp_plugin_load(lmp.lmp, plugin.encode()) < 1:
-        sys.exit(f"could not load {plugin}")
-    lmp.file(script)
-    lmp.close()
+    try:
+        lib = ctypes.CDLL(loader, mode=ctypes.RTLD_GLOBAL)
+        lib.lmp_plugin_load.argtypes = [ctypes.c_void_p, ctypes.c_char_p]
+        if lib.lmp_plugin_load(lmp.lmp, plugin.encode()) < 1:
+            sys.exit(f"could not load {plugin}")
+        lmp.file(script)
+    finally:
+        lmp.finalize()
 
 
 if __name__ == "__main__":

@@ -81,11 +81,11 @@ def lammps_variables(args, case, v0, dt, nsteps, np=1, newton="on", extra=()):
     return options
 
 
-def run_lammps(args, cmd, np=1):
+def run_lammps(args, cmd, np=1, env=None):
     """COR, attached contacts at the end, and the end ranks of the two atoms (start ranks in
     run_lammps.start_ranks) of one LAMMPS run; None for a run that writes a restart file."""
     cmd = ([] if np == 1 else MPIRUN + ["-np", str(np)]) + cmd
-    run = subprocess.run(cmd, capture_output=True, text=True, cwd=args.work)
+    run = subprocess.run(cmd, capture_output=True, text=True, cwd=args.work, env=env)
     m = re.search(r"RESULT cor=(\S+) attached=(\d+) yielded=(\d+) proc1=(\d+) proc2=(\d+)", run.stdout)
     if run.returncode == 0 and "System init for write_restart" in run.stdout and not m:
         return None
@@ -211,16 +211,34 @@ def routes(args, case_path, case):
     for np in (1, 2):
         runs.append((f"Debian lmp + python command, {np} rank(s)",
                      [args.stock_lmp, "-in", os.path.join(args.input, "in.headon_python")] + paths, np))
-    runs.append(("python3-lammps module, 2 ranks",
-                 ["/usr/bin/python3", os.path.join(share, "load_with_python_module.py"), args.loader, args.plugin,
-                  headon], 2))
+    module = ["/usr/bin/python3", os.path.join(share, "load_with_python_module.py"), args.loader, args.plugin, headon]
+    # Without mpi4py nothing but the script finalizes MPI, so the route runs with mpi4py hidden
+    # whether the machine has it or not, and once more with it where it is installed.
+    runs.append(("python3-lammps module, 2 ranks, no mpi4py", module, 2, without_mpi4py(args.work)))
+    if importable("mpi4py"):
+        runs.append(("python3-lammps module, 2 ranks, mpi4py", module, 2))
     return compare_routes(args, case, v0, cor, outcome, dt, total, runs)
+
+
+def importable(module):
+    return subprocess.run(["/usr/bin/python3", "-c", f"import {module}"], capture_output=True).returncode == 0
+
+
+def without_mpi4py(work):
+    """An environment in which /usr/bin/python3 cannot import mpi4py, as on a machine without it."""
+    shim = os.path.join(work, "no_mpi4py", "mpi4py")
+    os.makedirs(shim, exist_ok=True)
+    with open(os.path.join(shim, "__init__.py"), "w") as f:
+        f.write('raise ImportError("mpi4py hidden by headon.py: the route must not need it")\n')
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [os.path.dirname(shim), env.get("PYTHONPATH")]))
+    return env
 
 
 def compare_routes(args, case, v0, cor, outcome, dt, total, runs):
     results = []
-    for name, cmd, np in runs:
-        cor_l, attached, _ = run_lammps(args, cmd + lammps_variables(args, case, v0, dt, total, np), np)
+    for name, cmd, np, *env in runs:
+        cor_l, attached, _ = run_lammps(args, cmd + lammps_variables(args, case, v0, dt, total, np), np, *env)
         results.append((cor_l, attached))
         print(f"{name:44} COR={cor_l:.17g} attached={attached}")
     same = all(r == results[0] for r in results)
