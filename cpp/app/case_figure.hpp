@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,9 +21,15 @@ struct CasePlot {
 };
 
 // --plot checked before anything is simulated: the format from the extension (.png or .svg),
-// an existing directory, gnuplot in PATH (else a std::runtime_error, exit status 1), and no
-// file beside the image that is `out_path` (the command's --out). Throws InputError.
-CasePlot prepare_plot(const std::string& plot_path, const std::string& out_path);
+// an existing directory, gnuplot in PATH (else a std::runtime_error, exit status 1). Throws
+// InputError.
+CasePlot prepare_plot(const std::string& plot_path);
+
+
+// The outputs of `sweep` and `thresholds`: --out (if given) and the figure's files (with
+// `marks` for thresholds); their inputs: the case file and the --v0-list file.
+std::vector<NamedFile> command_outputs(const std::string& out_path, const std::optional<CasePlot>& plot, bool marks);
+std::vector<NamedFile> command_inputs(const LoadedCase& lc);
 
 // Writes the figure's table(s) and script beside the image and draws it; `command` is the
 // subcommand ("sweep", "thresholds"); `thresholds` null: nothing marked (a sweep).

@@ -14,6 +14,7 @@
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
 #include "microimpact/io/messages.hpp"
+#include "microimpact/io/output_path.hpp"
 #include "microimpact/io/velocity_list.hpp"
 
 namespace microimpact {
@@ -153,6 +154,28 @@ void make_output_directory(const std::filesystem::path& dir) {
     if (ec || !std::filesystem::is_directory(dir))
         throw OutputError(fmt::format("{}: cannot create the directory: {}", dir.string(),
                                       ec ? ec.message() : "a file of that name exists"));
+}
+
+void check_distinct_files(const std::vector<NamedFile>& outputs, const std::vector<NamedFile>& inputs) {
+    for (std::size_t i = 0; i < outputs.size(); ++i) {
+        if (written_in_place(outputs[i].path)) continue;
+        for (std::size_t j = 0; j < i; ++j)
+            if (same_file(outputs[i].path, outputs[j].path))
+                throw InputError(fmt::format("{} and {} are the same file: give one of them another name",
+                                             outputs[j].what, outputs[i].what));
+        for (const NamedFile& in : inputs)
+            if (same_file(outputs[i].path, in.path))
+                throw InputError(fmt::format("{} is {}: an output never replaces an input", outputs[i].what, in.what));
+    }
+}
+
+std::vector<NamedFile> directory_outputs(const std::string& dir, const std::vector<std::string>& names) {
+    std::vector<NamedFile> files;
+    for (const std::string& name : names) {
+        const std::filesystem::path file = std::filesystem::path(dir) / name;
+        files.push_back({fmt::format("--out {} ({})", dir, file.string()), file});
+    }
+    return files;
 }
 
 void write_stdout(const std::string& text) {

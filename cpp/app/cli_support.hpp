@@ -96,6 +96,21 @@ unsigned parse_jobs(long long jobs);
 // A directory for outputs, created with its parents if needed; an OutputError otherwise.
 void make_output_directory(const std::filesystem::path& dir);
 
+// A file a command reads or writes, as the messages name it ("--out a.csv", "the case file
+// x.toml"), and its path.
+struct NamedFile {
+    std::string what;
+    std::filesystem::path path;
+};
+
+// Before any work: an InputError when two outputs are one file or an output is an input, as
+// the file system decides it (output_path.hpp: after `.`, `..` and links, the same inode
+// where a file exists). Outputs written in place (a device, /dev/stdout) replace nothing.
+void check_distinct_files(const std::vector<NamedFile>& outputs, const std::vector<NamedFile>& inputs);
+
+// The files `names` that a command writes into the directory `dir` (--out DIR), as NamedFiles.
+std::vector<NamedFile> directory_outputs(const std::string& dir, const std::vector<std::string>& names);
+
 // Standard output is an output like any other: a failed write is an OutputError.
 void write_stdout(const std::string& text);
 

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@
 #include "microimpact/io/fit_tables.hpp"
 #include "microimpact/io/messages.hpp"
 #include "microimpact/io/number_text.hpp"
+#include "microimpact/io/staged_directory.hpp"
 #include "microimpact/io/tables.hpp"
 
 namespace microimpact {
@@ -42,6 +44,10 @@ struct FitCommandOptions {
 // Parameter vectors drawn for the band, and the points of its fine grid.
 constexpr int band_samples = 200;
 constexpr int curve_points = 121;
+
+// Everything --out DIR holds after a fit: one result (docs/robustness.md).
+const std::vector<std::string> fit_set = {"fit.json", "fit.csv", "fit_points.csv", "fit_curve.csv",
+                                          "fit.gp",   "fit.png", "fit.svg"};
 
 double bound_number(std::string_view text, const std::string& entry) {
     if (text.size() > 1 && text[0] == '+' && text[1] != '-') text.remove_prefix(1);
@@ -144,14 +150,6 @@ FitBand curve_band(const FitResult& fit, const CorData& data, const FitOptions& 
     throw std::logic_error("curve_band: unreachable");
 }
 
-void make_directory(const fs::path& dir) {
-    std::error_code ec;
-    fs::create_directories(dir, ec);
-    if (ec || !fs::is_directory(dir))
-        throw OutputError(fmt::format("{}: cannot create the directory: {}", dir.string(),
-                                      ec ? ec.message() : "a file of that name exists"));
-}
-
 struct FitRun {
     const FitCommandOptions& o;
     const LoadedCase& lc;
@@ -161,9 +159,9 @@ struct FitRun {
     const FittedThresholds& th;
 };
 
-void write_outputs(const FitRun& run) {
-    const fs::path dir = run.o.out_dir;
-    make_directory(dir);
+// The set is written into the staging directory and takes DIR's place when complete.
+void write_outputs(const FitRun& run, const StagedDirectory& set) {
+    const fs::path dir = set.path();
     const Provenance provenance{"fit", run.o.case_path, run.lc.c, to_string(run.f.integrator)};
     const FitRequest request{run.o.data_path, run.f};
     write_file_atomically(dir / "fit.json", [&](std::ostream& out) {
@@ -183,8 +181,13 @@ void write_outputs(const FitRun& run) {
 }
 
 int fit_command(const FitCommandOptions& o) {
+    if (!o.out_dir.empty())
+        check_distinct_files(directory_outputs(o.out_dir, fit_set),
+                             {{"the case file " + o.case_path, o.case_path}, {"the --data file " + o.data_path, o.data_path}});
     const LoadedCase lc = load_case(o.case_path);
     const CorData data = read_cor_data(o.data_path);
+    std::optional<StagedDirectory> set;
+    if (!o.out_dir.empty()) set.emplace(o.out_dir, fit_set);
     ProgressDisplay progress;
     const FitOptions f = fit_options(o, progress, "fit " + case_name(o.case_path));
     std::vector<FreeKey> keys;
@@ -207,7 +210,8 @@ int fit_command(const FitCommandOptions& o) {
     const FittedThresholds th = fitted_thresholds(fit.fitted, f.integrator, f.jobs);
     if (!o.out_dir.empty()) {
         progress.status("fit " + case_name(o.case_path) + ": the band of the fitted curve and the figure ...");
-        write_outputs({o, lc, data, f, fit, th});
+        set->within([&] { write_outputs({o, lc, data, f, fit, th}, *set); });
+        set->publish();
     }
     progress.finish();
     const Provenance provenance{"fit", o.case_path, lc.c, to_string(f.integrator)};
@@ -239,7 +243,9 @@ Command add_fit_command(CLI::App& parent) {
         "chi-square, degeneracy, thresholds of the fitted curve); --json: the JSON object of\n"
         "docs/formats.md instead. --out DIR also writes DIR/fit.json, DIR/fit.csv (data, model,\n"
         "residuals), and the figure: fit.png, fit.svg, fit_points.csv, fit_curve.csv (curve and 95 %\n"
-        "band on a fine grid) and fit.gp. The result does not depend on --jobs."));
+        "band on a fine grid) and fit.gp, as one set: made beside DIR, then put in its place (the\n"
+        "old set or the new, never a mix; other files in DIR are kept). The result does not depend\n"
+        "on --jobs."));
     cmd->add_option("CASE", o->case_path, "case file: the fixed keys and the starting values")
         ->required()
         ->type_name("FILE");

@@ -35,7 +35,9 @@ Command add_reproduce_command(CLI::App& parent) {
         parent.add_subcommand("reproduce", "every curve, trajectory, threshold table and figure of the study");
     cmd->footer(help_footer(
         "Reads the case files CASES/*.toml and writes below DIR the COR curves, trajectories and\n"
-        "threshold tables as CSV, then the figures (PNG and SVG, with gnuplot) unless --no-figures.\n"
+        "threshold tables as CSV, then the figures (PNG and SVG, with gnuplot) unless --no-figures,\n"
+        "as one set: made beside DIR, then put in its place (the old set or the new, never a mix;\n"
+        "other files in DIR are kept, another directory in it is refused).\n"
         "A progress bar goes to stderr when it is a terminal."));
     cmd->add_option("--out", f->out_dir, "output directory, created if needed")->type_name("DIR")->capture_default_str();
     cmd->add_option("--cases", f->cases_dir, "directory of the case files")->type_name("DIR")->capture_default_str();

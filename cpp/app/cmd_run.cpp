@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -112,6 +113,10 @@ int run_command(const RunOptions& o) {
         throw InputError("--trace: only available with --integrator reference");
     const std::int64_t trace_every = parse_trace_every(o.trace_every);
     const LoadedCase lc = load_case(o.case_path);
+    std::vector<NamedFile> outputs;
+    if (!o.trace_path.empty()) outputs.push_back({"--trace " + o.trace_path, o.trace_path});
+    if (!o.out_path.empty()) outputs.push_back({"--out " + o.out_path, o.out_path});
+    check_distinct_files(outputs, {{"the case file " + o.case_path, o.case_path}});
     const double v0 = impact_velocity(o, lc);
     const ImpactReport rep = simulate(o, lc, v0, trace_every);
     if (!o.out_path.empty()) write_report_table(o, lc, rep);

@@ -3,6 +3,7 @@
 #include <charconv>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
 #include "microimpact/io/scatter_tables.hpp"
+#include "microimpact/io/staged_directory.hpp"
 #include "microimpact/io/tables.hpp"
 
 namespace microimpact {
@@ -117,6 +119,12 @@ std::int64_t warn_unknown_outcomes(const LoadedCase& lc, const ScatterResult& r)
     return failed + nominal_failed;
 }
 
+// Everything --out DIR holds after a scatter: one result (docs/robustness.md).
+std::vector<std::string> scatter_set() {
+    const std::string fig = scatter_figure_name;
+    return {scatter_bands_file, "thresholds.csv", "samples.csv", "scatter.json", fig + ".gp", fig + ".png", fig + ".svg"};
+}
+
 std::string figure_title(const LoadedCase& lc, const ScatterRequest& req) {
     std::string varied;
     for (const Variation& v : req.vary) varied += (varied.empty() ? "" : ", ") + to_string(v);
@@ -144,12 +152,15 @@ void write_outputs(const fs::path& dir, const LoadedCase& lc, const ScatterReque
 int scatter_command(const ScatterFlags& f) {
     const unsigned jobs = parse_jobs(f.jobs);
     const ScatterRequest req = parse_request(f);
+    if (!f.out_dir.empty())
+        check_distinct_files(directory_outputs(f.out_dir, scatter_set()), {{"the case file " + f.case_path, f.case_path}});
     const LoadedCase lc = load_case(f.case_path);
     prepare_sweep(lc);
     const bool figure = !f.out_dir.empty() && !f.no_figures;
     const fs::path gnuplot = figure ? require_gnuplot() : fs::path();
     const Draws draws = draw(lc, req);
-    if (!f.out_dir.empty()) make_output_directory(f.out_dir);
+    std::optional<StagedDirectory> set;  // DIR's new set, complete before it takes DIR's place
+    if (!f.out_dir.empty()) set.emplace(f.out_dir, scatter_set());
     ProgressDisplay progress;
     const std::string label = "scatter " + case_name(lc.path);
     const ScatterResult r = run_scatter(lc.c, req.vary, draws, {req.integrator, jobs},
@@ -157,9 +168,12 @@ int scatter_command(const ScatterFlags& f) {
     progress.finish();
     const std::int64_t failed = warn_unknown_outcomes(lc, r);
     const Provenance prov{"scatter", lc.path, lc.c, to_string(req.integrator), scatter_provenance(req, draws)};
-    if (!f.out_dir.empty()) {
-        write_outputs(f.out_dir, lc, req, draws, r, prov);
-        if (figure) draw_figures(gnuplot, f.out_dir, {scatter_figure_name}, 1, false);
+    if (set) {
+        set->within([&] {
+            write_outputs(set->path(), lc, req, draws, r, prov);
+            if (figure) draw_figures(gnuplot, set->path(), {scatter_figure_name}, 1, false);
+        });
+        set->publish();
     }
     write_stdout(f.json ? scatter_json(r, prov) + "\n" : human_summary(lc, req, draws, r));
     if (failed > 0)
@@ -185,7 +199,9 @@ Command add_scatter_command(CLI::App& parent) {
         "COR 0), the probability of sticking with its standard error and the nominal case's COR; the\n"
         "distribution of the rebound onset v_c and of the yield velocity v_Y [m/s] (--json: the same\n"
         "as scatter.json). --out DIR writes bands.csv, thresholds.csv, samples.csv, scatter.json and\n"
-        "the figure scatter.png, scatter.svg with its gnuplot script scatter.gp (docs/formats.md).\n"
+        "the figure scatter.png, scatter.svg with its gnuplot script scatter.gp (docs/formats.md),\n"
+        "as one set: made beside DIR, then put in its place (the old set or the new, never a mix;\n"
+        "other files in DIR are kept).\n"
         "Unfinished and failed impacts are left out of the bands and counted. A progress bar goes to\n"
         "stderr when it is a terminal. docs/model.md section 11 says how everything is computed."));
     cmd->add_option("CASE", f->case_path, "case file")->required()->type_name("FILE");

@@ -32,7 +32,8 @@ int sweep_command(const SweepOptions& o) {
     LoadedCase lc = load_case(o.case_path);
     if (!o.v0_list.empty()) use_velocity_list(lc, o.v0_list);
     prepare_sweep(lc);
-    const std::optional<CasePlot> plot = o.plot.empty() ? std::nullopt : std::optional(prepare_plot(o.plot, o.out_path));
+    const std::optional<CasePlot> plot = o.plot.empty() ? std::nullopt : std::optional(prepare_plot(o.plot));
+    check_distinct_files(command_outputs(o.out_path, plot, false), command_inputs(lc));
     // Rows on a terminal would run through the live bar on the same terminal.
     const bool rows_on_terminal = o.out_path.empty() && ::isatty(STDOUT_FILENO) != 0;
     ProgressDisplay progress(!rows_on_terminal);
@@ -54,11 +55,14 @@ int sweep_command(const SweepOptions& o) {
                                       });
         if (o.json) write_sweep_json_tail(out, summary.points);
     };
+    // With a figure, the table is published with it, once gnuplot has drawn it.
+    std::optional<PreparedOutput> table;
     if (!o.out_path.empty())
-        write_file_atomically(o.out_path, fill);
+        table.emplace(o.out_path, fill);
     else
         write_standard_output(fill);
     if (plot) draw_case_figure(*plot, lc, "sweep", points, nullptr);
+    if (table) table->publish();
     fail_on_numerical_failures(lc, summary);
     return 0;
 }
@@ -81,7 +85,9 @@ Command add_sweep_command(CLI::App& parent) {
         "velocity, null for a missing or non-finite number. The rows do not depend on --jobs; each is\n"
         "written as soon as it and all before it are done, so memory does not grow with the grid.\n"
         "--plot FILE.png or FILE.svg: the COR curve drawn by gnuplot (exit status 1 without it),\n"
-        "with STEM.csv (the plotted v0 [m/s] and COR [-], the table's numbers) and STEM.gp beside it.\n"
+        "with STEM.csv (the plotted v0 [m/s] and COR [-], the table's numbers) and STEM.gp beside it;\n"
+        "these and the --out file appear together once gnuplot has drawn, or none of them. Two\n"
+        "outputs on one file, or an output on an input, are refused before the sweep.\n"
         "A progress bar goes to stderr when it is a terminal (and the rows do not go to the same\n"
         "terminal)."));
     cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");

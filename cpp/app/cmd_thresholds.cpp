@@ -66,13 +66,14 @@ std::vector<GridPoint> sweep_points(const LoadedCase& lc, unsigned jobs, Progres
     return points;
 }
 
-void write_thresholds(const ThresholdsOptions& o, const LoadedCase& lc, const Thresholds& th) {
+// On stdout, or --out filled and returned to be published with the figure.
+std::optional<PreparedOutput> write_thresholds(const ThresholdsOptions& o, const LoadedCase& lc, const Thresholds& th) {
     const Provenance provenance{"thresholds", o.case_path, lc.c, "reference", v0_list_provenance(lc)};
     if (o.out_path.empty()) {
         write_stdout(o.json ? thresholds_json(th, &provenance) + "\n" : human_thresholds(th, lc));
-        return;
+        return std::nullopt;
     }
-    write_file_atomically(o.out_path, [&](std::ostream& out) {
+    return PreparedOutput(o.out_path, [&](std::ostream& out) {
         if (o.json) {
             out << thresholds_json(th, &provenance) << '\n';
             return;
@@ -87,7 +88,8 @@ int thresholds_command(const ThresholdsOptions& o) {
     LoadedCase lc = load_case(o.case_path);
     if (!o.v0_list.empty()) use_velocity_list(lc, o.v0_list);
     prepare_sweep(lc);
-    const std::optional<CasePlot> plot = o.plot.empty() ? std::nullopt : std::optional(prepare_plot(o.plot, o.out_path));
+    const std::optional<CasePlot> plot = o.plot.empty() ? std::nullopt : std::optional(prepare_plot(o.plot));
+    check_distinct_files(command_outputs(o.out_path, plot, true), command_inputs(lc));
     ProgressDisplay progress;
     const std::string label = "thresholds " + case_name(o.case_path);
     std::vector<CorPoint> cor;
@@ -95,8 +97,9 @@ int thresholds_command(const ThresholdsOptions& o) {
     progress.status(label + ": locating the thresholds by bisection ...");
     const Thresholds th = locate_thresholds(lc, points);
     progress.finish();
-    write_thresholds(o, lc, th);
+    std::optional<PreparedOutput> table = write_thresholds(o, lc, th);
     if (plot) draw_case_figure(*plot, lc, "thresholds", cor, &th);
+    if (table) table->publish();
     return 0;
 }
 

@@ -1,6 +1,6 @@
 // Running gnuplot on the figure scripts: found in PATH, spawned with its outputs in a
-// temporary folder that is renamed into place only when it succeeded; on SIGINT, SIGTERM or
-// SIGHUP gnuplot is killed and the folder removed.
+// temporary folder (staged_directory.hpp) whose images are renamed into place only when it
+// succeeded; on SIGINT, SIGTERM or SIGHUP gnuplot is killed and the folder removed.
 #include "gnuplot.hpp"
 
 #include <cerrno>
@@ -16,6 +16,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <spawn.h>
+#include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -23,6 +24,7 @@
 #include "microimpact/core/parallel.hpp"
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/signal_cleanup.hpp"
+#include "microimpact/io/staged_directory.hpp"
 
 extern char** environ;
 
@@ -45,32 +47,6 @@ fs::path find_gnuplot() {
 }
 
 namespace {
-
-// A temporary directory removed with everything in it when it goes out of scope, and on
-// SIGINT, SIGTERM and SIGHUP (the files it will hold are registered by name; the handler
-// removes them, then the directory).
-class TempDir {
-public:
-    TempDir(const fs::path& parent, const std::string& stem, const std::vector<std::string>& entries) {
-        std::string templ = (parent / ("." + stem + ".tmp-XXXXXX")).string();
-        if (!::mkdtemp(templ.data()))
-            throw OutputError(fmt::format("{}: cannot create a temporary directory: {}", parent.string(),
-                                          std::strerror(errno)));
-        path_ = templ;
-        cleanup_.emplace_back(path_, SignalCleanup::Kind::directory);
-        for (const std::string& entry : entries) cleanup_.emplace_back(path_ / entry, SignalCleanup::Kind::file);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    TempDir(const TempDir&) = delete;
-    TempDir& operator=(const TempDir&) = delete;
-    const fs::path& path() const { return path_; }
-private:
-    fs::path path_;
-    std::vector<SignalCleanup> cleanup_;
-};
 
 // Waits for the child to end and reaps it. The child stays registered for the signal
 // handler (which kills it) until it has ended; it is forgotten before it is reaped, so that
@@ -118,9 +94,7 @@ std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const GnuplotFigur
     const fs::path& figures_dir = figure.figures_dir;
     std::vector<std::string> images;
     for (const std::string& ext : figure.extensions) images.push_back(figure_name + "." + ext);
-    std::vector<std::string> entries = images;
-    entries.insert(entries.begin(), "gnuplot.log");
-    const TempDir tmp(figures_dir, figure_name, entries);
+    const TemporaryDirectory tmp(figures_dir, figure_name);
     const fs::path script = figures_dir / (figure_name + ".gp");
     const fs::path log = tmp.path() / "gnuplot.log";
     const std::string assignments = fmt::format("outdir = {}; datadir = {}", gnuplot_text::single_quote(tmp.path().string()),
@@ -148,9 +122,14 @@ std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const GnuplotFigur
     }
     for (const std::string& name : images) {
         std::error_code ec;
-        if (fs::file_size(tmp.path() / name, ec) == 0 || ec)
+        if (fs::file_size(tmp.path() / name, ec) == 0 || ec) {
+            // gnuplot does not say why; a full disk is the usual cause, and an output error.
+            struct statvfs fs_stat {};
+            if (::statvfs(tmp.path().c_str(), &fs_stat) == 0 && fs_stat.f_bavail == 0)
+                throw OutputError(fmt::format("{}: cannot write: {}", (figures_dir / name).string(), std::strerror(ENOSPC)));
             throw std::runtime_error(fmt::format("{}: gnuplot wrote no {} ({}); {}", figure_name, name,
                                                  gnuplot_error_line(log), figure.way_out));
+        }
     }
     for (const std::string& name : images) {
         std::error_code ec;

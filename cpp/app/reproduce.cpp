@@ -18,6 +18,7 @@
 #include "microimpact/core/sweep.hpp"
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
+#include "microimpact/io/staged_directory.hpp"
 #include "microimpact/io/tables.hpp"
 #include "microimpact/kernels/parameter_error.hpp"
 #include "paper_figures.hpp"
@@ -160,17 +161,21 @@ void reproduce(const ReproduceOptions& options) {
 
     const bool one_at_a_time = resolve_jobs(options.jobs, cor_files.size()) == 1;
     ProgressDisplay progress(options.progress, one_at_a_time);
-    const Run run{options, cases_dir, out_dir / "curves", out_dir / "trajectories", out_dir / "figures",
+    // DIR's new set, made complete beside it before it takes DIR's place.
+    StagedDirectory set(out_dir, {"curves", "trajectories", "figures", "thresholds.csv", "thresholds.md"});
+    const fs::path staged = set.path();
+    const Run run{options, cases_dir, staged / "curves", staged / "trajectories", staged / "figures",
                   cor_files.size() + traj_files.size(), progress};
-    for (const fs::path& d : {run.curves_dir, run.traj_dir, run.figures_dir}) make_output_directory(d);
-
-    const std::map<std::string, Curve> curves = compute_curves(cor_files, run);
-    std::map<std::string, Trajectory> trajectories;
-    for (const CaseFile& f : traj_files) trajectories.emplace(f.name, compute_trajectory(f, run));
-    write_summaries(curves, out_dir);
-
-    const std::vector<std::string> drawn = write_paper_figures(curves, trajectories, cases_dir, run.figures_dir);
-    if (options.figures) draw_figures(gnuplot, run.figures_dir, drawn, options.jobs, options.progress);
+    set.within([&] {
+        for (const fs::path& d : {run.curves_dir, run.traj_dir, run.figures_dir}) make_output_directory(d);
+        const std::map<std::string, Curve> curves = compute_curves(cor_files, run);
+        std::map<std::string, Trajectory> trajectories;
+        for (const CaseFile& f : traj_files) trajectories.emplace(f.name, compute_trajectory(f, run));
+        write_summaries(curves, staged);
+        const std::vector<std::string> drawn = write_paper_figures(curves, trajectories, cases_dir, run.figures_dir);
+        if (options.figures) draw_figures(gnuplot, run.figures_dir, drawn, options.jobs, options.progress);
+    });
+    set.publish();
 }
 
 }  // namespace microimpact

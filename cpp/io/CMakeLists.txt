@@ -16,6 +16,8 @@ add_library(microimpact_io STATIC
   src/cor_data.cpp
   src/fit_tables.cpp
   src/atomic_file.cpp
+  src/output_path.cpp
+  src/staged_directory.cpp
   src/pending_file.cpp
   src/fd_streambuf.cpp
   src/signal_cleanup.cpp)

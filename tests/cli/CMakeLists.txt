@@ -348,8 +348,12 @@ cli_failure(NAME thresholds_dev_full REGEX "/dev/full: cannot write: No space le
 cli_failure(NAME empty_out_name REGEX "sweep: --out: .*missing" COMMAND sweep ${tiny} "--out=")
 cli_failure(NAME out_unwritable_directory REGEX "/proc/microimpact.csv: cannot write: "
             NO_FILE /proc/microimpact.csv COMMAND sweep ${tiny} --out /proc/microimpact.csv)
-cli_failure(NAME reproduce_out_unwritable REGEX "/proc/microimpact-repro/curves: cannot create the directory"
+cli_failure(NAME reproduce_out_unwritable REGEX "/proc/microimpact-repro: cannot create the directory: "
             COMMAND reproduce --no-figures --out /proc/microimpact-repro)
+# An output directory takes its place as a whole: never the working directory (the test's).
+cli_failure(NAME set_out_working_directory
+            REGEX "\\.: cannot create the directory: it holds the working directory, which is not replaced: give a directory of its own$"
+            COMMAND scatter ${DATA}/tiny.toml --vary damping=uniform:0.1:0.2 --samples 3 --seed 1 --no-figures --out .)
 # Standard output is checked too.
 add_test(NAME cli.stdout_dev_full
          COMMAND ${CMAKE_COMMAND} "-DCMD=sh;-c;exec \"$0\" sweep \"$1\" > /dev/full;${MI};${tiny}" -DEXPECT_RC=2

@@ -87,7 +87,8 @@ cli_failure(NAME plot_no_extension REGEX "--plot: [^ ]*/figure: the image must b
             COMMAND thresholds ${DATA}/tiny.toml --plot ${OUT}/figure)
 cli_failure(NAME plot_missing_directory REGEX "--plot: [^ ]*/no_such_dir/x.png: directory [^ ]*/no_such_dir does not exist$"
             NO_FILE ${OUT}/plot_nodir.csv COMMAND sweep ${DATA}/tiny.toml --out ${OUT}/plot_nodir.csv --plot ${OUT}/no_such_dir/x.png)
-cli_failure(NAME plot_clashes_with_out REGEX "--plot: [^ ]*/clash.png writes its numbers to [^ ]*/clash.csv, the --out file"
+cli_failure(NAME plot_clashes_with_out
+            REGEX "--out [^ ]*/clash.csv and [^ ]*/clash.csv \\(the numbers of --plot [^ ]*/clash.png\\) are the same file: give one of them another name$"
             NO_FILE ${OUT}/clash.csv COMMAND sweep ${DATA}/tiny.toml --out ${OUT}/clash.csv --plot ${OUT}/clash.png)
 # No gnuplot: one line and exit status 1 (a missing program, as for reproduce), before the sweep.
 add_test(NAME cli.plot_without_gnuplot

@@ -45,6 +45,19 @@ foreach(mode unnamed named)
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/write_fails_halfway.cmake)
 endforeach()
 
+# ---- outputs on one file, or on an input: refused however named; descriptors in place ------
+add_test(NAME files.output_identity
+         COMMAND sh ${HERE}/output_identity.sh ${MI} ${PROJECT_SOURCE_DIR}/tests/cli/data/tiny.toml
+                 ${PROJECT_SOURCE_DIR}/examples/fit/data.csv ${OUT}/identity)
+add_test(NAME files.stdout_in_place
+         COMMAND sh ${HERE}/stdout_in_place.sh ${MI} ${PROJECT_SOURCE_DIR}/tests/cli/data/tiny.toml ${OUT}/in_place)
+
+# ---- a set of files is one result: killed at seeded random moments, old set or new set ----
+add_test(NAME files.kill_set.scatter
+         COMMAND sh ${HERE}/kill_set.sh ${MI} ${OUT}/set_scatter scatter 9 ${PROJECT_SOURCE_DIR}/tests/cli/data/tiny.toml)
+add_test(NAME files.kill_set.reproduce
+         COMMAND sh ${HERE}/kill_set.sh ${MI} ${OUT}/set_reproduce reproduce 9 ${DATA}/reproduce_cases)
+
 # ---- streamed sweeps: the rows written before streaming, for any --jobs -------------------
 foreach(jobs 1 3)
   add_test(NAME files.sweep_streamed_as_before.jobs${jobs}
@@ -120,7 +133,7 @@ if(DEFINED MICROIMPACT_DECKS_DIR)
 endif()
 add_test(NAME files.full_disk
          COMMAND sh ${HERE}/full_disk.sh ${MI} ${f90_arg} ${MICROIMPACT_CASES_DIR} ${decks_dir}
-                             ${OUT}/full_disk)
+                             ${OUT}/full_disk ${PROJECT_SOURCE_DIR}/examples/fit)
 set_tests_properties(files.full_disk PROPERTIES SKIP_RETURN_CODE 77)
 
 get_property(_tests DIRECTORY PROPERTY TESTS)

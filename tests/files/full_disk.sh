@@ -3,9 +3,11 @@
 # status 77, where mounting is not allowed). Each output below is larger than the disk; both
 # programs must exit with status 2 and the one-line message "PATH: cannot write: No space left
 # on device", and leave the disk empty (no partial file, no temporary).
-#   full_disk.sh MICROIMPACT MICROIMPACT_F90|- CASES_DIR DECKS_DIR WORK
+# A set of files (scatter, fit --out DIR) on a full disk leaves nothing of the set either, and
+# the message names the cause, also when it is gnuplot's image that does not fit.
+#   full_disk.sh MICROIMPACT MICROIMPACT_F90|- CASES_DIR DECKS_DIR WORK FIT_EXAMPLE_DIR
 set -u
-mi=$1 f90=$2 cases=$3 decks=$4 work=$5
+mi=$1 f90=$2 cases=$3 decks=$4 work=$5 fit=$6
 disk=$work/disk
 mkdir -p "$disk" || exit 1
 mountpoint -q "$disk" && umount "$disk"
@@ -42,5 +44,13 @@ expect microimpact sweep.csv env MICROIMPACT_NO_O_TMPFILE=1 \
 if [ "$f90" != "-" ]; then
     expect microimpact_f90 trace.txt "$f90" run "$decks/traj_pf500_d000_v1.nml" - "$disk/run.txt" "$disk/trace.txt"
     expect microimpact_f90 sweep.txt "$f90" sweep "$decks/cor_elastic_d000.nml" "$disk/sweep.txt"
+fi
+expect microimpact set/bands.csv "$mi" scatter "$cases/cor_elastic_d000.toml" --vary damping=uniform:0:0.2 \
+    --samples 20 --seed 1 --no-figures --out "$disk/set"
+if command -v gnuplot >/dev/null; then
+    # 48 KiB: the fit's tables fit (about 32 KB), its images do not.
+    mount -o remount,size=48k "$disk" || exit 1
+    expect microimpact fit/fit.svg "$mi" fit "$fit/start.toml" --data "$fit/data.csv" --free yield_strength,damping \
+        --starts 2 --out "$disk/fit"
 fi
 exit $status

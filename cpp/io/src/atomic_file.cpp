@@ -5,6 +5,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <iostream>
 #include <optional>
 #include <ostream>
 #include <system_error>
@@ -14,6 +15,7 @@
 #include <unistd.h>
 
 #include "fd_streambuf.hpp"
+#include "microimpact/io/output_path.hpp"
 #include "pending_file.hpp"
 
 namespace microimpact {
@@ -39,7 +41,7 @@ std::optional<std::string> fill_fd(int fd, const std::function<void(std::ostream
     return std::nullopt;
 }
 
-// Devices, FIFOs and the like (/dev/stdout, /dev/full, a pipe): written in place, since
+// Devices, FIFOs and the like (/dev/full, a pipe, a terminal): written in place, since
 // renaming over them would replace the device node; failures are still reported.
 void write_in_place(const std::filesystem::path& path, const std::function<void(std::ostream&)>& fill) {
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
@@ -55,61 +57,60 @@ void write_in_place(const std::filesystem::path& path, const std::function<void(
     if (failure) throw OutputError(fmt::format("{}: cannot write: {}", path.string(), *failure));
 }
 
-// The file a chain of symbolic links names, whether it exists or not (weakly_canonical
-// alone does not follow a dangling link); nothing for a loop or an unreadable link.
-std::optional<std::filesystem::path> resolve_link(std::filesystem::path path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    for (int depth = 0; depth < 40; ++depth) {
-        if (!fs::is_symlink(fs::symlink_status(path, ec))) {
-            fs::path resolved = fs::weakly_canonical(path, ec);
-            return ec ? std::nullopt : std::optional<fs::path>(resolved);
-        }
-        const fs::path next = fs::read_symlink(path, ec);
-        if (ec) return std::nullopt;
-        path = next.is_absolute() ? next : path.parent_path() / next;
-    }
-    return std::nullopt;
-}
-
-// The regular file that `path` names (itself, or what a symbolic link points to, created if
-// absent), or nothing when it must be written in place (a device, a FIFO, a broken link).
-std::optional<std::filesystem::path> regular_target(const std::filesystem::path& path) {
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    const bool is_link = fs::is_symlink(fs::symlink_status(path, ec));
-    const fs::file_status st = fs::status(path, ec);  // follows symbolic links
-    if (fs::exists(st)) {
-        if (fs::is_directory(st)) throw OutputError(fmt::format("{}: cannot write: is a directory", path.string()));
-        if (!fs::is_regular_file(st)) return std::nullopt;
-    }
-    // A link: replace the file it names (created if absent) and keep the link.
-    return is_link ? resolve_link(path) : std::optional<fs::path>(path);
+// One of this process's descriptors (/dev/stdout): written through it, where it stands and
+// with its flags (O_APPEND of a shell's `>>`), after what std::cout and std::cerr hold.
+void write_descriptor(const std::filesystem::path& path, int fd, const std::function<void(std::ostream&)>& fill) {
+    std::cout.flush();
+    std::cerr.flush();
+    if (const std::optional<std::string> failure = fill_fd(fd, fill))
+        throw OutputError(fmt::format("{}: cannot write: {}", path.string(), *failure));
 }
 
 }  // namespace
 
-void write_file_atomically(const std::filesystem::path& path,
-                           const std::function<void(std::ostream&)>& fill) {
+PreparedOutput::PreparedOutput(const std::filesystem::path& path, const std::function<void(std::ostream&)>& fill)
+    : path_(path) {
     namespace fs = std::filesystem;
     if (path.empty()) throw OutputError("(empty path): cannot write: no file name");
-    const std::optional<fs::path> regular = regular_target(path);
-    if (!regular) return write_in_place(path, fill);
-    const fs::path dir = regular->parent_path();
+    const OutputTarget target = output_target(path);
+    // A stream is written at once; publish() has nothing left to do.
+    if (target.kind == OutputTarget::Kind::descriptor) {
+        write_descriptor(path, target.fd, fill);
+        return;
+    }
+    if (target.kind == OutputTarget::Kind::in_place) {
+        write_in_place(path, fill);
+        return;
+    }
+    // The directory as the user named it, unless a link led elsewhere.
+    std::error_code link_ec;
+    const fs::path dir = fs::is_symlink(fs::symlink_status(path, link_ec)) ? target.file.parent_path() : path.parent_path();
     const auto fail = [&](const std::string& why) {
         throw OutputError(fmt::format("{}: cannot write: {}", path.string(), why));
     };
-
-    PendingFile pending(*regular);  // removed by its destructor unless published
-    if (pending.fd() < 0) {
+    pending_ = std::make_unique<PendingFile>(target.file);  // removed by its destructor unless published
+    if (pending_->fd() < 0) {
         std::error_code ec;
         // The usual cause: no such directory (it is never created here).
         if (!dir.empty() && !fs::exists(dir, ec)) fail(fmt::format("directory {} does not exist", dir.string()));
         if (!dir.empty() && !fs::is_directory(dir, ec)) fail(fmt::format("{} is not a directory", dir.string()));
-        fail(reason(pending.open_error()));
+        fail(reason(pending_->open_error()));
     }
-    if (const std::optional<std::string> failure = fill_fd(pending.fd(), fill)) fail(*failure);
-    if (const int err = pending.publish(); err != 0) fail(reason(err));
+    if (const std::optional<std::string> failure = fill_fd(pending_->fd(), fill)) fail(*failure);
+}
+
+PreparedOutput::~PreparedOutput() = default;
+PreparedOutput::PreparedOutput(PreparedOutput&&) noexcept = default;
+
+void PreparedOutput::publish() {
+    if (!pending_) return;
+    if (const int err = pending_->publish(); err != 0)
+        throw OutputError(fmt::format("{}: cannot write: {}", path_.string(), reason(err)));
+    pending_.reset();
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::function<void(std::ostream&)>& fill) {
+    PreparedOutput(path, fill).publish();
 }
 
 void write_standard_output(const std::function<void(std::ostream&)>& fill) {

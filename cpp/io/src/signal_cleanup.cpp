@@ -9,6 +9,8 @@
 #include <mutex>
 #include <utility>
 
+#include <dirent.h>
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -16,7 +18,7 @@ namespace microimpact {
 namespace {
 
 constexpr std::size_t path_capacity = 4096;
-enum State : int { vacant = 0, filling, file, directory, child };
+enum State : int { vacant = 0, filling, file, directory, tree, child };
 
 // A slot is written by one thread at a time (claimed with a compare-exchange) and read by
 // the handler in any thread. The generation is bumped before the path changes, so that the
@@ -46,6 +48,31 @@ bool stable_read(const Slot& s, int kind, char* path, long& pid) {
            s.state.load(std::memory_order_relaxed) == kind;
 }
 
+// Removes `name` in the directory `dir_fd` with everything below it, on the stack alone (no
+// allocation): what a staging directory holds is a few levels deep.
+void remove_tree_at(int dir_fd, const char* name, int depth) {
+    if (::unlinkat(dir_fd, name, 0) == 0 || (errno != EISDIR && errno != EPERM) || depth > 16) return;
+    const int fd = ::openat(dir_fd, name, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0) return;
+    alignas(dirent64) char buf[2048];
+    // Entries removed while reading may shift the listing: read it again (a few times at most,
+    // should something refuse to go).
+    for (int pass = 0, removed = 1; removed != 0 && pass < 4; ++pass) {
+        removed = 0;
+        ::lseek(fd, 0, SEEK_SET);
+        for (ssize_t n; (n = ::getdents64(fd, buf, sizeof buf)) > 0;)
+            for (ssize_t at = 0; at < n;) {
+                const auto* e = reinterpret_cast<const dirent64*>(buf + at);
+                at += e->d_reclen;
+                if (std::strcmp(e->d_name, ".") == 0 || std::strcmp(e->d_name, "..") == 0) continue;
+                remove_tree_at(fd, e->d_name, depth + 1);
+                removed = 1;
+            }
+    }
+    ::close(fd);
+    ::unlinkat(dir_fd, name, AT_REMOVEDIR);
+}
+
 extern "C" void clean_up_and_reraise(int sig) {
     const int saved_errno = errno;
     char path[path_capacity];
@@ -61,6 +88,8 @@ extern "C" void clean_up_and_reraise(int sig) {
         if (stable_read(s, file, path, pid)) ::unlink(path);
     for (const Slot& s : table)
         if (stable_read(s, directory, path, pid)) ::rmdir(path);
+    for (const Slot& s : table)
+        if (stable_read(s, tree, path, pid)) remove_tree_at(AT_FDCWD, path, 0);
     errno = saved_errno;
     // SA_RESETHAND restored the default action; the signal is blocked while this handler
     // runs, so it is delivered, and ends the process, as soon as the handler returns.
@@ -107,7 +136,7 @@ int acquire(int kind, const char* path, long pid) {
 }  // namespace
 
 SignalCleanup::SignalCleanup(const std::filesystem::path& path, Kind kind)
-    : slot_(acquire(kind == Kind::file ? file : directory, path.c_str(), 0)) {}
+    : slot_(acquire(kind == Kind::file ? file : kind == Kind::directory ? directory : tree, path.c_str(), 0)) {}
 
 SignalCleanup SignalCleanup::child(long pid) {
     SignalCleanup c;

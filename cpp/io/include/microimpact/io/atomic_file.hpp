@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <ostream>
 #include <stdexcept>
 
@@ -20,10 +21,29 @@ public:
 // on SIGINT, SIGTERM and SIGHUP), which is flushed, checked, synced and then given the name
 // `path`, replacing the file there; on any failure the temporary file is removed and
 // OutputError thrown, so no partial output is ever left behind. A device or FIFO is written
-// in place; a symbolic link is followed and kept. The first failed write (ENOSPC, EFBIG)
+// in place, one of this process's descriptors (/dev/stdout) through itself (output_path.hpp);
+// a symbolic link is followed and kept. The first failed write (ENOSPC, EFBIG)
 // throws out of `fill` (std::ios_base::failure), so that the work filling it stops.
 void write_file_atomically(const std::filesystem::path& path,
                            const std::function<void(std::ostream&)>& fill);
+
+class PendingFile;
+
+// An output filled now and given its name later, with the other members of its set
+// (docs/robustness.md): a regular file waits, complete and unnamed, until publish(); a
+// stream is written at once. Not published: nothing is left.
+class PreparedOutput {
+public:
+    PreparedOutput(const std::filesystem::path& path, const std::function<void(std::ostream&)>& fill);
+    PreparedOutput(PreparedOutput&&) noexcept;
+    PreparedOutput& operator=(PreparedOutput&&) = delete;
+    ~PreparedOutput();
+    void publish();  // OutputError on failure
+
+private:
+    std::filesystem::path path_;
+    std::unique_ptr<PendingFile> pending_;
+};
 
 // The same checks for standard output (written as it comes, not all or nothing): a failed
 // write is an OutputError "standard output: cannot write: ...".

@@ -3,8 +3,8 @@
 // registered here while they exist. The signal handler kills and reaps the registered
 // children, removes the files, then the (then empty) folders, and ends the process by the
 // same signal (a shell reports exit status 128 + signal). The handler touches nothing but a
-// fixed table of atomics and character arrays and calls only kill, waitpid, unlink, rmdir and
-// raise: it is async-signal-safe.
+// fixed table of atomics and character arrays and calls only kill, waitpid, unlink, rmdir,
+// open, getdents64, unlinkat, close and raise: it is async-signal-safe.
 #pragma once
 
 #include <filesystem>
@@ -20,7 +20,8 @@ inline constexpr int signal_cleanup_slots = 256;
 // program started (a background job of a script ignores SIGINT) stays ignored.
 class SignalCleanup {
 public:
-    enum class Kind { file, directory };
+    // tree: a staging directory, removed with everything in it (after the files and folders).
+    enum class Kind { file, directory, tree };
     SignalCleanup() = default;
     SignalCleanup(const std::filesystem::path& path, Kind kind);
     // A child process: killed (SIGKILL) and reaped before the files are removed.
