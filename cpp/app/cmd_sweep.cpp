@@ -51,6 +51,7 @@ int sweep_command(const SweepOptions& o) {
                                       [&](std::size_t i, const ImpactReport& r) {
                                           if (o.json) write_sweep_json_report(out, r, i);
                                           else write_impact_row(out, r);
+                                          out.flush();  // seen by `tail -f` or a pipe as it comes
                                           if (plot) points.push_back({r.v0, r.cor});
                                       });
         if (o.json) write_sweep_json_tail(out, summary.points);
@@ -83,7 +84,8 @@ Command add_sweep_command(CLI::App& parent) {
         "W_adhesion[J] and one row per velocity; an empty field is null. --json: one JSON document\n"
         "{\"provenance\": {...}, \"reports\": [{...}, ...]} with the members of `run --json` per\n"
         "velocity, null for a missing or non-finite number. The rows do not depend on --jobs; each is\n"
-        "written as soon as it and all before it are done, so memory does not grow with the grid.\n"
+        "written (and flushed, to a pipe too) as soon as it and all before it are done, so memory does\n"
+        "not grow with the grid.\n"
         "--plot FILE.png or FILE.svg: the COR curve drawn by gnuplot (exit status 1 without it),\n"
         "with STEM.csv (the plotted v0 [m/s] and COR [-], the table's numbers) and STEM.gp beside it;\n"
         "these and the --out file appear together once gnuplot has drawn, or none of them. Two\n"

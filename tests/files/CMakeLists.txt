@@ -58,6 +58,12 @@ add_test(NAME files.kill_set.scatter
 add_test(NAME files.kill_set.reproduce
          COMMAND sh ${HERE}/kill_set.sh ${MI} ${OUT}/set_reproduce reproduce 9 ${DATA}/reproduce_cases)
 
+# ---- rows arrive as they are computed: read from a pipe (a file) while the sweep runs ------
+foreach(mode pipe file)
+  add_test(NAME files.rows_as_computed.${mode}
+           COMMAND sh ${HERE}/rows_as_computed.sh ${MI} ${DATA}/slow_sweep.toml ${OUT}/rows_${mode} ${mode})
+endforeach()
+
 # ---- streamed sweeps: the rows written before streaming, for any --jobs -------------------
 foreach(jobs 1 3)
   add_test(NAME files.sweep_streamed_as_before.jobs${jobs}
