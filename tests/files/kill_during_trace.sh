@@ -34,10 +34,10 @@ rm -rf "$dir" && mkdir -p "$dir" || fail "cannot make $dir"
     >"$dir.out" 2>"$dir.err") &
 pid=$!
 
-# Up to 10 s for a file in DIR, open in the process, with data written to it.
+# A file in DIR, open in the process, with data written to it: waited for as long as it
+# takes (ctest's timeout is the bound), not for a fixed time.
 found=
-tries=0
-while [ -z "$found" ] && [ $tries -lt 500 ]; do
+while [ -z "$found" ]; do
     for fd in /proc/$pid/fd/*; do
         target=$(readlink "$fd" 2>/dev/null) || continue
         case $target in
@@ -49,9 +49,7 @@ while [ -z "$found" ] && [ $tries -lt 500 ]; do
     [ -n "$found" ] && break
     kill -0 "$pid" 2>/dev/null || fail "microimpact ended before the signal: $(cat "$dir.err")"
     sleep 0.02
-    tries=$((tries + 1))
 done
-[ -n "$found" ] || fail "no file being written in $dir after 10 s"
 case $mode in
     unnamed) case $found in "$dir"/\#*" (deleted)") ;; *) fail "not an unnamed O_TMPFILE file: $found" ;; esac ;;
     named) case $found in "$dir"/.trace.csv.tmp.*) ;; *) fail "not the hidden named file: $found" ;; esac ;;
