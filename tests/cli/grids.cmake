@@ -102,3 +102,9 @@ add_test(NAME cli.plot_gnuplot_fails
          COMMAND ${CMAKE_COMMAND} "-DCMD=${CMAKE_COMMAND};-E;env;PATH=${DATA}/fake_gnuplot:/usr/bin:/bin;${MI};sweep;${DATA}/tiny.toml;--plot;${OUT}/plot_fails.png"
                  -DEXPECT_RC=1 "-DEXPECT_REGEX=^microimpact: error: plot_fails: gnuplot failed on .*simulated failure. leave out --plot$"
                  -DNO_FILES=${OUT}/plot_fails.png "-DNO_GLOB=${OUT}/.plot_fails.tmp-*" -P ${EXPECT_FAILURE})
+# The figure's files and the --out table are one set: none of them appears when gnuplot fails.
+add_test(NAME cli.plot_gnuplot_fails_publishes_nothing
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${CMAKE_COMMAND};-E;env;PATH=${DATA}/fake_gnuplot:/usr/bin:/bin;${MI};thresholds;${DATA}/tiny.toml;--out;${OUT}/pfs_table.csv;--plot;${OUT}/pfs.png"
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=^microimpact: error: pfs: gnuplot failed on .*simulated failure. leave out --plot$"
+                 "-DNO_FILES=${OUT}/pfs_table.csv;${OUT}/pfs.png;${OUT}/pfs.csv;${OUT}/pfs.gp;${OUT}/pfs.marks.csv"
+                 "-DNO_GLOB=${OUT}/.pfs.tmp-*" -P ${EXPECT_FAILURE})
