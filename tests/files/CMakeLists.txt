@@ -55,6 +55,8 @@ add_test(NAME files.stdout_in_place
 # ---- a set of files is one result: killed at seeded random moments, old set or new set ----
 add_test(NAME files.kill_set.scatter
          COMMAND sh ${HERE}/kill_set.sh ${MI} ${OUT}/set_scatter scatter 9 ${PROJECT_SOURCE_DIR}/tests/cli/data/tiny.toml)
+add_test(NAME files.kill_set.fit
+         COMMAND sh ${HERE}/kill_set.sh ${MI} ${OUT}/set_fit fit 9 ${PROJECT_SOURCE_DIR}/examples/fit)
 add_test(NAME files.kill_set.reproduce
          COMMAND sh ${HERE}/kill_set.sh ${MI} ${OUT}/set_reproduce reproduce 9 ${DATA}/reproduce_cases)
 

@@ -1,5 +1,5 @@
 #!/bin/sh
-# A set of files is one result: `scatter --out DIR` and `reproduce --out DIR` over the set of
+# A set of files is one result: `scatter`, `fit` and `reproduce --out DIR` over the set of
 # an earlier run, killed at KILLS seeded random moments (SIGTERM, and SIGKILL every third
 # time), leave DIR as either the whole old set or the whole new one, never a mix; SIGTERM
 # leaves no staging directory beside DIR. The moments are drawn between 0 and the duration of
@@ -7,7 +7,7 @@
 # every outcome, old or new, is checked. Then `--no-figures` over a set with figures keeps no
 # old figure, a file of the user's in DIR is kept, and a directory of the user's is refused.
 #   kill_set.sh MICROIMPACT WORK COMMAND KILLS INPUT   (INPUT: the CASE of scatter, the
-#   CASES_DIR of reproduce)
+#   CASES_DIR of reproduce, the directory of start.toml and data.csv for fit)
 set -u
 mi=$1 work=$2 what=$3 kills=$4 input=$5
 status=0
@@ -22,6 +22,8 @@ run() {  # (run SEED DIR): the command, with a different result for each seed, i
         scatter) exec "$mi" scatter "$input" --vary damping=uniform:0.1:0.4 --samples 20 --seed "$1" --jobs 1 \
                      --no-figures --out "$2" ;;
         reproduce) exec "$mi" reproduce --cases "$input" --jobs 1 --no-figures --out "$2" ;;
+        fit) exec "$mi" fit "$input/start.toml" --data "$input/data.csv" --free yield_strength,damping --starts 2 \
+                 --seed "$1" --jobs 1 --no-figures --out "$2" ;;
     esac
 }
 # A listing of a set: every file with its checksum (provenance lines hold no time).
@@ -75,6 +77,7 @@ rm -rf "$work/dir" && cp -r "$work/old" "$work/dir"
 case $what in
     scatter) stale=$work/dir/scatter.png ;;
     reproduce) stale=$work/dir/figures/fig3b.png ;;
+    fit) stale=$work/dir/fit.png ;;
 esac
 echo "old image" >"$stale" && echo "mine" >"$work/dir/notes.txt"
 (run 2 "$work/dir") >/dev/null 2>"$work/err" || fail "--no-figures over an old set: $(cat "$work/err")"
