@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <optional>
 #include <system_error>
 
 #include <fcntl.h>
@@ -46,6 +47,25 @@ void carry(const fs::path& from, const fs::path& to) {
     if (ec) throw OutputError(fmt::format("{}: cannot keep it in the new directory: {}", from.string(), ec.message()));
 }
 
+// Why an existing `dir` cannot take a new set of `members`, or nothing (also for no `dir`).
+std::optional<std::string> not_replaceable(const fs::path& dir, const std::vector<std::string>& members) {
+    std::error_code ec;
+    const fs::file_status st = fs::status(dir, ec);
+    if (!fs::exists(st)) return std::nullopt;
+    if (!fs::is_directory(st)) return "a file of that name exists";
+    if (contains(dir, fs::current_path(ec)))
+        return "it holds the working directory, which is not replaced: give a directory of its own";
+    if (device_of(dir) != device_of(dir.parent_path())) return "it is a mount point, which cannot be replaced";
+    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (!is_member(members, name) && !debris(name) && e.is_directory(ec) && !e.is_symlink(ec))
+            return fmt::format("{} is not an output of this command and a directory: the output directory is "
+                               "replaced as a whole; give a new directory",
+                               name);
+    }
+    return std::nullopt;
+}
+
 }  // namespace
 
 TemporaryDirectory::TemporaryDirectory(const fs::path& parent, const std::string& stem) {
@@ -80,20 +100,7 @@ StagedDirectory::StagedDirectory(const fs::path& target, std::vector<std::string
     const fs::path parent = target_.parent_path();
     fs::create_directories(parent, ec);
     if (ec || !fs::is_directory(parent)) fail(ec ? ec.message() : parent.string() + " is not a directory");
-    const fs::file_status st = fs::status(target_, ec);
-    if (fs::exists(st)) {
-        if (!fs::is_directory(st)) fail("a file of that name exists");
-        if (contains(target_, fs::current_path(ec)))
-            fail("it holds the working directory, which is not replaced: give a directory of its own");
-        if (device_of(target_) != device_of(parent)) fail("it is a mount point, which cannot be replaced");
-        for (const fs::directory_entry& e : fs::directory_iterator(target_, ec)) {
-            const std::string name = e.path().filename().string();
-            if (!is_member(members_, name) && !debris(name) && e.is_directory(ec) && !e.is_symlink(ec))
-                fail(fmt::format("{} is not an output of this command and a directory: the output directory is "
-                                 "replaced as a whole; give a new directory",
-                                 name));
-        }
-    }
+    if (const std::optional<std::string> why = not_replaceable(target_, members_)) fail(*why);
     // mkdtemp makes it 0700; the set gets the mode DIR has, or a new directory's.
     struct stat old {};
     const mode_t mask = ::umask(0);
