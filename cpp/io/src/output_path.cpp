@@ -1,3 +1,5 @@
+// What an output path names (microimpact/io/output_path.hpp): links followed, /dev/fd/N and
+// /proc/WHO/fd/N recognised before the kernel would follow them to the file behind a descriptor.
 #include "microimpact/io/output_path.hpp"
 
 #include <charconv>

@@ -1,3 +1,5 @@
+// Directories of outputs as one set, and the hidden temporary directories they are made in
+// (microimpact/io/staged_directory.hpp).
 #include "microimpact/io/staged_directory.hpp"
 
 #include <algorithm>
