@@ -17,7 +17,8 @@ struct DeckOptions {
 };
 
 int deck_command(const DeckOptions& o) {
-    if (!o.out_path.empty()) check_distinct_files({{"--out " + o.out_path, o.out_path}}, {{"the case file " + o.case_path, o.case_path}});
+    if (!o.out_path.empty())
+        check_distinct_files({{"--out " + o.out_path, o.out_path}}, {{"the case file " + o.case_path, o.case_path}});
     const std::string deck = case_to_deck(read_case_text(o.case_path), o.case_path);
     if (o.out_path.empty())
         write_stdout(deck);

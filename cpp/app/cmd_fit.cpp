@@ -183,7 +183,8 @@ void write_outputs(const FitRun& run, const StagedDirectory& set) {
 int fit_command(const FitCommandOptions& o) {
     if (!o.out_dir.empty())
         check_distinct_files(directory_outputs(o.out_dir, fit_set),
-                             {{"the case file " + o.case_path, o.case_path}, {"the --data file " + o.data_path, o.data_path}});
+                             {{"the case file " + o.case_path, o.case_path},
+                              {"the --data file " + o.data_path, o.data_path}});
     const LoadedCase lc = load_case(o.case_path);
     const CorData data = read_cor_data(o.data_path);
     std::optional<StagedDirectory> set;

@@ -122,7 +122,8 @@ std::int64_t warn_unknown_outcomes(const LoadedCase& lc, const ScatterResult& r)
 // Everything --out DIR holds after a scatter: one result (docs/robustness.md).
 std::vector<std::string> scatter_set() {
     const std::string fig = scatter_figure_name;
-    return {scatter_bands_file, "thresholds.csv", "samples.csv", "scatter.json", fig + ".gp", fig + ".png", fig + ".svg"};
+    return {scatter_bands_file, "thresholds.csv", "samples.csv", "scatter.json",
+            fig + ".gp",        fig + ".png",     fig + ".svg"};
 }
 
 std::string figure_title(const LoadedCase& lc, const ScatterRequest& req) {
@@ -153,7 +154,8 @@ int scatter_command(const ScatterFlags& f) {
     const unsigned jobs = parse_jobs(f.jobs);
     const ScatterRequest req = parse_request(f);
     if (!f.out_dir.empty())
-        check_distinct_files(directory_outputs(f.out_dir, scatter_set()), {{"the case file " + f.case_path, f.case_path}});
+        check_distinct_files(directory_outputs(f.out_dir, scatter_set()),
+                             {{"the case file " + f.case_path, f.case_path}});
     const LoadedCase lc = load_case(f.case_path);
     prepare_sweep(lc);
     const bool figure = !f.out_dir.empty() && !f.no_figures;

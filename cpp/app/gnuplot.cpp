@@ -126,7 +126,8 @@ std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const GnuplotFigur
             // gnuplot does not say why; a full disk is the usual cause, and an output error.
             struct statvfs fs_stat {};
             if (::statvfs(tmp.path().c_str(), &fs_stat) == 0 && fs_stat.f_bavail == 0)
-                throw OutputError(fmt::format("{}: cannot write: {}", (figures_dir / name).string(), std::strerror(ENOSPC)));
+                throw OutputError(
+                    fmt::format("{}: cannot write: {}", (figures_dir / name).string(), std::strerror(ENOSPC)));
             throw std::runtime_error(fmt::format("{}: gnuplot wrote no {} ({}); {}", figure_name, name,
                                                  gnuplot_error_line(log), figure.way_out));
         }

@@ -1,6 +1,7 @@
 # Input and output: case files (their language, the reader, the Fortran deck; toml++ as a
 # second opinion), files of velocities, numbers as text (the Fortran's forms in messages),
-# CSV and JSON tables, all-or-nothing output files and directories, what an output path is. Static, inside the programs: not installed.
+# CSV and JSON tables, all-or-nothing output files and directories, what an output path is.
+# Static, inside the programs: not installed.
 add_library(microimpact_io STATIC
   src/case_syntax.cpp
   src/case_value_syntax.cpp

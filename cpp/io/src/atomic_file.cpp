@@ -84,7 +84,8 @@ PreparedOutput::PreparedOutput(const std::filesystem::path& path, const std::fun
     }
     // The directory as the user named it, unless a link led elsewhere.
     std::error_code link_ec;
-    const fs::path dir = fs::is_symlink(fs::symlink_status(path, link_ec)) ? target.file.parent_path() : path.parent_path();
+    const fs::path dir =
+        fs::is_symlink(fs::symlink_status(path, link_ec)) ? target.file.parent_path() : path.parent_path();
     const auto fail = [&](const std::string& why) {
         throw OutputError(fmt::format("{}: cannot write: {}", path.string(), why));
     };

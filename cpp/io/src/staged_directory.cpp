@@ -125,7 +125,8 @@ void TemporaryDirectory::within(const fs::path& shown, const std::function<void(
     } catch (const OutputError& e) {
         std::string what = e.what();
         const std::string here = path_.string();
-        for (std::size_t at; (at = what.find(here)) != std::string::npos;) what.replace(at, here.size(), shown.string());
+        for (std::size_t at; (at = what.find(here)) != std::string::npos;)
+            what.replace(at, here.size(), shown.string());
         throw OutputError(what);
     }
 }
