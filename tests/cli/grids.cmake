@@ -87,7 +87,8 @@ cli_failure(NAME plot_no_extension REGEX "--plot: [^ ]*/figure: the image must b
             COMMAND thresholds ${DATA}/tiny.toml --plot ${OUT}/figure)
 cli_failure(NAME plot_missing_directory REGEX "--plot: [^ ]*/no_such_dir/x.png: directory [^ ]*/no_such_dir does not exist$"
             NO_FILE ${OUT}/plot_nodir.csv COMMAND sweep ${DATA}/tiny.toml --out ${OUT}/plot_nodir.csv --plot ${OUT}/no_such_dir/x.png)
-cli_failure(NAME plot_clashes_with_out REGEX "--plot: [^ ]*/clash.png writes its numbers to [^ ]*/clash.csv, the --out file"
+cli_failure(NAME plot_clashes_with_out
+            REGEX "--out [^ ]*/clash.csv and [^ ]*/clash.csv \\(the numbers of --plot [^ ]*/clash.png\\) are the same file: give one of them another name$"
             NO_FILE ${OUT}/clash.csv COMMAND sweep ${DATA}/tiny.toml --out ${OUT}/clash.csv --plot ${OUT}/clash.png)
 # No gnuplot: one line and exit status 1 (a missing program, as for reproduce), before the sweep.
 add_test(NAME cli.plot_without_gnuplot
@@ -101,3 +102,9 @@ add_test(NAME cli.plot_gnuplot_fails
          COMMAND ${CMAKE_COMMAND} "-DCMD=${CMAKE_COMMAND};-E;env;PATH=${DATA}/fake_gnuplot:/usr/bin:/bin;${MI};sweep;${DATA}/tiny.toml;--plot;${OUT}/plot_fails.png"
                  -DEXPECT_RC=1 "-DEXPECT_REGEX=^microimpact: error: plot_fails: gnuplot failed on .*simulated failure. leave out --plot$"
                  -DNO_FILES=${OUT}/plot_fails.png "-DNO_GLOB=${OUT}/.plot_fails.tmp-*" -P ${EXPECT_FAILURE})
+# The figure's files and the --out table are one set: none of them appears when gnuplot fails.
+add_test(NAME cli.plot_gnuplot_fails_publishes_nothing
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${CMAKE_COMMAND};-E;env;PATH=${DATA}/fake_gnuplot:/usr/bin:/bin;${MI};thresholds;${DATA}/tiny.toml;--out;${OUT}/pfs_table.csv;--plot;${OUT}/pfs.png"
+                 -DEXPECT_RC=1 "-DEXPECT_REGEX=^microimpact: error: pfs: gnuplot failed on .*simulated failure. leave out --plot$"
+                 "-DNO_FILES=${OUT}/pfs_table.csv;${OUT}/pfs.png;${OUT}/pfs.csv;${OUT}/pfs.gp;${OUT}/pfs.marks.csv"
+                 "-DNO_GLOB=${OUT}/.pfs.tmp-*" -P ${EXPECT_FAILURE})
