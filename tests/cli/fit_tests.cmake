@@ -10,9 +10,11 @@ set(fit_bad_data
   "missing_v0|:1: v0: missing column \\(the header needs v0 or v0\\[m/s\\]"
   "not_number|:2: cor: not a number: \"abc\"$"
   "v0_zero|:4: v0: must be a finite number > 0 \\(got 0\\)$"
-  "cor_above_one|:2: cor: must be in \\[0, 1\\] \\(got 1\\.2\\): 0 is a stick. above 1 the particle would leave faster than it came$"
-  "cor_negative|:2: cor: must be in \\[0, 1\\] \\(got -0\\.1\\)"
-  "cor_nan|:2: cor: must be in \\[0, 1\\] \\(got nan\\)"
+  "cor_above_two|:2: cor: must be <= 2 \\(got 2\\.5\\): a particle leaving with more than 4 times the energy it came with is no measurement of a COR$"
+  "cor_negative|:2: cor: must be a finite number >= 0 \\(got -0\\.1\\): 0 is a stick$"
+  "cor_nan|:2: cor: must be a finite number >= 0 \\(got nan\\)"
+  "v0_tiny|:2: v0: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles \\(got 1e-200\\)$"
+  "sigma_tiny|:2: sigma: must be >= 1e-100 \\(got 1e-320\\): below, the residuals and chi-square leave the range of doubles$"
   "sigma_negative|:3: sigma: must be a finite number > 0 \\(got -0\\.01\\)$"
   "sigma_zero|:2: sigma: must be a finite number > 0 \\(got 0\\)$"
   "empty|: no header and no data \\(empty, or comments only\\)$"
@@ -93,3 +95,7 @@ add_test(NAME cli.fit_jobs_do_not_change_results
          COMMAND ${CMAKE_COMMAND} "-DCMD_A=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--json;--jobs;1"
                  "-DCMD_B=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--json;--jobs;2"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
+# The program's own sweep table, with COR values a little above 1, reads back as data.
+add_test(NAME cli.fit_reads_its_own_sweep
+         COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${FIT}/cor_above_one.toml -DDIR=${OUT}/fit_sweep
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/fit_reads_sweep.cmake)

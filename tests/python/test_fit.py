@@ -45,8 +45,8 @@ def test_a_bound_of_a_key_not_free_is_refused_in_the_command_lines_words():
     case = microimpact.Case.from_file(EXAMPLE / "start.toml")
     with pytest.raises(ValueError, match=r"^bounds: radius: not a free key \(name it in free\)$"):
         case.fit(EXAMPLE / "data.csv", ["damping"], bounds={"radius": (1e-7, 1e-6)})
-    with pytest.raises(ValueError, match=r"^data: cor\[1\]: must be in \[0, 1\] \(got 1.5\)"):
-        case.fit({"v0": [1.0, 2.0, 3.0], "cor": [0.5, 1.5, 0.5]}, ["damping"])
+    with pytest.raises(ValueError, match=r"^data: cor\[1\]: must be <= 2 \(got 2.5\)"):
+        case.fit({"v0": [1.0, 2.0, 3.0], "cor": [0.5, 2.5, 0.5]}, ["damping"])
 
 
 # SIGINT during a fit is a KeyboardInterrupt, and the module fits again after it. That the fit

@@ -8,6 +8,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <limits>
+#include <string>
 #include <vector>
 
 #include "../../cpp/core/src/fit/fit_detail.hpp"  // continued_cor: internal to the core
@@ -217,7 +219,7 @@ BOOST_AUTO_TEST_CASE(inputs_are_checked) {
         return std::pair{FitInputError::Input::data, std::string("no error")};
     };
     using In = FitInputError::Input;
-    BOOST_TEST((input_of([&] { fit_cor(start, {{1.0}, {1.5}, {}}, free_keys(start, {"damping"})); }) ==
+    BOOST_TEST((input_of([&] { fit_cor(start, {{1.0}, {2.5}, {}}, free_keys(start, {"damping"})); }) ==
                 std::pair{In::data, std::string("cor")}));
     BOOST_TEST((input_of([&] { fit_cor(start, {{1.0, 2.0}, {0.3, 0.3}, {}}, free_keys(start, {"damping", "radius"})); }) ==
                 std::pair{In::data, std::string()}));
@@ -226,4 +228,23 @@ BOOST_AUTO_TEST_CASE(inputs_are_checked) {
     BOOST_TEST((input_of([&] { default_free_key(start, "n_points"); }) == std::pair{In::free_keys, std::string("n_points")}));
     BOOST_TEST((input_of([&] { fit_cor(start, ok, {default_free_key(start, "damping"), default_free_key(start, "damping")}); }) ==
                 std::pair{In::free_keys, std::string("damping")}));
+}
+
+// The data take the case's range of v0 and refuse what no measurement can be; a COR a little
+// above 1 (scatter, or the program's own tables within the energy check) is a measurement.
+BOOST_AUTO_TEST_CASE(data_ranges) {
+    const auto refused = [](const CorData& d) {
+        try {
+            validate_cor_data(d);
+        } catch (const FitInputError& e) {
+            return e.key;
+        }
+        return std::string("accepted");
+    };
+    BOOST_TEST(refused({{1e-200, 1.0}, {0.5, 0.4}, {}}) == "v0");
+    BOOST_TEST(refused({{1.0, 2.0}, {0.5, 0.4}, {1e-320, 0.01}}) == "sigma");
+    BOOST_TEST(refused({{1.0, 2.0}, {1.02, 1.0000243}, {}}) == "accepted");
+    BOOST_TEST(refused({{1.0, 2.0}, {0.5, 2.5}, {}}) == "cor");
+    BOOST_TEST(refused({{1.0, 2.0}, {0.5, -0.1}, {}}) == "cor");
+    BOOST_TEST(refused({{1.0, 2.0}, {0.5, std::numeric_limits<double>::infinity()}, {}}) == "cor");
 }

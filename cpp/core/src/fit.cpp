@@ -148,9 +148,10 @@ Run run_solver(const Space& space, const FdSteps& steps, const std::vector<doubl
     if (status != GSL_SUCCESS && status != GSL_ENOPROG) run.stop = gsl_strerror(status);
     run.t = pr.t_of(gsl_multifit_nlinear_position(w.get()));
     const Evaluation& e = pr.at(run.t);
-    run.valid = e.valid;
-    run.reason = e.reason;
     run.chi2 = sum_of_squares(space.model().residuals(e));
+    // A chi-square out of the range of doubles compares with nothing: no optimum, a failure.
+    run.valid = e.valid && std::isfinite(run.chi2);
+    run.reason = e.valid && !run.valid ? "chi-square is not finite" : e.reason;
     return run;
 }
 

@@ -104,8 +104,9 @@ private:
     std::size_t impacts_ = 0;
 };
 
-// Larger than any valid residual (|model - cor| <= 1), so that a step to an invalid model
-// always raises the cost and the trust region rejects it (docs/model.md section 12.4).
+// Larger than the residual of a COR in [0, 1] against a measured one in [0, 2], so that a
+// step to an invalid model always raises the cost and the trust region rejects it
+// (docs/model.md section 12.4).
 inline constexpr double invalid_residual = 10.0;
 
 // The solver's variables t and their map to s (section 12.5): the identity, or a cell of the

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "fit_detail.hpp"
+#include "microimpact/core/sweep.hpp"
 #include "microimpact/kernels/parameter_error.hpp"
 
 namespace microimpact {
@@ -93,14 +94,24 @@ void validate_cor_data(const CorData& d) {
     if (!d.sigma.empty() && d.sigma.size() != d.v0.size())
         throw data_error(0, "sigma", "one sigma per point, or none");
     for (std::size_t i = 0; i < d.v0.size(); ++i) {
-        if (!(std::isfinite(d.v0[i]) && d.v0[i] > 0.0))
-            throw data_error(i, "v0", "must be a finite number > 0 (got " + shortest(d.v0[i]) + ")");
-        if (!(d.cor[i] >= 0.0 && d.cor[i] <= 1.0))
+        try {  // the range of the case's v0 (docs/model.md section 1.4)
+            validate_speed("v0", d.v0[i]);
+        } catch (const ParameterError& e) {
+            throw data_error(i, "v0", describe(e, plain_numbers()));
+        }
+        if (!(std::isfinite(d.cor[i]) && d.cor[i] >= 0.0))
+            throw data_error(i, "cor", "must be a finite number >= 0 (got " + shortest(d.cor[i]) + "): 0 is a stick");
+        if (!(d.cor[i] <= max_measured_cor))
             throw data_error(i, "cor",
-                             "must be in [0, 1] (got " + shortest(d.cor[i]) +
-                                 "): 0 is a stick; above 1 the particle would leave faster than it came");
+                             "must be <= 2 (got " + shortest(d.cor[i]) +
+                                 "): a particle leaving with more than 4 times the energy it came with is no "
+                                 "measurement of a COR");
         if (!d.sigma.empty() && !(std::isfinite(d.sigma[i]) && d.sigma[i] > 0.0))
             throw data_error(i, "sigma", "must be a finite number > 0 (got " + shortest(d.sigma[i]) + ")");
+        if (!d.sigma.empty() && !(d.sigma[i] >= min_sigma))
+            throw data_error(i, "sigma",
+                             "must be >= 1e-100 (got " + shortest(d.sigma[i]) +
+                                 "): below, the residuals and chi-square leave the range of doubles");
     }
 }
 

@@ -25,10 +25,16 @@ namespace microimpact {
 // velocities are allowed. sigma: one standard deviation per point, or empty (equal weights;
 // the scatter is then estimated from the residuals).
 struct CorData {
-    std::vector<double> v0;     // [m/s], finite, > 0
-    std::vector<double> cor;    // [-], in [0, 1]
-    std::vector<double> sigma;  // [-], finite, > 0; empty or one per point
+    std::vector<double> v0;     // [m/s], as the case's v0: finite, >= min_speed (1e-100)
+    std::vector<double> cor;    // [-], in [0, max_measured_cor]: above 1 is measurement scatter
+    std::vector<double> sigma;  // [-], finite, >= min_sigma; empty or one per point
 };
+
+// A measured COR above 1 is scatter, a residual like any other (and the program's own tables
+// reach 1.0000243 within the energy check's tolerance); above this it is no COR at all.
+inline constexpr double max_measured_cor = 2.0;
+// Below this the residuals, and chi-square, leave the range of doubles.
+inline constexpr double min_sigma = 1e-100;
 
 // What is wrong with a fit's inputs; `key` names the free key (empty for the data and
 // the options), `point` the data point (for Input::data).

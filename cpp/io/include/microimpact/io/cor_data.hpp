@@ -16,7 +16,7 @@ inline constexpr std::size_t max_cor_data_bytes = 16u << 20;
 // blank lines are skipped; the first other line is the header. Throws InputError
 // "SOURCE:LINE: COLUMN: what" for a missing or repeated column, a field that is not a
 // number, a row with too few fields, no rows, or a value the fit refuses
-// (validate_cor_data: v0 > 0, cor in [0, 1], sigma > 0).
+// (validate_cor_data: v0 as the case's v0, cor in [0, 2], sigma >= 1e-100).
 CorData parse_cor_data(std::string_view text, const std::string& source);
 
 // Read and parse a data file (InputError naming it when it cannot be read).
