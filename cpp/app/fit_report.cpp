@@ -55,13 +55,36 @@ std::string correlation_text(const FitResult& fit) {
     return s;
 }
 
+// A combination as the data determine it: a product of powers for log-scaled keys (its
+// relative standard error), else a sum (its standard error).
+std::string combination_text(const DeterminedCombination& c) {
+    bool all_log = true;
+    for (const KeyScale sc : c.scales) all_log = all_log && sc == KeyScale::log;
+    std::string terms;
+    for (std::size_t a = 0; a < c.keys.size(); ++a) {
+        if (all_log) terms += fmt::format("{}{}^{:.4g}", a ? " * " : "", c.keys[a], c.exponents[a]);
+        else
+            terms += fmt::format("{}{:.4g} {}", a ? " + " : "", c.exponents[a],
+                                 c.scales[a] == KeyScale::log ? "ln(" + c.keys[a] + ")" : c.keys[a]);
+    }
+    return all_log ? fmt::format("{} is determined to {:.3g} %", terms, 100.0 * c.stderr_s)
+                   : fmt::format("{} is determined to +- {:.3g}", terms, c.stderr_s);
+}
+
 std::string degenerate_text(const FitResult& fit) {
     if (!fit.degenerate) return "degenerate: no (every free key is determined by the data)\n";
-    std::string keys;
-    for (const std::string& k : fit.undetermined) keys += (keys.empty() ? "" : ", ") + k;
-    return fmt::format("degenerate: YES: the data do not determine {} (no standard error, no interval; the value is "
-                       "where the solver stopped, not a measurement)\n",
-                       keys);
+    std::string keys, why;
+    for (const FittedKey& k : fit.keys) {
+        if (k.determined) continue;
+        keys += (keys.empty() ? "" : ", ") + k.free.key;
+        why += fmt::format("  {}: {}\n", k.free.key, k.undetermined_reason);
+    }
+    std::string s = fmt::format("degenerate: YES: the data do not determine {} (no standard error, no interval; the "
+                                "value is where the solver stopped, not a measurement):\n",
+                                keys) +
+                    why;
+    for (const DeterminedCombination& c : fit.combinations) s += "  what the data determine: " + combination_text(c) + '\n';
+    return s;
 }
 
 std::string thresholds_text(const FittedThresholds& th) {

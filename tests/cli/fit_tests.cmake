@@ -95,6 +95,16 @@ add_test(NAME cli.fit_jobs_do_not_change_results
          COMMAND ${CMAKE_COMMAND} "-DCMD_A=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--json;--jobs;1"
                  "-DCMD_B=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--json;--jobs;2"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
+# Only E* enters the model: young and substrate_young are not determined one by one, and the
+# report names the product the data determine instead of giving each an interval.
+cli_output(NAME fit_degenerate_moduli
+           REGEX "  young +[0-9.e+]+ +- +- \\(not determined\\).*degenerate: YES: the data do not determine young, substrate_young .*what the data determine: young\\^[0-9.]+ \\* substrate_young\\^1 is determined to [0-9.]+ %"
+           COMMAND fit ${FIT}/two_moduli.toml --data ${FIT}/good.csv --free young,substrate_young,yield_strength --jobs 2)
+# young and poisson: only E* again, a correlation of -1 that the SVD's noise floor misses;
+# the combination is a sum (poisson is fitted linearly).
+cli_output(NAME fit_degenerate_young_poisson
+           REGEX "degenerate: YES: the data do not determine young, poisson .*\n  young: [^\n]*correlation -1 with poisson.*what the data determine: [0-9.]+ ln\\(young\\) \\+ 1 poisson is determined to \\+- [0-9.]+"
+           COMMAND fit ${FIT}/start.toml --data ${FIT}/good.csv --free young,poisson --jobs 2)
 # The program's own sweep table, with COR values a little above 1, reads back as data.
 add_test(NAME cli.fit_reads_its_own_sweep
          COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${FIT}/cor_above_one.toml -DDIR=${OUT}/fit_sweep

@@ -248,3 +248,81 @@ BOOST_AUTO_TEST_CASE(data_ranges) {
     BOOST_TEST(refused({{1.0, 2.0}, {0.5, -0.1}, {}}) == "cor");
     BOOST_TEST(refused({{1.0, 2.0}, {0.5, std::numeric_limits<double>::infinity()}, {}}) == "cor");
 }
+
+namespace {
+
+bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+
+}  // namespace
+
+// Only E* = 1 / ((1 - nu1^2)/E1 + (1 - nu2^2)/E2) enters the model: young and substrate_young
+// trade against each other exactly. Neither is determined, the yield strength fitted with
+// them is, and the combination named is the one the data see, ln E*: its exponents are
+// d ln E*/d ln E_i = E* (1 - nu_i^2) / E_i, whose ratio is known at the fitted values.
+BOOST_AUTO_TEST_CASE(degenerate_moduli_name_the_product) {
+    const SyntheticData syn = synthetic_cor_data(truth, log_grid(0.1, 20.0, 20), 0.01, 21, Integrator::adaptive, true);
+    Case from = start;
+    from.material.damping = 0.15;
+    from.material.young = 1e11;
+    const FitResult r = fit_cor(from, syn.data, free_keys(from, {"young", "substrate_young", "yield_strength"}), two_jobs());
+    for (const FittedKey& k : r.keys) BOOST_TEST_MESSAGE(k.free.key << " = " << k.value << ": " << k.undetermined_reason);
+    BOOST_TEST((r.undetermined == std::vector<std::string>{"young", "substrate_young"}));
+    BOOST_TEST(!r.keys[0].ci95.has_value());
+    BOOST_TEST(!r.keys[1].stderr_value.has_value());
+    BOOST_TEST(r.keys[2].determined);
+    BOOST_TEST_REQUIRE(r.combinations.size() == 1u);
+    const DeterminedCombination& c = r.combinations[0];
+    BOOST_TEST((c.keys == std::vector<std::string>{"young", "substrate_young"}));
+    const MaterialParameters& m = r.fitted.material;
+    const double w1 = (1.0 - m.poisson * m.poisson) / m.young;
+    const double w2 = (1.0 - m.substrate_poisson * m.substrate_poisson) / m.substrate_young;
+    BOOST_TEST_MESSAGE("exponents " << c.exponents[0] << ", " << c.exponents[1] << "; expected ratio " << w2 / w1);
+    BOOST_TEST(std::abs(c.exponents[1] / c.exponents[0] - w2 / w1) < 1e-3 * (w2 / w1));
+    BOOST_TEST(std::max(std::abs(c.exponents[0]), std::abs(c.exponents[1])) == 1.0);
+    // E* is seen to some per cent by 20 points of noise 0.01, each modulus not at all.
+    BOOST_TEST(c.stderr_s < 0.3);
+}
+
+// Elastic impacts (p_f = 50 GPa: no yield below 2 m/s) hardly see the modulus: it runs to a
+// bound, where an interval would only be the bounds; it is reported as not determined and why.
+BOOST_AUTO_TEST_CASE(key_at_a_bound_is_not_determined) {
+    const Case elastic = material_case(5e10, 0.1);
+    const SyntheticData syn = synthetic_cor_data(elastic, log_grid(0.01, 2.0, 20), 0.01, 5, Integrator::adaptive, true);
+    Case from = elastic;
+    from.material.young = 1e11;
+    from.material.adhesion_force = 8e-9;
+    from.material.damping = 0.15;
+    const FitResult r = fit_cor(from, syn.data, free_keys(from, {"young", "adhesion_force", "damping"}), two_jobs());
+    for (const FittedKey& k : r.keys) BOOST_TEST_MESSAGE(k.free.key << " = " << k.value << ": " << k.undetermined_reason);
+    BOOST_TEST(!r.keys[0].determined);
+    BOOST_TEST(!r.keys[0].ci95.has_value());
+    BOOST_TEST(!r.keys[0].stderr_value.has_value());
+    BOOST_TEST(has(r.keys[0].undetermined_reason, "at a bound"));
+    BOOST_TEST(r.degenerate);
+    BOOST_TEST(r.keys[2].determined);
+    BOOST_TEST(!r.correlation[0][2].has_value());
+}
+
+// A sigma of 1e3 says the data say nothing: every standard error is far above its value.
+BOOST_AUTO_TEST_CASE(huge_sigma_determines_nothing) {
+    SyntheticData syn = synthetic_cor_data(truth, log_grid(0.3, 10.0, 10), 0.02, 16, Integrator::adaptive, true);
+    for (double& s : syn.data.sigma) s = 1e3;
+    const FitResult r = fit_cor(start, syn.data, free_keys(start, {"yield_strength", "damping"}), two_jobs());
+    BOOST_TEST((r.undetermined == std::vector<std::string>{"yield_strength", "damping"}));
+    for (const FittedKey& k : r.keys) {
+        BOOST_TEST_MESSAGE(k.free.key << ": " << k.undetermined_reason);
+        BOOST_TEST(!k.ci95.has_value());
+        BOOST_TEST(has(k.undetermined_reason, "standard error"));
+    }
+}
+
+// One iteration per start cannot converge: the result says so and why it stopped.
+BOOST_AUTO_TEST_CASE(iteration_limit_is_not_converged) {
+    const SyntheticData syn = synthetic_cor_data(truth, log_grid(0.3, 10.0, 10), 0.02, 16, Integrator::adaptive, true);
+    FitOptions o = two_jobs();
+    o.starts = 1;
+    o.max_iterations = 1;
+    const FitResult r = fit_cor(start, syn.data, free_keys(start, {"yield_strength", "damping"}), o);
+    BOOST_TEST(!r.converged);
+    BOOST_TEST(r.stop_reason == "iteration_limit");
+}

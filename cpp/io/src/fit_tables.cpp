@@ -19,9 +19,10 @@ std::string_view boolean(bool b) { return b ? "true" : "false"; }
 
 std::string key_json(const FittedKey& k) {
     const std::string ci = k.ci95 ? fmt::format("[{}, {}]", number((*k.ci95)[0]), number((*k.ci95)[1])) : "null";
-    return fmt::format("{{\"value\": {}, \"stderr\": {}, \"ci95\": {}, \"determined\": {}, \"at_bound\": {}, "
-                       "\"bounds\": [{}, {}], \"scale\": {}, \"start\": {}}}",
-                       number(k.value), number(k.stderr_value), ci, boolean(k.determined), boolean(k.at_bound),
+    const std::string why = k.determined ? "null" : json_quoted(k.undetermined_reason);
+    return fmt::format("{{\"value\": {}, \"stderr\": {}, \"ci95\": {}, \"determined\": {}, \"undetermined_reason\": {}, "
+                       "\"at_bound\": {}, \"bounds\": [{}, {}], \"scale\": {}, \"start\": {}}}",
+                       number(k.value), number(k.stderr_value), ci, boolean(k.determined), why, boolean(k.at_bound),
                        number(k.free.lo), number(k.free.hi), json_quoted(to_string(k.free.scale)), number(k.start));
 }
 
@@ -56,6 +57,20 @@ std::string strings_json(const std::vector<std::string>& v) {
     std::string s;
     for (const std::string& x : v) s += (s.empty() ? "" : ", ") + json_quoted(x);
     return "[" + s + "]";
+}
+
+std::string combinations_json(const FitResult& fit) {
+    std::string s;
+    for (const DeterminedCombination& c : fit.combinations) {
+        std::string exponents, scales;
+        for (std::size_t a = 0; a < c.keys.size(); ++a) {
+            exponents += (a ? ", " : "") + number(c.exponents[a]);
+            scales += (a ? ", " : "") + json_quoted(to_string(c.scales[a]));
+        }
+        s += fmt::format("{}\n    {{\"keys\": {}, \"scales\": [{}], \"exponents\": [{}], \"stderr\": {}}}",
+                         s.empty() ? "" : ",", strings_json(c.keys), scales, exponents, number(c.stderr_s));
+    }
+    return "[" + s + (s.empty() ? "]" : "\n  ]");
 }
 
 std::string keys_json(const FitResult& fit) {
@@ -117,6 +132,7 @@ std::string fit_json(const FitResult& fit, const FittedThresholds& th, const Fit
     s += "  \"covariance_scaled\": " + covariance_json(fit) + ",\n";
     s += fmt::format("  \"degenerate\": {},\n  \"undetermined\": {},\n", boolean(fit.degenerate),
                      strings_json(fit.undetermined));
+    s += "  \"determined_combinations\": " + combinations_json(fit) + ",\n";
     s += "  \"thresholds\": " + thresholds_member(th) + ",\n";
     s += fmt::format("  \"predicted_decrease\": {},\n", number(fit.predicted_decrease));
     s += fmt::format("  \"converged\": {},\n  \"stop_reason\": {},\n  \"iterations\": {},\n"

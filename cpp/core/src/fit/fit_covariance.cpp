@@ -40,7 +40,7 @@ Vector vector(std::size_t size) {
 Covariance covariance(const Jacobian& jac, double entry_noise) {
     const std::size_t n = jac.n, p = jac.p;
     const double sqrt_n = std::sqrt(static_cast<double>(n));
-    Covariance out{p, std::vector<double>(p * p, 0.0), std::vector<char>(p, 1)};
+    Covariance out{p, std::vector<double>(p * p, 0.0), std::vector<char>(p, 1), std::vector<char>(p, 0)};
     // Column norms; a column no larger than its noise (3 sigma of n noisy entries) is unseen.
     std::vector<double> D(p, 0.0);
     for (std::size_t j = 0; j < p; ++j) {
@@ -71,7 +71,8 @@ Covariance covariance(const Jacobian& jac, double entry_noise) {
         if (gsl_vector_get(S.get(), k) > floor) continue;
         null_direction[k] = 1;
         for (std::size_t l = 0; l < q; ++l)
-            if (std::abs(gsl_matrix_get(V.get(), l, k)) > undetermined_weight) out.determined[seen[l]] = 0;
+            if (std::abs(gsl_matrix_get(V.get(), l, k)) > undetermined_weight)
+                out.determined[seen[l]] = 0, out.in_null_direction[seen[l]] = 1;
     }
     // C = D^-1 V S^-2 V^T D^-1 over the directions the data see.
     for (std::size_t a = 0; a < q; ++a)

@@ -157,6 +157,7 @@ struct Covariance {
     std::size_t p = 0;
     std::vector<double> C;        // p x p, row-major
     std::vector<char> determined;
+    std::vector<char> in_null_direction;  // not determined for its weight in a null direction
     double at(std::size_t j, std::size_t l) const { return C[j * p + l]; }
 };
 Covariance covariance(const Jacobian& jac, double entry_noise);

@@ -110,6 +110,18 @@ struct FittedKey {
 };
 
 // One data point at the optimum.
+    std::string undetermined_reason;         // why the data do not determine it; empty when determined
+};
+
+// Keys the data do not determine one by one (near-unit correlations) but in a combination:
+// sum exponents_j s_j (s = ln x or x), the direction of the smallest variance of their
+// covariance, the largest |exponent| 1 (docs/model.md section 12.6). For log-scaled keys it is
+// the product prod x_j^exponents_j, and stderr_s its relative standard error.
+struct DeterminedCombination {
+    std::vector<std::string> keys;
+    std::vector<KeyScale> scales;
+    std::vector<double> exponents;
+    double stderr_s;
 struct PointFit {
     double v0, cor, sigma;    // sigma: as given, or 1 (equal weights)
     double model;             // the model's COR (0: stick)
@@ -140,6 +152,7 @@ struct FitResult {
     int iterations = 0;                           // of the best start, its probe included
     int total_iterations = 0;                     // of all probes and starts
     int screened = 0, probes = 0, starts = 0;     // points of the hypercube, probes, starts run
+    std::vector<DeterminedCombination> combinations;  // of undetermined keys, where the data determine one
     int invalid_points = 0;                       // screened points and probes with an invalid model
     int yield_cells = 0;                          // cells of the yield velocity searched (0: none)
     // The decrease of chi2 a Gauss-Newton step from the optimum predicts (docs/model.md
