@@ -35,6 +35,9 @@ public:
     using std::runtime_error::runtime_error;
 };
 inline constexpr int exit_numerical_failure = 3;
+// A fit whose solver stopped before it converged: the best point found is reported, not an
+// optimum (docs/model.md section 12.3).
+inline constexpr int exit_not_converged = 4;
 
 // A case file, validated, with its derived constants.
 struct LoadedCase {

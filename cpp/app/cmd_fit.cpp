@@ -35,7 +35,8 @@ struct FitCommandOptions {
     std::string integrator = "adaptive";
     bool json = false, no_figures = false;
     int starts = 8;
-    long long seed = 1;
+    int max_iterations = 100;
+    std::string seed = "1";
     long long jobs = 0;
 };
 
@@ -98,6 +99,16 @@ std::vector<FreeKey> free_keys(const FitCommandOptions& o, const Case& c) {
     return keys;
 }
 
+// 0 to max_fit_seed; a larger number is refused, not clamped.
+std::uint64_t parse_fit_seed(const std::string& text) {
+    long long seed = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+    if (text.empty() || ec != std::errc() || end != text.data() + text.size() || seed < 0)
+        throw InputError(fmt::format("--seed: must be an integer from 0 to {} (got \"{}\")",
+                                     max_fit_seed, one_line(text)));
+    return static_cast<std::uint64_t>(seed);
+}
+
 FitOptions fit_options(const FitCommandOptions& o, ProgressDisplay& progress, const std::string& label) {
     FitOptions f;
     const std::optional<Integrator> integrator = parse_integrator(o.integrator);
@@ -107,8 +118,10 @@ FitOptions fit_options(const FitCommandOptions& o, ProgressDisplay& progress, co
         throw InputError(fmt::format("--starts: must be an integer from 1 to 1000 (got {})", o.starts));
     f.integrator = *integrator;
     f.starts = o.starts;
-    if (o.seed < 0) throw InputError(fmt::format("--seed: must be an integer >= 0 (got {})", o.seed));
-    f.seed = static_cast<std::uint64_t>(o.seed);
+    if (o.max_iterations < 1 || o.max_iterations > 100000)
+        throw InputError(fmt::format("--max-iterations: must be an integer from 1 to 100000 (got {})", o.max_iterations));
+    f.max_iterations = o.max_iterations;
+    f.seed = parse_fit_seed(o.seed);
     f.jobs = parse_jobs(o.jobs);
     f.progress = [&progress, label](const FitProgress& p) {
         static constexpr const char* stage[] = {"screening", "probe", "start"};
@@ -213,7 +226,8 @@ int fit_command(const FitCommandOptions& o) {
     const Provenance provenance{"fit", o.case_path, lc.c, to_string(f.integrator)};
     write_stdout(o.json ? fit_json(fit, th, {o.data_path, f}, provenance) + "\n"
                         : fit_text_report(fit, th, o.case_path, o.data_path, f.integrator));
-    return 0;
+    for (const std::string& w : fit_warnings(fit)) warn(o.data_path, w);
+    return fit.converged ? 0 : exit_not_converged;
 }
 
 }  // namespace
@@ -228,7 +242,8 @@ Command add_fit_command(CLI::App& parent) {
         "as a constraint met (docs/model.md section 12).\n"
         "Data (--data): CSV with the columns v0 (or v0[m/s]) and cor (or cor[-]), optionally sigma\n"
         "(or sigma[-], one standard deviation of the COR per point); other columns are ignored, `#`\n"
-        "lines are comments; v0 > 0 [m/s], cor in [0, 1] (0 = stuck), sigma > 0; repeated v0 are\n"
+        "lines are comments; v0 >= 1e-100 [m/s] as a case's v0, cor in [0, 2] (0 = stuck; above 1 is\n"
+        "measurement scatter, a residual like any other), sigma >= 1e-100; repeated v0 are\n"
         "allowed. Without sigma the points weigh alike and the scatter is estimated from the\n"
         "residuals (chi2_reduced = residual variance; Student's t intervals).\n"
         "Free keys (--free): real material keys, e.g. yield_strength [Pa], damping [-],\n"
@@ -236,15 +251,28 @@ Command add_fit_command(CLI::App& parent) {
         "the case's value (log-scaled keys), damping 0 to 2, poisson ratios 0 to 0.49, narrowed to\n"
         "where the case stays valid; --bounds KEY=LO:HI in the key's unit replaces them.\n"
         "Output: a readable report on stdout (values, standard errors, 95 % intervals, correlations,\n"
-        "chi-square, degeneracy, thresholds of the fitted curve); --json: the JSON object of\n"
+        "chi-square, degeneracy, thresholds of the fitted curve); a key is not determined (no\n"
+        "standard error, no interval, and the report says why) when it is at a bound, its interval\n"
+        "reaches a bound or covers most of the bounds, its standard error exceeds its value (a\n"
+        "factor 10 for log-scaled keys), or its correlation with another key is beyond 1 - 1e-4\n"
+        "(then the combination the data determine is named). --json: the JSON object of\n"
         "docs/formats.md instead. --out DIR also writes DIR/fit.json, DIR/fit.csv (data, model,\n"
         "residuals), and the figure: fit.png, fit.svg, fit_points.csv, fit_curve.csv (curve and 95 %\n"
-        "band on a fine grid) and fit.gp. The result does not depend on --jobs."));
+        "band on a fine grid) and fit.gp. The result does not depend on --jobs.\n"
+        "Exit status 4: the solver did not converge within --max-iterations (the report gives the\n"
+        "best point found and why it stopped; a warning on stderr)."));
     cmd->add_option("CASE", o->case_path, "case file: the fixed keys and the starting values")
         ->required()
         ->type_name("FILE");
     cmd->add_option("--data", o->data_path, "measured COR data (CSV)")->required()->type_name("FILE");
-    cmd->add_option("--free", o->free, "the keys to fit, comma-separated")->required()->delimiter(',')->type_name("KEY");
+    cmd->add_option("--free", o->free, "the keys to fit, comma-separated")
+        ->required()
+        ->delimiter(',')
+        ->transform([](std::string name) { return std::string(trim_blanks(name)); })  // "KEY, KEY" as "KEY,KEY"
+        ->type_name("KEY");
+    cmd->add_option("--max-iterations", o->max_iterations, "solver iterations per start")
+        ->type_name("N")
+        ->capture_default_str();
     cmd->add_option("--bounds", o->bounds, "bounds of a free key in its unit (repeat per key)")
         ->type_name("KEY=LO:HI");
     cmd->add_flag("--json", o->json, "JSON on stdout instead of the report");

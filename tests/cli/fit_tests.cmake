@@ -52,7 +52,9 @@ set(fit_bad_flags
   "bounds_twice|--bounds: yield_strength: given twice$|--free yield_strength --bounds yield_strength=1e8:1e9 --bounds yield_strength=1e8:2e9"
   "integrator|--integrator: \"rk4\": expected reference or adaptive$|--free damping --integrator rk4"
   "starts_zero|--starts: must be an integer from 1 to 1000 \\(got 0\\)$|--free damping --starts 0"
-  "seed_negative|--seed: must be an integer >= 0 \\(got -3\\)$|--free damping --seed -3"
+  "seed_negative|--seed: must be an integer from 0 to 9223372036854775807 \\(got \"-3\"\\)$|--free damping --seed -3"
+  "seed_too_large|--seed: must be an integer from 0 to 9223372036854775807 \\(got \"18446744073709551616\"\\)$|--free damping --seed 18446744073709551616"
+  "max_iterations_zero|--max-iterations: must be an integer from 1 to 100000 \\(got 0\\)$|--free damping --max-iterations 0"
   "jobs_negative|--jobs: must be an integer from 0 \\(all cores\\) to [0-9]+ \\(got -1\\)$|--free damping --jobs -1"
   "free_missing|fit: --free is required|--bounds damping=0:1")
 foreach(entry IN LISTS fit_bad_flags)
@@ -95,6 +97,9 @@ add_test(NAME cli.fit_jobs_do_not_change_results
          COMMAND ${CMAKE_COMMAND} "-DCMD_A=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--json;--jobs;1"
                  "-DCMD_B=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--json;--jobs;2"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
+# "KEY, KEY" (a blank after the comma) names the same keys as "KEY,KEY".
+cli_output(NAME fit_free_with_blanks REGEX "\n  yield_strength +3\\.[0-9]+e\\+08 .*\n  damping +0\\.1[0-9]+ "
+           COMMAND fit ${fit_start} --data ${FIT}/good.csv "--free" "yield_strength, damping" --jobs 2)
 # Only E* enters the model: young and substrate_young are not determined one by one, and the
 # report names the product the data determine instead of giving each an interval.
 cli_output(NAME fit_degenerate_moduli
@@ -105,7 +110,11 @@ cli_output(NAME fit_degenerate_moduli
 cli_output(NAME fit_degenerate_young_poisson
            REGEX "degenerate: YES: the data do not determine young, poisson .*\n  young: [^\n]*correlation -1 with poisson.*what the data determine: [0-9.]+ ln\\(young\\) \\+ 1 poisson is determined to \\+- [0-9.]+"
            COMMAND fit ${FIT}/start.toml --data ${FIT}/good.csv --free young,poisson --jobs 2)
-# The program's own sweep table, with COR values a little above 1, reads back as data.
+# A fit stopped by the iteration limit exits with status 4 and says so, with the best point.
+add_test(NAME cli.fit_not_converged
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--starts;1;--max-iterations;1;--json"
+                 -DEXPECT_RC=4 "-DEXPECT_REGEX=\"yield_strength\": {\"value\": [0-9.e+]+.*\"converged\": false,\n  \"stop_reason\": \"iteration_limit\""
+                 -P ${EXPECT_OUTPUT})
 add_test(NAME cli.fit_reads_its_own_sweep
          COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${FIT}/cor_above_one.toml -DDIR=${OUT}/fit_sweep
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/fit_reads_sweep.cmake)

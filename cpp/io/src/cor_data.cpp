@@ -42,17 +42,11 @@ std::vector<Line> content_lines(std::string_view text) {
     return lines;
 }
 
-std::string_view trimmed(std::string_view s) {
-    const std::size_t first = s.find_first_not_of(" \t");
-    if (first == std::string_view::npos) return {};
-    return s.substr(first, s.find_last_not_of(" \t") - first + 1);
-}
-
 std::vector<std::string_view> fields(std::string_view line) {
     std::vector<std::string_view> out;
     for (;;) {
         const std::size_t comma = line.find(',');
-        out.push_back(trimmed(line.substr(0, comma)));
+        out.push_back(trim_blanks(line.substr(0, comma)));
         if (comma == std::string_view::npos) return out;
         line.remove_prefix(comma + 1);
     }
@@ -99,6 +93,12 @@ double number_field(const std::vector<std::string_view>& row, const Column& c, c
 }
 
 }  // namespace
+
+std::string_view trim_blanks(std::string_view s) {
+    const std::size_t first = s.find_first_not_of(" \t");
+    if (first == std::string_view::npos) return {};
+    return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
 
 CorData parse_cor_data(std::string_view text, const std::string& source) {
     const std::vector<Line> lines = content_lines(text);

@@ -146,6 +146,20 @@ std::string fit_json(const FitResult& fit, const FittedThresholds& th, const Fit
     return s;
 }
 
+std::vector<std::string> fit_warnings(const FitResult& fit) {
+    std::vector<std::string> w;
+    if (!fit.converged)
+        w.push_back(fmt::format("the fit did not converge ({}): the values are the best point found, not an optimum",
+                                fit.stop_reason));
+    if (fit.degenerate) {
+        std::string keys;
+        for (const std::string& k : fit.undetermined) keys += (keys.empty() ? "" : ", ") + k;
+        w.push_back(fmt::format("the data do not determine {}: no standard error and no interval (the report says why)",
+                                keys));
+    }
+    return w;
+}
+
 void write_fit_comments(std::ostream& out, const FitResult& fit, const FitRequest& rq) {
     out << "# data: " << rq.data_path << '\n';
     for (const FittedKey& k : fit.keys)

@@ -89,10 +89,13 @@ struct FitProgress {
     double chi2;
 };
 
+// The largest seed the command line and Python take (Python's int as a C++ long long).
+inline constexpr std::uint64_t max_fit_seed = 9223372036854775807u;
+
 struct FitOptions {
     Integrator integrator = Integrator::adaptive;
     int starts = 8;                // solver runs to convergence, from the best probes
-    std::uint64_t seed = 1;        // of the Latin hypercube (GSL mt19937)
+    std::uint64_t seed = 1;        // of the Latin hypercube (GSL mt19937), <= max_fit_seed
     unsigned jobs = 1;             // threads for the impacts; the result does not depend on it
     int max_iterations = 100;      // per start
     FitMethod method = FitMethod::lm;
@@ -107,9 +110,6 @@ struct FittedKey {
     std::optional<double> stderr_value;      // null when undetermined or no scatter estimate
     std::optional<std::array<double, 2>> ci95;
     bool at_bound;                           // the optimum is on a bound: the CI is clipped there
-};
-
-// One data point at the optimum.
     std::string undetermined_reason;         // why the data do not determine it; empty when determined
 };
 
@@ -122,6 +122,9 @@ struct DeterminedCombination {
     std::vector<KeyScale> scales;
     std::vector<double> exponents;
     double stderr_s;
+};
+
+// One data point at the optimum.
 struct PointFit {
     double v0, cor, sigma;    // sigma: as given, or 1 (equal weights)
     double model;             // the model's COR (0: stick)
@@ -149,10 +152,10 @@ struct FitResult {
     std::vector<std::vector<std::optional<double>>> correlation;  // null for undetermined keys
     bool degenerate = false;
     std::vector<std::string> undetermined;
+    std::vector<DeterminedCombination> combinations;  // of undetermined keys, where the data determine one
     int iterations = 0;                           // of the best start, its probe included
     int total_iterations = 0;                     // of all probes and starts
     int screened = 0, probes = 0, starts = 0;     // points of the hypercube, probes, starts run
-    std::vector<DeterminedCombination> combinations;  // of undetermined keys, where the data determine one
     int invalid_points = 0;                       // screened points and probes with an invalid model
     int yield_cells = 0;                          // cells of the yield velocity searched (0: none)
     // The decrease of chi2 a Gauss-Newton step from the optimum predicts (docs/model.md

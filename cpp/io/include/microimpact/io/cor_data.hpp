@@ -19,6 +19,10 @@ inline constexpr std::size_t max_cor_data_bytes = 16u << 20;
 // (validate_cor_data: v0 as the case's v0, cor in [0, 2], sigma >= 1e-100).
 CorData parse_cor_data(std::string_view text, const std::string& source);
 
+// s without its leading and trailing blanks (spaces, tabs), as the reader's fields; the
+// command line's lists (--free KEY, KEY) too.
+std::string_view trim_blanks(std::string_view s);
+
 // Read and parse a data file (InputError naming it when it cannot be read).
 CorData read_cor_data(const std::string& path);
 

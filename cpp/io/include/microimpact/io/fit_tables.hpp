@@ -4,6 +4,7 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include "microimpact/core/fit.hpp"
 #include "microimpact/io/tables.hpp"
@@ -26,6 +27,10 @@ void write_fit_comments(std::ostream& out, const FitResult& fit, const FitReques
 // The table v0[m/s],cor[-],sigma[-],model[-],residual[-],outcome,yielded,stuck_both,
 // near_yield_jump,at_sticking_threshold: one row per data point in the data's order.
 void write_fit_csv(std::ostream& out, const FitResult& fit);
+
+// What a user must not miss, as the command line's warnings and Python's MicroimpactWarning:
+// a solver that did not converge, keys the data do not determine.
+std::vector<std::string> fit_warnings(const FitResult& fit);
 
 // A JSON string literal with the escapes JSON needs.
 std::string json_quoted(std::string_view s);
