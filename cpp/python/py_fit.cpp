@@ -58,12 +58,15 @@ std::vector<FreeKey> free_keys(const PyCase& pc, const std::vector<std::string>&
     return keys;
 }
 
-FitOptions fit_options(const std::string& integrator, int starts, long long seed, long long jobs) {
+FitOptions fit_options(const std::string& integrator, int starts, long long seed, long long jobs, int max_iterations) {
     FitOptions f;
+    if (max_iterations < 1 || max_iterations > 100000)
+        value_error(fmt::format("max_iterations: must be an integer from 1 to 100000 (got {})", max_iterations));
+    f.max_iterations = max_iterations;
     f.integrator = integrator_argument(integrator);
     if (starts < 1 || starts > 1000) value_error(fmt::format("starts: must be an integer from 1 to 1000 (got {})", starts));
     f.starts = starts;
-    if (seed < 0) value_error(fmt::format("seed: must be an integer >= 0 (got {})", seed));
+    if (seed < 0) value_error(fmt::format("seed: must be an integer from 0 to {} (got {})", max_fit_seed, seed));
     f.seed = static_cast<std::uint64_t>(seed);
     f.jobs = parse_jobs(jobs);
     return f;
@@ -91,13 +94,15 @@ std::vector<FreeKey> checked_keys(const PyCase& pc, const CorData& data, const s
     }
 }
 
-// The JSON of `microimpact fit --json`. data_path: the file, or empty with `columns`.
-std::string fit(const PyCase& pc, const std::string& data_path,
-                const std::optional<std::vector<std::vector<double>>>& columns, const std::vector<std::string>& free,
-                const std::map<std::string, std::pair<double, double>>& bounds, const std::string& integrator,
-                int starts, long long seed, long long jobs) {
+// The JSON of `microimpact fit --json` and the command line's warnings. data_path: the file,
+// or empty with `columns`. progress: None or a callable (solver iterations done, 0: no total).
+std::pair<std::string, std::vector<std::string>> fit(
+    const PyCase& pc, const std::string& data_path, const std::optional<std::vector<std::vector<double>>>& columns,
+    const std::vector<std::string>& free, const std::map<std::string, std::pair<double, double>>& bounds,
+    const std::string& integrator, int starts, long long seed, long long jobs, int max_iterations,
+    const py::object& progress) {
     const CorData data = fit_data(data_path, columns);
-    FitOptions f = fit_options(integrator, starts, seed, jobs);
+    FitOptions f = fit_options(integrator, starts, seed, jobs, max_iterations);
     const std::string data_name = columns ? "data" : data_path;
     const std::vector<FreeKey> keys = checked_keys(pc, data, data_name, free, bounds);
     FitResult r;
@@ -106,6 +111,7 @@ std::string fit(const PyCase& pc, const std::string& data_path,
         [&](WorkState& state) {
             f.progress = [&state](const FitProgress&) {
                 if (state.stop) throw Stopped();
+                ++state.done;
             };
             try {
                 r = fit_cor(pc.c, data, keys, f);
@@ -114,17 +120,18 @@ std::string fit(const PyCase& pc, const std::string& data_path,
             }
             th = fitted_thresholds(r.fitted, f.integrator, f.jobs);
         },
-        0, py::none());
+        0, progress);
     f.progress = nullptr;
     const Provenance provenance{"fit", pc.source, pc.c, to_string(f.integrator)};
-    return fit_json(r, *th, {data_path, f}, provenance);
+    return {fit_json(r, *th, {data_path, f}, provenance), fit_warnings(r)};
 }
 
 }  // namespace
 
 void bind_fit(py::module_& m) {
     m.def("fit", &fit, py::arg("case"), py::arg("data_path"), py::arg("columns"), py::arg("free"), py::arg("bounds"),
-          py::arg("integrator"), py::arg("starts"), py::arg("seed"), py::arg("jobs"));
+          py::arg("integrator"), py::arg("starts"), py::arg("seed"), py::arg("jobs"), py::arg("max_iterations"),
+          py::arg("progress"));
 }
 
 }  // namespace microimpact::python

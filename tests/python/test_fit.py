@@ -49,16 +49,45 @@ def test_a_bound_of_a_key_not_free_is_refused_in_the_command_lines_words():
         case.fit({"v0": [1.0, 2.0, 3.0], "cor": [0.5, 2.5, 0.5]}, ["damping"])
 
 
-# SIGINT during a fit is a KeyboardInterrupt, and the module fits again after it. That the fit
-# stops early (after a solver iteration, not at its end) is not seen here without timing it:
-# by hand, 1.0 s with the stop against 3.8 s without (a loaded machine).
+def test_a_fit_that_did_not_converge_says_so():
+    """One iteration per start: success is False, and a MicroimpactWarning says why it stopped
+    (the command line's warning; it exits with status 4)."""
+    case = microimpact.Case.from_file(EXAMPLE / "start.toml")
+    with pytest.warns(microimpact.MicroimpactWarning, match=r"the fit did not converge \(iteration_limit\)"):
+        report = case.fit(EXAMPLE / "data.csv", "yield_strength, damping", starts=1, max_iterations=1, jobs=2)
+    assert report.success is False and report.converged is False and report.stop_reason == "iteration_limit"
+    assert list(report.parameters) == FREE  # "KEY, KEY" as the command line's --free
+    cli("fit", EXAMPLE / "start.toml", "--data", EXAMPLE / "data.csv", "--free", "damping", "--starts", "1",
+        "--max-iterations", "1", expect=4)
+
+
+def test_keys_the_data_do_not_determine_warn():
+    """sigma = 1e3: the data say nothing; no interval, a reason, and a warning."""
+    lines = [l for l in (EXAMPLE / "data.csv").read_text().splitlines() if not l.startswith("#")][1:]
+    v0, cor, _ = zip(*([float(x) for x in l.split(",")] for l in lines))
+    case = microimpact.Case.from_file(EXAMPLE / "start.toml")
+    with pytest.warns(microimpact.MicroimpactWarning, match=r"the data do not determine yield_strength, damping"):
+        report = case.fit({"v0": v0, "cor": cor, "sigma": [1e3] * len(v0)}, FREE, jobs=2)
+    assert report.success and report.degenerate
+    for key in FREE:
+        assert report.parameters[key]["ci95"] is None and report.parameters[key]["stderr"] is None
+        assert "standard error" in report.parameters[key]["undetermined_reason"]
+
+
+# SIGINT during a fit is a KeyboardInterrupt, and the module fits again after it. The signal
+# comes from the fit's own first progress report, so the test does not depend on how fast
+# the machine is; had it not stopped the fit, 1000 starts would run on for minutes.
 CHILD = textwrap.dedent("""
-    import os, signal, sys, threading
+    import os, signal, sys
     import microimpact
     case = microimpact.Case.from_file(sys.argv[1])
-    threading.Timer(1.0, lambda: os.kill(os.getpid(), signal.SIGINT)).start()
+    reports = []
+    def progress(done, total):
+        if not reports:
+            os.kill(os.getpid(), signal.SIGINT)
+        reports.append(done)
     try:
-        case.fit(sys.argv[2], ["yield_strength", "damping"], starts=1000, jobs=2)
+        case.fit(sys.argv[2], ["yield_strength", "damping"], starts=1000, jobs=2, progress=progress)
         print("finished")
     except KeyboardInterrupt:
         print("interrupted")

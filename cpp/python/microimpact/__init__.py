@@ -23,7 +23,8 @@ import warnings
 import numpy as np
 
 from . import _core
-from ._fit import FIT_INTEGERS as _FIT_INTEGERS, fit_arguments as _fit_arguments
+from ._fit import FIT_INTEGERS as _FIT_INTEGERS, fit_arguments as _fit_arguments, \
+    max_iterations_argument as _max_iterations
 from ._scatter import SCATTER_INTEGERS as _SCATTER_INTEGERS, band_table as _band_table, vary_texts as _vary_texts
 
 __version__ = _core.__version__
@@ -355,20 +356,29 @@ class Case(collections.abc.Mapping):
         report.sample_table = table
         return report
 
-    def fit(self, data, free, bounds=None, integrator="adaptive", starts=8, seed=1, jobs=0):
+    def fit(self, data, free, bounds=None, integrator="adaptive", starts=8, seed=1, jobs=0, max_iterations=100,
+            progress=None):
         """Fits the keys `free` (a list, or the command line's "KEY,KEY") to measured COR data
         (docs/model.md section 12), as ``microimpact fit CASE --data ... --json``: `data` is the
         path of a COR data CSV (docs/formats.md) or a mapping with the columns v0 [m/s], cor
         [-] and optionally sigma [-]; `bounds` a dict {key: (lo, hi)} in the key's unit (the
-        defaults otherwise); integrator, starts, seed, jobs as the command's flags (the result
-        does not depend on jobs). Returns a Report with the keys of ``fit --json``
+        defaults otherwise); integrator, starts, seed, jobs, max_iterations as the command's
+        flags (the result does not depend on jobs); progress: None or a callable (iterations
+        done, 0), called after solver iterations. Returns a Report with the keys of ``fit --json``
         (parameters with value, stderr, ci95; chi2_reduced, converged, degenerate, thresholds,
-        points, request, provenance). Refusals are ValueError with the command's words; Ctrl-C
-        stops it after a solver iteration."""
+        points, request, provenance) and ``report.success`` (False: the solver did not converge).
+        A fit that did not converge, or with keys the data do not determine, warns
+        (MicroimpactWarning) as the command line does. Refusals are ValueError with the
+        command's words; Ctrl-C stops it after a solver iteration."""
         args = _fit_arguments(data, free, bounds, integrator, starts, seed) + (_jobs(jobs),)
-        report = _from_json(_core.fit(self._data, *args), integers=_FIT_INTEGERS)
+        if progress is not None and not callable(progress):
+            raise TypeError(f"progress: expected None or a callable (done, total), got {type(progress).__name__}")
+        text, notices = _core.fit(self._data, *args, _max_iterations(max_iterations), progress)
+        report = _from_json(text, integers=_FIT_INTEGERS)
         if args[1] is not None:
             report["request"]["data"] = None  # columns given, no file
+        report.success = report["converged"]
+        _warn([("warning", w) for w in notices])
         return report
 
     def _label(self):

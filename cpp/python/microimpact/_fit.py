@@ -20,7 +20,7 @@ def _expect(name, value, kind):
 
 def _free(free):
     if isinstance(free, str):
-        return free.split(",")  # the command line's KEY,KEY
+        return [key.strip(" \t") for key in free.split(",")]  # the command line's KEY,KEY (or KEY, KEY)
     return [_expect("free", key, str) for key in free]
 
 
@@ -59,6 +59,14 @@ def _columns(data):
     return columns
 
 
+def max_iterations_argument(n):
+    """An int the core's int holds (the core checks its range, with the command line's words)."""
+    n = int(_expect("max_iterations", n, numbers.Integral))
+    if not -2**31 <= n < 2**31:
+        raise ValueError(f"max_iterations: must be an integer from 1 to 100000 (got {n})")
+    return n
+
+
 def fit_arguments(data, free, bounds, integrator, starts, seed):
     """(data_path, columns, free, bounds, integrator, starts, seed) for _core.fit: a path
     (columns None) or the columns (path empty)."""
@@ -69,7 +77,7 @@ def fit_arguments(data, free, bounds, integrator, starts, seed):
     if not -2**31 <= starts < 2**31:
         raise ValueError(f"starts: must be an integer from 1 to 1000 (got {starts})")
     if not -2**63 <= seed < 2**63:
-        raise ValueError(f"seed: must be an integer >= 0 (got {seed})")
+        raise ValueError(f"seed: must be an integer from 0 to {2**63 - 1} (got {seed})")
     if isinstance(data, (str, os.PathLike)):
         return os.fspath(data), None, free, bounds, integrator, starts, seed
     return "", _columns(data), free, bounds, integrator, starts, seed
