@@ -42,18 +42,32 @@ def test_two_threads_sweeping_at_once_give_the_serial_results():
     assert set(events) == {0, 1}
 
 
+def sized_to_last(call, seconds):
+    """call(k) for k = 1, 2, 4, ... until one lasts `seconds`: that k. The work adapts to the
+    machine's speed, so the test below holds on a fast machine as on a slow one."""
+    k = 1
+    while True:
+        begin = time.perf_counter()
+        call(k)
+        if time.perf_counter() - begin >= seconds:
+            return k
+        k *= 2
+
+
 @pytest.mark.filterwarnings("ignore::microimpact.MicroimpactWarning")
 @pytest.mark.parametrize("work", ["sweep", "thresholds", "run", "scatter"])
 def test_python_threads_run_while_the_module_works(work):
     """Another Python thread keeps running during a sweep, a threshold search, one long
     impact and a scatter: the GIL is released. (Were it held, the other thread, waking every 10 ms, could not
-    take it back before the call returned, and would tick at most once during it.)"""
-    fine = microimpact.Case.from_file(CURVES[0]).replace(n_points=1000)  # about a second of work each
-    calls = {"sweep": lambda: fine.sweep(jobs=1, progress=False),
-             "thresholds": lambda: fine.thresholds(jobs=1, progress=False),
-             "run": lambda: fine.replace(n_hertz=5_000_000).run(1.0),
-             "scatter": lambda: fine.scatter({"damping": ("uniform", 0.1, 0.2)}, 16, 1, jobs=1,
-                                             progress=False)}
+    take it back before the call returned, and would tick at most once during it.) Each call is
+    sized to last at least 0.2 s here (20 ticks when the GIL is free), however fast the machine."""
+    case = microimpact.Case.from_file(CURVES[0])
+    calls = {"sweep": lambda k: case.replace(n_points=50 * k).sweep(jobs=1, progress=False),
+             "thresholds": lambda k: case.replace(n_points=50 * k).thresholds(jobs=1, progress=False),
+             "run": lambda k: case.replace(n_hertz=250_000 * k).run(1.0),
+             "scatter": lambda k: case.replace(n_points=50).scatter({"damping": ("uniform", 0.1, 0.2)}, k, 1,
+                                                                    jobs=1, progress=False)}
+    k = sized_to_last(calls[work], 0.2)
     ticks, done = [], threading.Event()
 
     def tick():
@@ -66,7 +80,7 @@ def test_python_threads_run_while_the_module_works(work):
     try:
         time.sleep(0.05)
         before = len(ticks)
-        calls[work]()
+        calls[work](k)
         during = len(ticks) - before
     finally:
         done.set()
