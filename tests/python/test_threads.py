@@ -60,14 +60,14 @@ def test_python_threads_run_while_the_module_works(work):
     """Another Python thread keeps running during a sweep, a threshold search, one long
     impact and a scatter: the GIL is released. (Were it held, the other thread, waking every 10 ms, could not
     take it back before the call returned, and would tick at most once during it.) Each call is
-    sized to last at least 0.2 s here (20 ticks when the GIL is free), however fast the machine."""
+    sized to last at least 0.5 s here (50 ticks when the GIL is free), however fast the machine."""
     case = microimpact.Case.from_file(CURVES[0])
     calls = {"sweep": lambda k: case.replace(n_points=50 * k).sweep(jobs=1, progress=False),
              "thresholds": lambda k: case.replace(n_points=50 * k).thresholds(jobs=1, progress=False),
              "run": lambda k: case.replace(n_hertz=250_000 * k).run(1.0),
              "scatter": lambda k: case.replace(n_points=50).scatter({"damping": ("uniform", 0.1, 0.2)}, k, 1,
                                                                     jobs=1, progress=False)}
-    k = sized_to_last(calls[work], 0.2)
+    k = sized_to_last(calls[work], 0.5)
     ticks, done = [], threading.Event()
 
     def tick():
