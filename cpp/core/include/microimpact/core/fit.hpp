@@ -109,14 +109,15 @@ struct FittedKey {
     bool determined;                         // false: the data cannot see it (degenerate fit)
     std::optional<double> stderr_value;      // null when undetermined or no scatter estimate
     std::optional<std::array<double, 2>> ci95;
-    bool at_bound;                           // the optimum is on a bound: the CI is clipped there
+    bool at_bound;                           // the optimum is on a bound: not determined, no CI
     std::string undetermined_reason;         // why the data do not determine it; empty when determined
 };
 
-// Keys the data do not determine one by one (near-unit correlations) but in a combination:
-// sum exponents_j s_j (s = ln x or x), the direction of the smallest variance of their
-// covariance, the largest |exponent| 1 (docs/model.md section 12.6). For log-scaled keys it is
-// the product prod x_j^exponents_j, and stderr_s its relative standard error.
+// Keys the data do not determine one by one (a near-unit correlation, a shared null
+// direction) but in a combination: sum exponents_j s_j (s = ln x or x), the direction of the
+// smallest variance of their covariance, the largest |exponent| 1 (docs/model.md section
+// 12.6); stderr_s its standard error. For log-scaled keys it is the product
+// prod x_j^exponents_j, and stderr_s its relative standard error.
 struct DeterminedCombination {
     std::vector<std::string> keys;
     std::vector<KeyScale> scales;
