@@ -259,8 +259,9 @@ Command add_fit_command(CLI::App& parent) {
         "docs/formats.md instead. --out DIR also writes DIR/fit.json, DIR/fit.csv (data, model,\n"
         "residuals), and the figure: fit.png, fit.svg, fit_points.csv, fit_curve.csv (curve and 95 %\n"
         "band on a fine grid) and fit.gp. The result does not depend on --jobs.\n"
-        "Exit status 4: the solver did not converge within --max-iterations (the report gives the\n"
-        "best point found and why it stopped; a warning on stderr)."));
+        "Exit status 4: the solver did not converge (--max-iterations reached, or no progress\n"
+        "short of an optimum): the report gives the best point found and why it stopped, and a\n"
+        "warning says so on stderr."));
     cmd->add_option("CASE", o->case_path, "case file: the fixed keys and the starting values")
         ->required()
         ->type_name("FILE");
