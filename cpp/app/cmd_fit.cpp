@@ -230,38 +230,41 @@ int fit_command(const FitCommandOptions& o) {
     return fit.converged ? 0 : exit_not_converged;
 }
 
+// What `fit --help` says beyond the options.
+constexpr std::string_view fit_details =
+    "Fits the free keys of CASE (the others keep their values) to the data by weighted least\n"
+    "squares: GSL's trust-region solver (Levenberg-Marquardt) from several starts, the keys\n"
+    "bounded (log scale for keys that span decades), a stick (COR 0) met by the model counted\n"
+    "as a constraint met (docs/model.md section 12).\n"
+    "Data (--data): CSV with the columns v0 (or v0[m/s]) and cor (or cor[-]), optionally sigma\n"
+    "(or sigma[-], one standard deviation of the COR per point); other columns are ignored, `#`\n"
+    "lines are comments; v0 >= 1e-100 [m/s] as a case's v0, cor in [0, 2] (0 = stuck; above 1 is\n"
+    "measurement scatter, a residual like any other), sigma >= 1e-100; repeated v0 are\n"
+    "allowed. Without sigma the points weigh alike and the scatter is estimated from the\n"
+    "residuals (chi2_reduced = residual variance; Student's t intervals).\n"
+    "Free keys (--free): real material keys, e.g. yield_strength [Pa], damping [-],\n"
+    "adhesion_force [N], radius [m], hamaker [J]. Default bounds: a factor 10 either side of\n"
+    "the case's value (log-scaled keys), damping 0 to 2, poisson ratios 0 to 0.49, narrowed to\n"
+    "where the case stays valid; --bounds KEY=LO:HI in the key's unit replaces them.\n"
+    "Output: a readable report on stdout (values, standard errors, 95 % intervals, correlations,\n"
+    "chi-square, degeneracy, thresholds of the fitted curve); a key is not determined (no\n"
+    "standard error, no interval, and the report says why) when it is at a bound, its interval\n"
+    "reaches a bound or covers most of the bounds, its standard error exceeds its value (a\n"
+    "factor 10 for log-scaled keys), or its correlation with another key is beyond 1 - 1e-4\n"
+    "(then the combination the data determine is named). --json: the JSON object of\n"
+    "docs/formats.md instead. --out DIR also writes DIR/fit.json, DIR/fit.csv (data, model,\n"
+    "residuals), and the figure: fit.png, fit.svg, fit_points.csv, fit_curve.csv (curve and 95 %\n"
+    "band on a fine grid) and fit.gp. The result does not depend on --jobs.\n"
+    "Exit status 4: the solver did not converge (--max-iterations reached, or no progress\n"
+    "short of an optimum): the report gives the best point found and why it stopped, and a\n"
+    "warning says so on stderr.";
+
 }  // namespace
 
 Command add_fit_command(CLI::App& parent) {
     auto o = std::make_shared<FitCommandOptions>();
     CLI::App* cmd = parent.add_subcommand("fit", "fit free keys of a case to measured COR data");
-    cmd->footer(help_footer(
-        "Fits the free keys of CASE (the others keep their values) to the data by weighted least\n"
-        "squares: GSL's trust-region solver (Levenberg-Marquardt) from several starts, the keys\n"
-        "bounded (log scale for keys that span decades), a stick (COR 0) met by the model counted\n"
-        "as a constraint met (docs/model.md section 12).\n"
-        "Data (--data): CSV with the columns v0 (or v0[m/s]) and cor (or cor[-]), optionally sigma\n"
-        "(or sigma[-], one standard deviation of the COR per point); other columns are ignored, `#`\n"
-        "lines are comments; v0 >= 1e-100 [m/s] as a case's v0, cor in [0, 2] (0 = stuck; above 1 is\n"
-        "measurement scatter, a residual like any other), sigma >= 1e-100; repeated v0 are\n"
-        "allowed. Without sigma the points weigh alike and the scatter is estimated from the\n"
-        "residuals (chi2_reduced = residual variance; Student's t intervals).\n"
-        "Free keys (--free): real material keys, e.g. yield_strength [Pa], damping [-],\n"
-        "adhesion_force [N], radius [m], hamaker [J]. Default bounds: a factor 10 either side of\n"
-        "the case's value (log-scaled keys), damping 0 to 2, poisson ratios 0 to 0.49, narrowed to\n"
-        "where the case stays valid; --bounds KEY=LO:HI in the key's unit replaces them.\n"
-        "Output: a readable report on stdout (values, standard errors, 95 % intervals, correlations,\n"
-        "chi-square, degeneracy, thresholds of the fitted curve); a key is not determined (no\n"
-        "standard error, no interval, and the report says why) when it is at a bound, its interval\n"
-        "reaches a bound or covers most of the bounds, its standard error exceeds its value (a\n"
-        "factor 10 for log-scaled keys), or its correlation with another key is beyond 1 - 1e-4\n"
-        "(then the combination the data determine is named). --json: the JSON object of\n"
-        "docs/formats.md instead. --out DIR also writes DIR/fit.json, DIR/fit.csv (data, model,\n"
-        "residuals), and the figure: fit.png, fit.svg, fit_points.csv, fit_curve.csv (curve and 95 %\n"
-        "band on a fine grid) and fit.gp. The result does not depend on --jobs.\n"
-        "Exit status 4: the solver did not converge (--max-iterations reached, or no progress\n"
-        "short of an optimum): the report gives the best point found and why it stopped, and a\n"
-        "warning says so on stderr."));
+    cmd->footer(help_footer(fit_details));
     cmd->add_option("CASE", o->case_path, "case file: the fixed keys and the starting values")
         ->required()
         ->type_name("FILE");
