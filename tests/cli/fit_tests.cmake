@@ -10,9 +10,11 @@ set(fit_bad_data
   "missing_v0|:1: v0: missing column \\(the header needs v0 or v0\\[m/s\\]"
   "not_number|:2: cor: not a number: \"abc\"$"
   "v0_zero|:4: v0: must be a finite number > 0 \\(got 0\\)$"
-  "cor_above_one|:2: cor: must be in \\[0, 1\\] \\(got 1\\.2\\): 0 is a stick. above 1 the particle would leave faster than it came$"
-  "cor_negative|:2: cor: must be in \\[0, 1\\] \\(got -0\\.1\\)"
-  "cor_nan|:2: cor: must be in \\[0, 1\\] \\(got nan\\)"
+  "cor_above_two|:2: cor: must be <= 2 \\(got 2\\.5\\): a particle leaving with more than 4 times the energy it came with is no measurement of a COR$"
+  "cor_negative|:2: cor: must be a finite number >= 0 \\(got -0\\.1\\): 0 is a stick$"
+  "cor_nan|:2: cor: must be a finite number >= 0 \\(got nan\\)"
+  "v0_tiny|:2: v0: must be >= 1e-100 m/s: below, E_in = m v0\\^2/2 leaves the range of doubles \\(got 1e-200\\)$"
+  "sigma_tiny|:2: sigma: must be >= 1e-100 \\(got 1e-320\\): below, the residuals and chi-square leave the range of doubles$"
   "sigma_negative|:3: sigma: must be a finite number > 0 \\(got -0\\.01\\)$"
   "sigma_zero|:2: sigma: must be a finite number > 0 \\(got 0\\)$"
   "empty|: no header and no data \\(empty, or comments only\\)$"
@@ -50,7 +52,9 @@ set(fit_bad_flags
   "bounds_twice|--bounds: yield_strength: given twice$|--free yield_strength --bounds yield_strength=1e8:1e9 --bounds yield_strength=1e8:2e9"
   "integrator|--integrator: \"rk4\": expected reference or adaptive$|--free damping --integrator rk4"
   "starts_zero|--starts: must be an integer from 1 to 1000 \\(got 0\\)$|--free damping --starts 0"
-  "seed_negative|--seed: must be an integer >= 0 \\(got -3\\)$|--free damping --seed -3"
+  "seed_negative|--seed: must be an integer from 0 to 9223372036854775807 \\(got \"-3\"\\)$|--free damping --seed -3"
+  "seed_too_large|--seed: must be an integer from 0 to 9223372036854775807 \\(got \"18446744073709551616\"\\)$|--free damping --seed 18446744073709551616"
+  "max_iterations_zero|--max-iterations: must be an integer from 1 to 100000 \\(got 0\\)$|--free damping --max-iterations 0"
   "jobs_negative|--jobs: must be an integer from 0 \\(all cores\\) to [0-9]+ \\(got -1\\)$|--free damping --jobs -1"
   "free_missing|fit: --free is required|--bounds damping=0:1")
 foreach(entry IN LISTS fit_bad_flags)
@@ -93,3 +97,24 @@ add_test(NAME cli.fit_jobs_do_not_change_results
          COMMAND ${CMAKE_COMMAND} "-DCMD_A=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--json;--jobs;1"
                  "-DCMD_B=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--json;--jobs;2"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/same_output.cmake)
+# "KEY, KEY" (a blank after the comma) names the same keys as "KEY,KEY".
+cli_output(NAME fit_free_with_blanks REGEX "\n  yield_strength +3\\.[0-9]+e\\+08 .*\n  damping +0\\.1[0-9]+ "
+           COMMAND fit ${fit_start} --data ${FIT}/good.csv "--free" "yield_strength, damping" --jobs 2)
+# Only E* enters the model: young and substrate_young are not determined one by one, and the
+# report names the product the data determine instead of giving each an interval.
+cli_output(NAME fit_degenerate_moduli
+           REGEX "  young +[0-9.e+]+ +- +- \\(not determined\\).*degenerate: YES: the data do not determine young, substrate_young .*what the data determine: young\\^[0-9.]+ \\* substrate_young\\^1 is determined to [0-9.]+ %"
+           COMMAND fit ${FIT}/two_moduli.toml --data ${FIT}/good.csv --free young,substrate_young,yield_strength --jobs 2)
+# young and poisson: only E* again, a correlation of -1 that the SVD's noise floor misses;
+# the combination is a sum (poisson is fitted linearly).
+cli_output(NAME fit_degenerate_young_poisson
+           REGEX "degenerate: YES: the data do not determine young, poisson .*\n  young: [^\n]*correlation -1 with poisson.*what the data determine: [0-9.]+ ln\\(young\\) \\+ 1 poisson is determined to \\+- [0-9.]+"
+           COMMAND fit ${FIT}/start.toml --data ${FIT}/good.csv --free young,poisson --jobs 2)
+# A fit stopped by the iteration limit exits with status 4 and says so, with the best point.
+add_test(NAME cli.fit_not_converged
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--starts;1;--max-iterations;1;--json"
+                 -DEXPECT_RC=4 "-DEXPECT_REGEX=\"yield_strength\": {\"value\": [0-9.e+]+.*\"converged\": false,\n  \"stop_reason\": \"iteration_limit\""
+                 -P ${EXPECT_OUTPUT})
+add_test(NAME cli.fit_reads_its_own_sweep
+         COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${FIT}/cor_above_one.toml -DDIR=${OUT}/fit_sweep
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/fit_reads_sweep.cmake)

@@ -25,10 +25,16 @@ namespace microimpact {
 // velocities are allowed. sigma: one standard deviation per point, or empty (equal weights;
 // the scatter is then estimated from the residuals).
 struct CorData {
-    std::vector<double> v0;     // [m/s], finite, > 0
-    std::vector<double> cor;    // [-], in [0, 1]
-    std::vector<double> sigma;  // [-], finite, > 0; empty or one per point
+    std::vector<double> v0;     // [m/s], as the case's v0: finite, >= min_speed (1e-100)
+    std::vector<double> cor;    // [-], in [0, max_measured_cor]: above 1 is measurement scatter
+    std::vector<double> sigma;  // [-], finite, >= min_sigma; empty or one per point
 };
+
+// A measured COR above 1 is scatter, a residual like any other (and the program's own tables
+// reach 1.0000243 within the energy check's tolerance); above this it is no COR at all.
+inline constexpr double max_measured_cor = 2.0;
+// Below this the residuals, and chi-square, leave the range of doubles.
+inline constexpr double min_sigma = 1e-100;
 
 // What is wrong with a fit's inputs; `key` names the free key (empty for the data and
 // the options), `point` the data point (for Input::data).
@@ -83,10 +89,13 @@ struct FitProgress {
     double chi2;
 };
 
+// The largest seed the command line and Python take (Python's int as a C++ long long).
+inline constexpr std::uint64_t max_fit_seed = 9223372036854775807u;
+
 struct FitOptions {
     Integrator integrator = Integrator::adaptive;
     int starts = 8;                // solver runs to convergence, from the best probes
-    std::uint64_t seed = 1;        // of the Latin hypercube (GSL mt19937)
+    std::uint64_t seed = 1;        // of the Latin hypercube (GSL mt19937), <= max_fit_seed
     unsigned jobs = 1;             // threads for the impacts; the result does not depend on it
     int max_iterations = 100;      // per start
     FitMethod method = FitMethod::lm;
@@ -100,7 +109,20 @@ struct FittedKey {
     bool determined;                         // false: the data cannot see it (degenerate fit)
     std::optional<double> stderr_value;      // null when undetermined or no scatter estimate
     std::optional<std::array<double, 2>> ci95;
-    bool at_bound;                           // the optimum is on a bound: the CI is clipped there
+    bool at_bound;                           // the optimum is on a bound: not determined, no CI
+    std::string undetermined_reason;         // why the data do not determine it; empty when determined
+};
+
+// Keys the data do not determine one by one (a near-unit correlation, a shared null
+// direction) but in a combination: sum exponents_j s_j (s = ln x or x), the direction of the
+// smallest variance of their covariance, the largest |exponent| 1 (docs/model.md section
+// 12.6); stderr_s its standard error. For log-scaled keys it is the product
+// prod x_j^exponents_j, and stderr_s its relative standard error.
+struct DeterminedCombination {
+    std::vector<std::string> keys;
+    std::vector<KeyScale> scales;
+    std::vector<double> exponents;
+    double stderr_s;
 };
 
 // One data point at the optimum.
@@ -131,6 +153,7 @@ struct FitResult {
     std::vector<std::vector<std::optional<double>>> correlation;  // null for undetermined keys
     bool degenerate = false;
     std::vector<std::string> undetermined;
+    std::vector<DeterminedCombination> combinations;  // of undetermined keys, where the data determine one
     int iterations = 0;                           // of the best start, its probe included
     int total_iterations = 0;                     // of all probes and starts
     int screened = 0, probes = 0, starts = 0;     // points of the hypercube, probes, starts run
