@@ -10,7 +10,12 @@ import pytest
 
 from conftest import CASES
 
-POINTS = 12000  # the paper's curve on a grid a hundred times as fine, or as many scatter samples: seconds of work
+# Work that no machine finishes before the signal lands: the finest grid a case allows (minutes
+# of impacts, about 1e3 times the latency of a stop), or 12000 scatter samples of the paper's
+# grid of 120 velocities each (as many impacts, and a threshold search per sample). The signal is
+# sent on the work's first progress call, never after a delay.
+POINTS = 1_000_000
+SAMPLES = 12000
 CHILD = textwrap.dedent(f"""
     import sys
     import threading
@@ -20,7 +25,7 @@ CHILD = textwrap.dedent(f"""
     what, callback, mode = sys.argv[2:5]
     case = microimpact.Case.from_file(sys.argv[1])
     if what == "scatter":     # as many samples, each a curve of the paper's grid and its thresholds
-        work = lambda **kw: case.scatter({{"damping": ("uniform", 0.3, 0.4)}}, {POINTS}, 1, **kw)
+        work = lambda **kw: case.scatter({{"damping": ("uniform", 0.3, 0.4)}}, {SAMPLES}, 1, **kw)
     else:
         work = getattr(case.replace(n_points={POINTS}), what)
     seen = {{}}
@@ -59,9 +64,10 @@ def interrupt(what, callback, mode):
     return child.returncode, out.splitlines(), err
 
 
-def assert_stopped_before_the_end(lines):
+def assert_stopped_before_the_end(lines, what):
     assert lines[0].startswith("interrupted after "), f"not interrupted: {lines}"
-    assert int(lines[0].split()[2]) < POINTS, f"the work ran to its end: {lines}"
+    total = SAMPLES if what == "scatter" else POINTS
+    assert int(lines[0].split()[2]) < total, f"the work ran to its end: {lines}"
 
 
 @pytest.mark.parametrize("what", ["sweep", "thresholds", "scatter"])
@@ -69,11 +75,11 @@ def assert_stopped_before_the_end(lines):
 def test_ctrl_c_stops_the_work_and_the_module_goes_on(what, callback):
     rc, lines, err = interrupt(what, callback, "caught")
     assert rc == 0, err
-    assert_stopped_before_the_end(lines)
+    assert_stopped_before_the_end(lines, what)
     assert lines[-1] == "then a sweep of 5 impacts"
 
 
 def test_an_uncaught_ctrl_c_ends_python_as_ctrl_c_does():
     rc, lines, err = interrupt("sweep", "c", "uncaught")
     assert rc == -signal.SIGINT and "KeyboardInterrupt" in err, (rc, lines, err)
-    assert_stopped_before_the_end(lines)
+    assert_stopped_before_the_end(lines, "sweep")
