@@ -41,6 +41,12 @@ std::string known_keys() {
 
 std::string type_name(const py::handle& value) { return py::str(py::type::handle_of(value).attr("__name__")); }
 
+// A str as UTF-8, a lone surrogate ("\udcff") as its escape: pybind11's own cast would
+// raise its internal cast error, and a message can show the escape.
+std::string utf8_text(const py::handle& text) {
+    return py::reinterpret_borrow<py::str>(text).attr("encode")("utf-8", "backslashreplace").cast<std::string>();
+}
+
 // What a key takes, from its slot: a new kind of slot does not compile until it is said here
 // how Python gives and shows its values.
 enum class KeyKind { real, optional_real, integer, word, velocity_list };
@@ -101,7 +107,7 @@ CaseValue case_value(const CaseKey& key, const py::handle& value) {
         if (!py::isinstance<py::str>(value))
             type_error(name + ": expected a string (" + word_choices(key) + "), got " + type_name(value));
         v.type = ValueType::string;
-        v.text = value.cast<std::string>();
+        v.text = utf8_text(value);
     } else if (kind == KeyKind::velocity_list) {
         v.type = ValueType::array;
         v.items = velocity_items(name, value);
@@ -162,6 +168,9 @@ void PyCase::refuse(const ParameterError& e) const { value_error(message(e, sour
 void value_error(const std::string& text) { throw py::value_error(text); }
 
 PyCase case_from_file(const std::string& path) {
+    // The C library would open the file name up to the NUL: "a.toml\0junk" as a.toml.
+    if (path.find('\0') != std::string::npos)
+        value_error(printable(path) + ": cannot open: the file name holds a NUL character");
     PyCase pc;
     pc.source = path;
     std::string text;
@@ -193,7 +202,7 @@ PyCase case_from_keys(const py::dict& keys, const std::string& source) {
     PyCase pc;
     pc.source = source;
     for (const auto& [name_object, value] : keys) {
-        const std::string name = py::str(name_object);
+        const std::string name = utf8_text(py::str(name_object));
         const CaseKey* key = find_case_key(name);
         if (!key) type_error(name + ": unknown key (expected one of: " + known_keys() + ")");
         if (value.is_none()) {

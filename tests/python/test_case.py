@@ -200,6 +200,27 @@ def test_files_that_cannot_be_read(scratch):
         microimpact.Case.from_file(42)
 
 
+def test_a_nul_in_the_file_name_is_refused_not_cut(scratch):
+    # The C library would open the name up to the NUL: the good file before it.
+    good = scratch / "a.toml"
+    good.write_text("damping = 0.1\n")
+    for path in (f"{good}\x00junk", f"{good}\x00".encode()):
+        with pytest.raises(ValueError, match=rf"^{good}\\x00(junk)?: cannot open: the file name holds a NUL character$"):
+            microimpact.Case.from_file(path)
+
+
+@pytest.mark.parametrize("keys, error, message", [
+    ({"adhesion_law": "\udcff"}, ValueError, r'^adhesion_law: unknown value "\\udcff" \(expected "tomas" or "plastic-core"\)$'),
+    ({"grid": "lo\udcffg"}, ValueError, r'^grid: unknown value "lo\\udcffg" \(expected "log" or "linear"\)$'),
+    ({"\udcff": 1.0}, TypeError, r"^\\udcff: unknown key \(expected one of: radius, "),
+])
+def test_text_that_is_not_utf8_is_a_value_or_type_error_with_a_message(keys, error, message):
+    # A lone surrogate (what os.fsdecode makes of a byte that is not UTF-8) shown escaped,
+    # not pybind11's internal cast error.
+    with pytest.raises(error, match=message):
+        microimpact.Case(**keys)
+
+
 def test_the_default_mass_note_is_a_warning():
     note = r"^mass: not given, so the default 1\.8000000000000001E-015 kg is used"
     for make in (lambda: microimpact.Case(radius=1e-6), lambda: microimpact.Case().replace(radius=1e-6)):
