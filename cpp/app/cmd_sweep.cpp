@@ -1,15 +1,19 @@
 // microimpact sweep: the COR curve over the case's velocity grid, as the impact table (CSV) or
 // one JSON document, and optionally its figure.
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include "case_figure.hpp"
 #include "cli_support.hpp"
 #include "commands.hpp"
 #include "microimpact/io/atomic_file.hpp"
+#include "microimpact/io/case_file.hpp"
 #include "microimpact/io/tables.hpp"
 
 namespace microimpact {
@@ -24,6 +28,17 @@ struct SweepOptions {
     long long jobs = 0;
 };
 
+// What `sweep --plot` prints without --out, in place of the table: the table is long, the
+// figure's numbers are beside it.
+std::string plot_summary(const CasePlot& plot, const LoadedCase& lc, const std::vector<CorPoint>& points) {
+    const std::filesystem::path stem = plot.image.parent_path() / plot.image.stem();
+    return fmt::format("sweep of {}: {} impacts, v0 from {} to {} m/s\n"
+                       "figure: {}, its numbers (v0, COR) in {}.csv, its gnuplot script in {}.gp\n"
+                       "the whole table: give --out FILE\n",
+                       lc.path, points.size(), points.front().v0, points.back().v0, plot.image.string(),
+                       stem.string(), stem.string());
+}
+
 // The rows (or JSON reports) are written as the sweep hands them on, in grid order: nothing
 // is kept but, with --plot, each point's v0 and COR, so a sweep of any size needs the memory
 // of a few rows (core stream_sweep).
@@ -32,13 +47,21 @@ int sweep_command(const SweepOptions& o) {
     LoadedCase lc = load_case(o.case_path);
     if (!o.v0_list.empty()) use_velocity_list(lc, o.v0_list);
     prepare_sweep(lc);
+    // With --plot the table goes to --out only; stdout, terminal or not, gets plot_summary.
+    if (!o.plot.empty() && o.out_path.empty() && o.json)
+        throw InputError("--json: with --plot the table goes only to --out FILE (stdout gets a summary): give --out");
     const std::optional<CasePlot> plot = o.plot.empty() ? std::nullopt : std::optional(prepare_plot(o.plot, o.out_path));
+    const bool table_on_stdout = o.out_path.empty() && !plot;
     // Rows on a terminal would run through the live bar on the same terminal.
-    const bool rows_on_terminal = o.out_path.empty() && ::isatty(STDOUT_FILENO) != 0;
+    const bool rows_on_terminal = table_on_stdout && ::isatty(STDOUT_FILENO) != 0;
     ProgressDisplay progress(!rows_on_terminal);
     SweepSummary summary;
     std::vector<CorPoint> points;
     const Provenance provenance{"sweep", o.case_path, lc.c, "reference", v0_list_provenance(lc)};
+    const auto keep_point = [&](const ImpactReport& r) {
+        if (plot) points.push_back({r.v0, r.cor});
+    };
+    const std::string label = "sweep " + case_name(o.case_path);
     const auto fill = [&](std::ostream& out) {
         points.clear();  // a retried fill starts over
         if (o.json) write_sweep_json_head(out, provenance);
@@ -46,19 +69,21 @@ int sweep_command(const SweepOptions& o) {
             write_provenance(out, provenance, lc.mat);
             write_impact_header(out);
         }
-        summary = sweep_with_progress(lc, jobs, progress, "sweep " + case_name(o.case_path),
-                                      [&](std::size_t i, const ImpactReport& r) {
-                                          if (o.json) write_sweep_json_report(out, r, i);
-                                          else write_impact_row(out, r);
-                                          if (plot) points.push_back({r.v0, r.cor});
-                                      });
+        summary = sweep_with_progress(lc, jobs, progress, label, [&](std::size_t i, const ImpactReport& r) {
+            if (o.json) write_sweep_json_report(out, r, i);
+            else write_impact_row(out, r);
+            keep_point(r);
+        });
         if (o.json) write_sweep_json_tail(out, summary.points);
     };
     if (!o.out_path.empty())
         write_file_atomically(o.out_path, fill);
-    else
+    else if (table_on_stdout)
         write_standard_output(fill);
+    else
+        summary = sweep_with_progress(lc, jobs, progress, label, [&](std::size_t, const ImpactReport& r) { keep_point(r); });
     if (plot) draw_case_figure(*plot, lc, "sweep", points, nullptr);
+    if (plot && o.out_path.empty()) write_stdout(plot_summary(*plot, lc, points));
     fail_on_numerical_failures(lc, summary);
     return 0;
 }
@@ -81,7 +106,9 @@ Command add_sweep_command(CLI::App& parent) {
         "velocity, null for a missing or non-finite number. The rows do not depend on --jobs; each is\n"
         "written as soon as it and all before it are done, so memory does not grow with the grid.\n"
         "--plot FILE.png or FILE.svg: the COR curve drawn by gnuplot (exit status 1 without it),\n"
-        "with STEM.csv (the plotted v0 [m/s] and COR [-], the table's numbers) and STEM.gp beside it.\n"
+        "with STEM.csv (the plotted v0 [m/s] and COR [-], the table's numbers) and STEM.gp beside it;\n"
+        "without --out the table is not written and stdout gets a three-line summary instead\n"
+        "(whether or not it is a terminal; --json then needs --out).\n"
         "A progress bar goes to stderr when it is a terminal (and the rows do not go to the same\n"
         "terminal)."));
     cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");

@@ -79,7 +79,14 @@ if(GNUPLOT)
   add_test(NAME cli.plot_v0_list
            COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};sweep;${DATA}/tiny.toml;--v0-list;${L}/good.txt;--out;${OUT}/plot_list.csv;--plot;${OUT}/plot_list_fig.svg"
                    -DIMAGE=${OUT}/plot_list_fig.svg -DTABLE=${OUT}/plot_list.csv -P ${CHECK_PLOT})
+  # Without --out the table is not printed (stdout here is a pipe, as a redirection): a summary.
+  cli_output(NAME plot_sweep_summary
+             REGEX "^sweep of [^\n]*tiny.toml: 2 impacts, v0 from 0.5 to 1 m/s\nfigure: [^\n]*/plot_summary.png, its numbers \\(v0, COR\\) in [^\n]*/plot_summary.csv, its gnuplot script in [^\n]*/plot_summary.gp\nthe whole table: give --out FILE\n$"
+             FILE ${OUT}/plot_summary.csv FILE_REGEX "\nv0\\[m/s\\],tiny\\[-\\]\n5[.0-9e+-]+,9[.0-9e+-]+\n1[.0-9e+-]+,9[.0-9e+-]+\n$"
+             COMMAND sweep ${DATA}/tiny.toml --plot ${OUT}/plot_summary.png)
 endif()
+cli_failure(NAME plot_json_needs_out REGEX "--json: with --plot the table goes only to --out FILE \\(stdout gets a summary\\): give --out$"
+            COMMAND sweep ${DATA}/tiny.toml --json --plot ${OUT}/plot_json.png)
 # Refused before anything is simulated: the --out file is not written.
 cli_failure(NAME plot_bad_extension REGEX "--plot: [^ ]*/x.jpg: the image must be a .png or .svg file$"
             NO_FILE ${OUT}/plot_bad.csv COMMAND sweep ${DATA}/tiny.toml --out ${OUT}/plot_bad.csv --plot ${OUT}/x.jpg)
