@@ -15,6 +15,20 @@
 #              its words in exceptions and warnings, numpy types, threads, Ctrl-C, the example
 #   toolchain  toolchain/: the xval of flang-new-19 + clang++-19 in a build of its own; the
 #              wrong port fails the physical tier; fast-math refused at configure time
+# Arguments that are not a number of the case-file language (docs/model.md section 1.3),
+# refused by microimpact run --v0 (tests/cli) and microimpact_f90 run DECK V0 (tests/fortran)
+# alike, though a Fortran list-directed read takes the first ones: name|text.
+set(MICROIMPACT_V0_NOT_NUMBERS
+  "comma|1,2" "repeat_count|2*1" "slash|1/" "d_exponent|1d0" "leading_dot|.5" "trailing_dot|5."
+  "leading_zeros|007" "leading_blank| 1" "trailing_blank|1 " "capitalised_inf|Inf" "overflow|1e400"
+  "underflow|1e-400" "exponent_without_digits|1e" "hexadecimal|0x1"
+  "too_long|1.000000000000000000000000000000000000000000000000000000000000000")
+# The text as a regular expression that matches it literally.
+function(literal_regex text out)
+  string(REGEX REPLACE "([].*+?()[^$|])" "\\\\\\1" regex "${text}")
+  set(${out} "${regex}" PARENT_SCOPE)
+endfunction()
+
 foreach(dir fortran compare unit cli xval validity figures install structure guards files toolchain python)
   if(dir STREQUAL "fortran" AND NOT MICROIMPACT_WITH_FORTRAN)
     continue()

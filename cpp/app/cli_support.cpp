@@ -1,7 +1,6 @@
 #include "cli_support.hpp"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include "microimpact/core/sweep.hpp"
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
+#include "microimpact/io/case_syntax.hpp"
 #include "microimpact/io/messages.hpp"
 #include "microimpact/io/velocity_list.hpp"
 
@@ -130,15 +130,11 @@ void fail_on_numerical_failures(const LoadedCase& lc, const SweepSummary& summar
 }
 
 double parse_v0(const std::string& text) {
-    std::string_view s = text;
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || end != s.data() + s.size() || (ec != std::errc() && ec != std::errc::result_out_of_range))
-        throw InputError(fmt::format("--v0: not a number: \"{}\"", text));
-    if (ec == std::errc::result_out_of_range || !(v > 0.0 && std::isfinite(v)))
+    const std::optional<double> v = number_value(text);
+    if (!v) throw InputError(fmt::format("--v0: not a number: \"{}\"", printable(text)));
+    if (!(*v > 0.0 && std::isfinite(*v)))
         throw InputError(fmt::format("--v0: must be a finite number > 0 (got \"{}\")", text));
-    return v;
+    return *v;
 }
 
 unsigned parse_jobs(long long jobs) {

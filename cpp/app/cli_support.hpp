@@ -87,7 +87,8 @@ void fail_on_numerical_failures(const LoadedCase& lc, const SweepSummary& summar
 void warn(const std::string& path, const std::string& text);
 void note(const std::string& path, const std::string& text);
 
-// --v0 as the Fortran reads V0: a finite number > 0, reported with the text as given.
+// --v0 as the Fortran reads V0: a number of the case-file language (number_value), finite and
+// > 0, reported with the text as given.
 double parse_v0(const std::string& text);
 
 // --jobs: 0 = all cores, at most max_jobs.

@@ -139,7 +139,9 @@ Command add_run_command(CLI::App& parent) {
         "1 GB (2 Hertz contact times / dt steps, 140 bytes a row) is written after a warning."));
     cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
     o->v0_option =
-        cmd->add_option("--v0", o->v0_text, "impact velocity [m/s], finite and > 0 (default: the case's v0)")
+        cmd->add_option("--v0", o->v0_text,
+                        "impact velocity [m/s], a number as in a case file (1, 0.5, 2.5e-1), finite and > 0 "
+                        "(default: the case's v0)")
             ->type_name("V");
     CLI::Option* trace =
         cmd->add_option("--trace", o->trace_path, "write the trajectory, one CSV row per step")->type_name("FILE");

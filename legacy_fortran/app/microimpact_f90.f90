@@ -15,7 +15,7 @@ program microimpact_f90
   use material, only: material_t, derive_material
   use parameter_error, only: param_error_t
   use case_data, only: case_t
-  use case_input, only: read_case
+  use case_input, only: read_case, read_number
   use messages, only: error_text, failure_text, unfinished_text, default_mass_note
   use impact, only: report_t, simulate_impact, OUTCOME_UNFINISHED, OUTCOME_FAILED
   use sweep, only: velocity_grid, run_sweep, threshold_t, find_thresholds, GRID_LIST, list_key
@@ -182,17 +182,18 @@ contains
     if (reps(1)%outcome == OUTCOME_FAILED) call fail_numerical(deck//': '//failure_text(reps(1)))
   end subroutine run_mode
 
-  ! V0 from the command line as a finite number > 0, or the deck's v0 for "-"; checked.
+  ! V0 from the command line as a number of the case-file language, finite and > 0 (the rule
+  ! of the C++ --v0), or the deck's v0 for "-"; checked.
   real(dp) function impact_velocity() result(v0)
-    integer :: ios
-    if (v0_text == '-') then
+    logical :: is_number
+    if (len(v0_text) == 1 .and. v0_text == '-') then   ! len: '- ' compares equal to '-'
       if (.not. c%has_v0) call fail(deck//': v0: not set in the deck (needed for V0 = -)')
       v0 = c%v0
       call prepare_impact(deck, mat, c%reference, 'v0', v0)
       return
     end if
-    read(v0_text, *, iostat=ios) v0
-    if (ios /= 0) call fail('V0: not a number: "'//v0_text//'"')
+    call read_number(v0_text, v0, is_number)
+    if (.not. is_number) call fail('V0: not a number: "'//v0_text//'"')
     if (.not. (v0 > 0.0_dp .and. v0 <= huge(v0))) &
       call fail('V0: must be a finite number > 0 (got "'//v0_text//'")')
     call prepare_impact(deck, mat, c%reference, 'V0', v0)
@@ -200,7 +201,7 @@ contains
 
   subroutine usage()
     integer :: i
-    character(len=*), parameter :: lines(21) = [character(len=86) :: &
+    character(len=*), parameter :: lines(22) = [character(len=86) :: &
       'usage: microimpact_f90 sweep      DECK OUT', &
       '       microimpact_f90 thresholds DECK OUT', &
       '       microimpact_f90 run        DECK V0 OUT [TRACE]', &
@@ -215,7 +216,8 @@ contains
       '              or "linear"), or the list velocities', &
       '  thresholds  critical sticking velocities and the yield velocity of that curve', &
       '  run         one impact at V0 m/s (V0 = - takes v0 from the deck); TRACE, if given,', &
-      '              receives every step: step t h v F F_d branch', &
+      '              receives every step: step t h v F F_d branch; V0 is a number as in a', &
+      '              case file (1, 0.5, 2.5e-1; not 1d0, .5 or 1,2)', &
       '  check       read and validate DECK, derive the constants, make the pre-run checks of', &
       '              a sweep and of an impact at v0 (if set); print valid. No simulation', &
       '', &

@@ -13,10 +13,12 @@ module case_input
   use messages, only: error_text
   implicit none
   private
-  public :: read_case
+  public :: read_case, read_number
 
   ! Marks a name the deck did not set (for the defaults that depend on other names).
   real(dp), parameter :: ABSENT = -huge(1.0_dp)
+  ! The longest number text of the case-file language (docs/model.md section 1.3).
+  integer, parameter :: MAX_NUMBER_LENGTH = 64
   ! The longest list of velocities a deck may give (the limit of the list, docs/model.md
   ! section 1.4); a longer one is a namelist read error. 8 MB per copy, two copies.
   integer, parameter :: MAX_LIST = int(MAX_GRID_POINTS)
@@ -260,5 +262,81 @@ contains
     given = (x /= ABSENT)
     value = x
   end subroutine optional_value
+
+  ! TEXT, the whole of it, as one number of the case-file language (docs/model.md section
+  ! 1.3), for a number outside a deck (the argument V0): [sign] natural [fraction] [exponent],
+  ! or [sign] inf or nan, at most 64 characters, within the range of a double; X as the
+  ! namelist reads it. OK is false for any other text (1,2  2*1  1/  1d0  .5  007  1e400),
+  ! as for the C++ --v0 (cpp/io case_syntax.hpp number_value).
+  subroutine read_number(text, x, ok)
+    character(len=*), intent(in) :: text
+    real(dp), intent(out) :: x
+    logical, intent(out) :: ok
+    integer :: i, mantissa_end, ios
+    logical :: special
+    x = 0.0_dp
+    ok = .false.
+    if (len(text) < 1 .or. len(text) > MAX_NUMBER_LENGTH) return
+    i = 1
+    if (scan(text(1:1), '+-') == 1) i = 2
+    ! len() first: Fortran compares 'inf ' equal to 'inf'.
+    special = len(text) - i == 2 .and. (text(i:) == 'inf' .or. text(i:) == 'nan')
+    mantissa_end = len(text)
+    if (.not. special) then
+      if (.not. number_form(text, i, mantissa_end)) return
+    end if
+    read(text, *, iostat=ios) x
+    if (ios /= 0) return
+    if (special) then
+      ok = .true.
+      return
+    end if
+    ! Beyond the range of a double (gfortran reads Infinity), or a nonzero mantissa that
+    ! rounds to 0: refused by the language.
+    ok = abs(x) <= huge(x) .and. (x /= 0.0_dp .or. verify(text(i:mantissa_end), '0.') == 0)
+  end subroutine read_number
+
+  ! TEXT(I:) is natural [fraction] [exponent] (natural: 0 or no leading zero; fraction: .
+  ! and digits; exponent: e or E, a sign, digits); MANTISSA_END the last character before
+  ! the exponent.
+  logical function number_form(text, i, mantissa_end) result(ok)
+    character(len=*), intent(in) :: text
+    integer, intent(in) :: i
+    integer, intent(out) :: mantissa_end
+    integer :: j, n
+    ok = .false.
+    n = digit_count(text, i)
+    if (n == 0 .or. (n > 1 .and. text(i:i) == '0')) return
+    j = i + n
+    if (j <= len(text)) then
+      if (text(j:j) == '.') then
+        n = digit_count(text, j + 1)
+        if (n == 0) return
+        j = j + 1 + n
+      end if
+    end if
+    mantissa_end = j - 1
+    if (j <= len(text)) then
+      if (scan(text(j:j), 'eE') /= 1) return
+      j = j + 1
+      if (j <= len(text)) then
+        if (scan(text(j:j), '+-') == 1) j = j + 1
+      end if
+      n = digit_count(text, j)
+      if (n == 0) return
+      j = j + n
+    end if
+    ok = j == len(text) + 1
+  end function number_form
+
+  ! How many decimal digits TEXT holds from position I on.
+  integer function digit_count(text, i) result(n)
+    character(len=*), intent(in) :: text
+    integer, intent(in) :: i
+    n = 0
+    if (i > len(text)) return
+    n = verify(text(i:), '0123456789') - 1
+    if (n < 0) n = len(text) - i + 1
+  end function digit_count
 
 end module case_input

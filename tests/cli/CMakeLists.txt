@@ -306,6 +306,15 @@ foreach(v0 fast 0 -1 nan inf)
   cli_failure(NAME bad_v0_${v0} REGEX "${regex}" NO_FILE ${OUT}/v0_${v0}.csv
               COMMAND run ${tiny} --v0 ${v0} --out ${OUT}/v0_${v0}.csv)
 endforeach()
+# --v0 is a number of the case-file language, as V0 of the Fortran (tests/fortran).
+foreach(entry IN LISTS MICROIMPACT_V0_NOT_NUMBERS)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 text)
+  literal_regex("${text}" regex)
+  cli_failure(NAME v0_text.${name} REGEX "--v0: not a number: \"${regex}\"$" NO_FILE ${OUT}/v0_text.csv
+              COMMAND run ${tiny} --v0 "${text}" --out ${OUT}/v0_text.csv)
+endforeach()
 # The velocity guard of docs/model.md also applies to the impact velocity of `run`.
 cli_failure(NAME v0_absurd_flag REGEX ".*tiny.toml: --v0: an impact at 1\\.0000000000000000E\\+006 m/s would overlap by about .* > R/2"
             COMMAND run ${tiny} --v0 1e6)

@@ -79,6 +79,17 @@ set(good_deck ${MICROIMPACT_DECKS_DIR}/cor_elastic_d000.nml)
 fortran_bad_cli(unknown_mode "unknown mode \"sweeep\"" sweeep ${good_deck} ${OUT}/x.txt)
 fortran_bad_cli(v0_not_a_number "V0: not a number: \"fast\"" run ${good_deck} fast ${OUT}/x.txt)
 fortran_bad_cli(v0_negative "V0: must be a finite number > 0" run ${good_deck} -1 ${OUT}/x.txt)
+# V0 is a number of the case-file language, not a list-directed read (1,2 would be 1), as
+# --v0 of the C++ (tests/cli, cli.v0_text.*).
+foreach(entry IN LISTS MICROIMPACT_V0_NOT_NUMBERS)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 text)
+  literal_regex("${text}" regex)
+  fortran_bad_cli(v0_text.${name} "^microimpact_f90: error: V0: not a number: \"${regex}\"$"
+                  run ${good_deck} "${text}" ${OUT}/x.txt)
+endforeach()
+fortran_bad_cli(v0_dash_blank "^microimpact_f90: error: V0: not a number: \"- \"$" run ${good_deck} "- " ${OUT}/x.txt)
 fortran_bad_cli(v0_absent_from_deck "v0: not set in the deck" run ${good_deck} - ${OUT}/x.txt)
 fortran_bad_cli(check_arguments "check: expected DECK" check ${good_deck} ${OUT}/x.txt)
 fortran_bad_cli(missing_deck "no_such.nml: cannot open" sweep ${OUT}/no_such.nml ${OUT}/x.txt)

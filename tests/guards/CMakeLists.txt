@@ -68,3 +68,9 @@ guard(NAME failed_run_exit_3 CASE no_tail MODE run V0 0.011660562120594511 RC 3
       REGEX "error: .*: numerical failure of the impact at v0 = .* E_out = .* exceeds E_in")
 guard(NAME failed_thresholds_refused CASE no_tail MODE thresholds RC 3
       REGEX "error: .*: numerical failure of the impact at v0")
+# V0 / --v0 in the forms of a case file's number: read alike, the same numbers (the texts that
+# are not numbers: tests/cli cli.v0_text.*, tests/fortran fortran.bad_cli.v0_text.*).
+foreach(v0 "+1" "1E0" "0.5e+1" "4")
+  string(MAKE_C_IDENTIFIER "${v0}" id)
+  guard(NAME v0_text_${id} CASE empty MODE run V0 ${v0} RC 0)
+endforeach()

@@ -180,3 +180,18 @@ std::pair<CaseValue, std::size_t> lex_array_number(std::string_view rest, const 
 }
 
 }  // namespace microimpact::case_syntax
+
+namespace microimpact {
+
+std::optional<double> number_value(std::string_view text) {
+    const std::string source;
+    try {
+        const auto [value, length] = case_syntax::lex_word(text, case_syntax::Place{source, 1, 1, {}});
+        if (length == text.size()) return value.real;
+    } catch (const InputError&) {
+        // not a number of the language: the caller names the argument
+    }
+    return std::nullopt;
+}
+
+}  // namespace microimpact

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -60,6 +61,12 @@ std::vector<CaseSetting> case_settings(std::string_view text, const std::string&
 // these keys with the same values (NaN's sign aside: toml++ 3.3 reads -nan as +nan). Throws
 // std::logic_error, an internal error, otherwise. case_settings calls it.
 void confirm_with_toml(std::string_view text, const std::vector<CaseEntry>& entries, const std::string& source);
+
+// TEXT, the whole of it, as one number of the language (an integer or a real, read as a real
+// key reads it): a number given outside a case file, as `run --v0` (the Fortran's V0 is read by
+// the same rule, legacy_fortran/io/case_input.f90 read_number). nullopt for any other text, a
+// number the language refuses included: 1,2  2*1  1/  1d0  .5  007  1e400.
+std::optional<double> number_value(std::string_view text);
 
 // User text echoed in a message stays on one line and readable: control bytes and non-ASCII
 // bytes become \xNN.
