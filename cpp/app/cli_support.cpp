@@ -70,7 +70,7 @@ std::vector<ProvenanceItem> v0_list_provenance(const LoadedCase& lc) {
     return {{"v0_list", lc.v0_list, json_string(lc.v0_list)}};
 }
 
-std::vector<double> prepare_sweep(const LoadedCase& lc) {
+std::vector<double> prepare_sweep(const LoadedCase& lc, std::vector<ImpactWarning>* warnings) {
     std::vector<double> v0s = velocity_grid(lc.c.grid);
     // The guard at the largest velocity: the last of the grid.
     const std::string key =
@@ -81,7 +81,10 @@ std::vector<double> prepare_sweep(const LoadedCase& lc) {
     } catch (const ParameterError& e) {
         throw input_error(e, lc.path);
     }
-    for (const ImpactWarning& w : sweep_warnings(lc.mat, v0s, lc.c.reference)) warn(lc.path, warning_text(w));
+    const std::vector<ImpactWarning> summary = sweep_warnings(lc.mat, v0s, lc.c.reference);
+    if (warnings) add_warnings(*warnings, summary);
+    else
+        for (const ImpactWarning& w : summary) warn(lc.path, warning_text(w));
     return v0s;
 }
 

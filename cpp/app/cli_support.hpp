@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "microimpact/core/case.hpp"
+#include "microimpact/core/impact_checks.hpp"
 #include "microimpact/core/impact_report.hpp"
 #include "microimpact/core/thresholds.hpp"
 #include "microimpact/core/sweep.hpp"
@@ -60,8 +61,10 @@ void use_velocity_list(LoadedCase& lc, const std::string& path);
 std::vector<ProvenanceItem> v0_list_provenance(const LoadedCase& lc);
 
 // The velocities of a sweep or threshold search, checked the same way at every one of them
-// (the guard at the largest, v_max or the list's last); each kind of warning once.
-std::vector<double> prepare_sweep(const LoadedCase& lc);
+// (the guard at the largest, v_max or the list's last); each kind of warning once, a summary
+// (core sweep_warnings), on stderr, or added to `warnings` if given (reproduce: one summary
+// of all its sweeps).
+std::vector<double> prepare_sweep(const LoadedCase& lc, std::vector<ImpactWarning>* warnings = nullptr);
 
 // What a sweep met that is not a result: unfinished and failed impacts.
 struct SweepSummary {

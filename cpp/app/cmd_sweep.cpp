@@ -46,7 +46,7 @@ int sweep_command(const SweepOptions& o) {
     const unsigned jobs = parse_jobs(o.jobs);
     LoadedCase lc = load_case(o.case_path);
     if (!o.v0_list.empty()) use_velocity_list(lc, o.v0_list);
-    prepare_sweep(lc);
+    const std::vector<double> v0s = prepare_sweep(lc);
     // With --plot the table goes to --out only; stdout, terminal or not, gets plot_summary.
     if (!o.plot.empty() && o.out_path.empty() && o.json)
         throw InputError("--json: with --plot the table goes only to --out FILE (stdout gets a summary): give --out");
@@ -64,7 +64,7 @@ int sweep_command(const SweepOptions& o) {
     const std::string label = "sweep " + case_name(o.case_path);
     const auto fill = [&](std::ostream& out) {
         points.clear();  // a retried fill starts over
-        if (o.json) write_sweep_json_head(out, provenance);
+        if (o.json) write_sweep_json_head(out, provenance, each_impact_warnings(lc.mat, v0s, lc.c.reference));
         else {
             write_provenance(out, provenance, lc.mat);
             write_impact_header(out);
@@ -102,9 +102,11 @@ Command add_sweep_command(CLI::App& parent) {
         "Output: CSV (docs/formats.md), comment lines with the case and its derived constants\n"
         "(E_star[Pa], k_H[N/m^1.5], ...), then the header v0[m/s],cor[-],outcome,yielded,h_U[m],...,\n"
         "W_adhesion[J] and one row per velocity; an empty field is null. --json: one JSON document\n"
-        "{\"provenance\": {...}, \"reports\": [{...}, ...]} with the members of `run --json` per\n"
-        "velocity, null for a missing or non-finite number. The rows do not depend on --jobs; each is\n"
-        "written as soon as it and all before it are done, so memory does not grow with the grid.\n"
+        "{\"provenance\": {...}, \"warnings\": [...], \"reports\": [{...}, ...]}: every impact's warning\n"
+        "(an overlap above 0.05 R, more than 1e7 steps; stderr gets their summary), then the members\n"
+        "of `run --json` per velocity, null for a missing or non-finite number. The rows do not\n"
+        "depend on --jobs; each is written as soon as it and all before it are done, so memory does\n"
+        "not grow with the grid.\n"
         "--plot FILE.png or FILE.svg: the COR curve drawn by gnuplot (exit status 1 without it),\n"
         "with STEM.csv (the plotted v0 [m/s] and COR [-], the table's numbers) and STEM.gp beside it;\n"
         "without --out the table is not written and stdout gets a three-line summary instead\n"

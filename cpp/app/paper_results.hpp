@@ -30,6 +30,7 @@ struct Curve {
     Thresholds thresholds;
     // Null where the velocity is outside the physical range of the case (check_velocity).
     std::array<std::optional<ImpactReport>, table_velocities.size()> at_table_velocities;
+    std::vector<ImpactWarning> warnings = {};   // the summary of the sweep's, said once for all curves
 };
 
 struct Trajectory {

@@ -18,6 +18,7 @@
 #include "microimpact/core/sweep.hpp"
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
+#include "microimpact/io/messages.hpp"
 #include "microimpact/io/tables.hpp"
 #include "microimpact/kernels/parameter_error.hpp"
 #include "paper_figures.hpp"
@@ -60,7 +61,7 @@ Curve compute_curve(const CaseFile& file, const Run& run) {
     run.progress.item_status(run.total, file.name + ": started");
     Curve curve{file, load_case(file.path.string()), {}, {}, {}};
     const LoadedCase& lc = curve.lc;
-    curve.grid = run_sweep(lc.mat, prepare_sweep(lc), lc.c.reference, 1, [&](std::size_t done, std::size_t n) {
+    curve.grid = run_sweep(lc.mat, prepare_sweep(lc, &curve.warnings), lc.c.reference, 1, [&](std::size_t done, std::size_t n) {
         run.progress.item_status(run.total, fmt::format("{}: {}/{} impacts", file.name, done, n));
     });
     write_file_atomically(run.curves_dir / (file.name + ".csv"), [&](std::ostream& out) {
@@ -137,6 +138,15 @@ std::map<std::string, Curve> compute_curves(const std::vector<CaseFile>& files, 
     return curves;
 }
 
+// One warning of each kind for the whole command, not one per curve: how many impacts of all
+// the sweeps, the worst of them.
+void warn_about_sweeps(const std::map<std::string, Curve>& curves, const fs::path& cases_dir) {
+    std::vector<ImpactWarning> summary;
+    for (const auto& entry : curves) add_warnings(summary, entry.second.warnings);
+    for (const ImpactWarning& w : summary)
+        warn(cases_dir.string(), fmt::format("the sweeps of its {} cor_*.toml cases: {}", curves.size(), warning_text(w)));
+}
+
 void write_summaries(const std::map<std::string, Curve>& curves, const fs::path& out_dir) {
     std::vector<Curve> ordered;
     for (const auto& entry : curves) ordered.push_back(entry.second);
@@ -165,6 +175,7 @@ void reproduce(const ReproduceOptions& options) {
     for (const fs::path& d : {run.curves_dir, run.traj_dir, run.figures_dir}) make_output_directory(d);
 
     const std::map<std::string, Curve> curves = compute_curves(cor_files, run);
+    warn_about_sweeps(curves, cases_dir);
     std::map<std::string, Trajectory> trajectories;
     for (const CaseFile& f : traj_files) trajectories.emplace(f.name, compute_trajectory(f, run));
     write_summaries(curves, out_dir);

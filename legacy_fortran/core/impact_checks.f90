@@ -28,10 +28,12 @@ module impact_checks
     real(dp) :: steps       ! 2 t_H / dt: the usual length of an impact
   end type impact_estimate_t
 
-  ! A legal but suspicious impact: KIND at V0, VALUE (overlap [m] or steps) above LIMIT.
+  ! A legal but suspicious impact: KIND at V0, VALUE (overlap [m] or steps) above LIMIT;
+  ! a summary of several impacts: COUNT of them, the worst at V0 (COUNT 0: one impact).
   type warning_t
     integer :: kind = 0
     real(dp) :: v0 = 0.0_dp, value = 0.0_dp, limit = 0.0_dp
+    integer(i8) :: count = 0_i8
   end type warning_t
 
 contains
@@ -112,7 +114,8 @@ contains
     end do
   end subroutine check_sweep
 
-  ! Each kind of warning once, at its worst velocity (WORST(k) of kind k; kind 0 = none).
+  ! Each kind of warning once, a summary: how many impacts, the worst of them (WORST(k) of
+  ! kind k; kind 0 = none).
   subroutine sweep_warnings(mat, v, opts, worst)
     type(material_t), intent(in) :: mat
     real(dp), intent(in) :: v(:)
@@ -124,10 +127,13 @@ contains
       call impact_warnings(mat, v(i), opts, w, n)
       do j = 1, n
         k = w(j)%kind
+        w(j)%count = worst(k)%count + 1_i8
         if (worst(k)%kind == 0) then
           worst(k) = w(j)
         else if (w(j)%value/w(j)%limit > worst(k)%value/worst(k)%limit) then
           worst(k) = w(j)
+        else
+          worst(k)%count = w(j)%count
         end if
       end do
     end do

@@ -132,11 +132,14 @@ contains
         integer_text(max_steps)//' steps: no COR (raise max_steps)'
   end function unfinished_text
 
-  ! A legal but suspicious impact (docs/model.md section 5.2).
+  ! A legal but suspicious impact (docs/model.md section 5.2), or a sweep's summary of such
+  ! impacts (COUNT > 0).
   function warning_text(w) result(d)
     type(warning_t), intent(in) :: w
     character(len=:), allocatable :: d
-    if (w%kind == WARNING_LARGE_OVERLAP) then
+    if (w%count > 0_i8) then
+      d = summary_text(w)
+    else if (w%kind == WARNING_LARGE_OVERLAP) then
       d = 'the largest overlap of an impact at '//real_text(w%v0)//' m/s is about '// &
           short_text(w%value)//' m > 0.05 R = '//short_text(w%limit)// &
           ' m: Hertz theory holds only for h << R'
@@ -145,6 +148,23 @@ contains
           ' steps (more than 1e7): it will be slow'
     end if
   end function warning_text
+
+  ! A summary of a sweep's warnings of one kind: how many impacts, the worst of them.
+  function summary_text(w) result(d)
+    type(warning_t), intent(in) :: w
+    character(len=:), allocatable :: d
+    logical :: one
+    one = w%count == 1_i8
+    d = integer_text(w%count)//trim(merge(' impact  ', ' impacts ', one))//' '
+    if (w%kind == WARNING_LARGE_OVERLAP) then
+      d = d//trim(merge('overlaps', 'overlap ', one))//' more than 0.05 R = '//short_text(w%limit)// &
+          ' m (the largest about '//short_text(w%value)//' m, at '//real_text(w%v0)// &
+          ' m/s): Hertz theory holds only for h << R'
+    else
+      d = d//trim(merge('takes', 'take ', one))//' more than 1e7 steps (the most about '// &
+          short_text(w%value)//', at '//real_text(w%v0)//' m/s): the sweep will be slow'
+    end if
+  end function summary_text
 
   ! The note printed when the default mass goes with another radius (docs/model.md section
   ! 1.1), or an empty text.

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """`microimpact sweep CASE --json` is one JSON document, to a file or to standard output alike:
-{"provenance": {...}, "reports": [...]}, one report per row of the CSV table with the members
+{"provenance": {...}, "warnings": [...], "reports": [...]}, one report per row of the CSV table with the members
 of `run --json` (its provenance aside), every number the same double as in the table, and
 null (never NaN or Infinity) for a missing or non-finite number.
 
@@ -39,6 +39,14 @@ def same_cell(text, value, column):
     return value is not None and float(text) == value
 
 
+def check_warnings(warnings, v0s):
+    """The warning of every impact, in grid order: a velocity of the grid, a value above its limit."""
+    assert [w["v0"] for w in warnings] == sorted((w["v0"] for w in warnings), key=v0s.index), warnings
+    for w in warnings:
+        assert list(w) == ["kind", "v0", "value", "limit"] and w["kind"] in ("large_overlap", "many_steps"), w
+        assert w["value"] > w["limit"] > 0, w
+
+
 def main():
     mi, case, work, status = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
     stem = os.path.join(work, os.path.splitext(os.path.basename(case))[0])
@@ -49,7 +57,8 @@ def main():
         text = f.read()
     assert text == streamed, "the document on standard output differs from the file"
     doc = json.loads(text, parse_constant=no_constants)
-    assert list(doc) == ["provenance", "reports"], list(doc)
+    assert list(doc) == ["provenance", "warnings", "reports"], list(doc)
+    check_warnings(doc["warnings"], [r["v0"] for r in doc["reports"]])
     assert doc["provenance"]["command"] == "sweep"
     assert doc["provenance"]["case"] == case
     one = json.loads(run(mi, ["run", case, "--v0", "1", "--json"], 0), parse_constant=no_constants)

@@ -17,7 +17,7 @@ add_test(NAME fortran.check.cor_elastic_d000 COMMAND ${F90} check ${MICROIMPACT_
 set_tests_properties(fortran.check.cor_elastic_d000 PROPERTIES LABELS "fortran" PASS_REGULAR_EXPRESSION "^valid\n$")
 add_test(NAME fortran.check.cor_pf500_d035 COMMAND ${F90} check ${MICROIMPACT_DECKS_DIR}/cor_pf500_d035.nml)
 set_tests_properties(fortran.check.cor_pf500_d035 PROPERTIES LABELS "fortran"
-                     PASS_REGULAR_EXPRESSION "^microimpact_f90: warning: [^\n]*h << R\nvalid\n$")
+                     PASS_REGULAR_EXPRESSION "^microimpact_f90: warning: [^\n]*: 12 impacts overlap more than 0\\.05 R [^\n]*h << R\nvalid\n$")
 foreach(case_file IN LISTS MICROIMPACT_TRAJ_CASES)
   get_filename_component(name ${case_file} NAME_WE)
   add_test(NAME fortran.run.${name}

@@ -59,8 +59,11 @@ guard(NAME unfinished_run_warns CASE budget_1500 MODE run V0 1 RC 0
       REGEX "warning: .*: the impact at v0 = 1\\.0+E\\+000 m/s is unfinished after max_steps = 1500 steps")
 guard(NAME default_mass_noted CASE radius_without_mass MODE run V0 1 RC 0
       REGEX "note: .*: mass: not given, so the default .* kg is used: a density of 4\\.297E\\+02 kg/m\\^3")
+# A sweep's is one summary of its impacts (here 2 of 3) in both programs, not one per impact.
 guard(NAME large_overlap_warned CASE paper_fast MODE sweep RC 0
-      REGEX "warning: .*: the largest overlap of an impact at 5\\.0+E\\+001 m/s is about 6\\.[0-9]+E-08 m > 0\\.05 R")
+      REGEX "warning: [^\n]*: 2 impacts overlap more than 0\\.05 R = 3\\.000E-08 m \\(the largest about 6\\.[0-9]+E-08 m, at 5\\.0+E\\+001 m/s\\): Hertz theory holds only for h << R\n$")
+guard(NAME large_overlap_warned_run CASE paper_fast MODE run V0 50 RC 0
+      REGEX "warning: [^\n]*: the largest overlap of an impact at 5\\.0+E\\+001 m/s is about 6\\.[0-9]+E-08 m > 0\\.05 R = 3\\.000E-08 m: Hertz theory holds only for h << R\n$")
 # A numerical failure is never a COR (docs/model.md section 4.3): exit status 3, rows marked.
 guard(NAME failed_rows_marked CASE no_tail MODE sweep RC 3
       REGEX "warning: .*: 9 of 40 impacts failed \\(outcome failed, no COR\\); the first: numerical failure")

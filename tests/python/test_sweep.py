@@ -1,5 +1,6 @@
 """Case.sweep: the columns of `microimpact sweep`, bit for bit on every paper curve, as numpy
 arrays of fixed types; its refusals and warnings."""
+import re
 import sys
 import warnings
 
@@ -118,9 +119,15 @@ def test_failed_rows_are_marked_with_the_command_lines_words():
     assert [str(warning.message)] == [w for w in cli_lines(done.stderr, "warning") if "failed" in w]
 
 
-def test_warnings_once_at_the_worst_velocity():
+def test_warnings_once_per_call_as_a_summary(scratch):
+    # One warning for the call, as the command line's one line per sweep: how many impacts
+    # overlap more than 5 % of R, the largest of them.
     path = [p for p in COR_CASES if p.stem == "cor_pf150_d000"][0]
-    done = cli("check", path)
+    listed = scratch / "v0.txt"
+    listed.write_text("1\n30\n50\n")
+    done = cli("sweep", path, "--v0-list", listed)
     with pytest.warns(microimpact.MicroimpactWarning) as caught:
         microimpact.Case.from_file(path).sweep(v0=[1.0, 50.0, 30.0])
     assert [str(w.message) for w in caught] == cli_lines(done.stderr, "warning")
+    assert re.match(r"^\S+: 2 impacts overlap more than 0\.05 R = 3\.000E-08 m \(the largest about [0-9.]+E-0[78] m, "
+                    r"at 5\.0+E\+001 m/s\): Hertz theory holds only for h << R$", str(caught[0].message))

@@ -166,6 +166,30 @@ BOOST_AUTO_TEST_CASE(warnings_of_suspicious_impacts) {
     BOOST_TEST(slow[0].value == 2e7);
 }
 
+// A sweep's warnings: one summary of each kind, how many of its impacts and the worst of them;
+// the summaries of several sweeps (reproduce) add up; the detail of sweep --json, per impact.
+BOOST_AUTO_TEST_CASE(sweep_warnings_are_one_summary) {
+    const Material pf500 = test::material_of(test::paper_case("cor_pf500_d000"));
+    const std::vector<double> v0s{1.0, 30.0, 50.0, 40.0};
+    std::vector<ImpactWarning> summary = sweep_warnings(pf500, v0s, ReferenceOptions{});
+    BOOST_TEST_REQUIRE(summary.size() == 1u);
+    BOOST_TEST((summary[0].kind == WarningKind::large_overlap));
+    BOOST_TEST(summary[0].count == 3u);
+    BOOST_TEST(summary[0].v0 == 50.0);
+    BOOST_TEST(summary[0].value == impact_warnings(pf500, 50.0, ReferenceOptions{})[0].value);
+
+    add_warnings(summary, sweep_warnings(pf500, {45.0, 48.0}, ReferenceOptions{}));
+    BOOST_TEST_REQUIRE(summary.size() == 1u);
+    BOOST_TEST(summary[0].count == 5u);
+    BOOST_TEST(summary[0].v0 == 50.0);
+
+    const std::vector<ImpactWarning> each = each_impact_warnings(pf500, v0s, ReferenceOptions{});
+    BOOST_TEST_REQUIRE(each.size() == 3u);
+    BOOST_TEST(each[0].v0 == 30.0);
+    BOOST_TEST(each[2].v0 == 40.0);
+    BOOST_TEST(each[0].count == 0u);  // one impact each
+}
+
 // The ranges of docs/model.md section 1.4: the paper's cases pass, a value just outside fails.
 BOOST_AUTO_TEST_CASE(valid_ranges) {
     for (const std::string& name : test::paper_curves()) BOOST_CHECK_NO_THROW(validate_case(test::paper_case(name)));

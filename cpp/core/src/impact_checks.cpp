@@ -46,17 +46,35 @@ void check_sweep(const Material& mat, const std::vector<double>& v0s, const Refe
     for (const double v0 : v0s) check_impact(mat, v0, options);
 }
 
+void add_warnings(std::vector<ImpactWarning>& summary, const std::vector<ImpactWarning>& more) {
+    for (const ImpactWarning& w : more) {
+        const std::size_t n = std::max<std::size_t>(w.count, 1);
+        const auto same = std::find_if(summary.begin(), summary.end(), [&](const ImpactWarning& x) { return x.kind == w.kind; });
+        if (same == summary.end()) {
+            summary.push_back(w);
+            summary.back().count = n;
+            continue;
+        }
+        const std::size_t total = same->count + n;
+        if (w.value / w.limit > same->value / same->limit) *same = w;
+        same->count = total;
+    }
+    std::sort(summary.begin(), summary.end(), [](const ImpactWarning& a, const ImpactWarning& b) { return a.kind < b.kind; });
+}
+
 std::vector<ImpactWarning> sweep_warnings(const Material& mat, const std::vector<double>& v0s,
                                           const ReferenceOptions& options) {
-    std::vector<ImpactWarning> worst;
+    std::vector<ImpactWarning> summary;
+    for (const double v0 : v0s) add_warnings(summary, impact_warnings(mat, v0, options));
+    return summary;
+}
+
+std::vector<ImpactWarning> each_impact_warnings(const Material& mat, const std::vector<double>& v0s,
+                                                const ReferenceOptions& options) {
+    std::vector<ImpactWarning> all;
     for (const double v0 : v0s)
-        for (const ImpactWarning& w : impact_warnings(mat, v0, options)) {
-            const auto same = std::find_if(worst.begin(), worst.end(), [&](const ImpactWarning& x) { return x.kind == w.kind; });
-            if (same == worst.end()) worst.push_back(w);
-            else if (w.value / w.limit > same->value / same->limit) *same = w;
-        }
-    std::sort(worst.begin(), worst.end(), [](const ImpactWarning& a, const ImpactWarning& b) { return a.kind < b.kind; });
-    return worst;
+        for (const ImpactWarning& w : impact_warnings(mat, v0, options)) all.push_back(w);
+    return all;
 }
 
 }  // namespace microimpact

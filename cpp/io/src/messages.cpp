@@ -40,7 +40,23 @@ std::string unfinished_text(const ImpactReport& rep, std::int64_t max_steps) {
            std::to_string(max_steps) + " steps: no COR (raise max_steps)";
 }
 
+namespace {
+
+// A summary of a sweep's warnings of one kind: how many impacts, the worst of them.
+std::string summary_text(const ImpactWarning& w) {
+    const std::string n = std::to_string(w.count) + (w.count == 1 ? " impact " : " impacts ");
+    if (w.kind == WarningKind::large_overlap)
+        return n + (w.count == 1 ? "overlaps" : "overlap") + " more than 0.05 R = " + fortran_es10_3(w.limit) +
+               " m (the largest about " + fortran_es10_3(w.value) + " m, at " + fortran_es24_16e3(w.v0) +
+               " m/s): Hertz theory holds only for h << R";
+    return n + (w.count == 1 ? "takes" : "take") + " more than 1e7 steps (the most about " + fortran_es10_3(w.value) +
+           ", at " + fortran_es24_16e3(w.v0) + " m/s): the sweep will be slow";
+}
+
+}  // namespace
+
 std::string warning_text(const ImpactWarning& w) {
+    if (w.count > 0) return summary_text(w);
     if (w.kind == WarningKind::large_overlap)
         return "the largest overlap of an impact at " + fortran_es24_16e3(w.v0) + " m/s is about " + fortran_es10_3(w.value) +
                " m > 0.05 R = " + fortran_es10_3(w.limit) + " m: Hertz theory holds only for h << R";

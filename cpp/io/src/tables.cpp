@@ -194,8 +194,16 @@ std::string report_json(const ImpactReport& rep, const Provenance* p) {
     return s + "}";
 }
 
-void write_sweep_json_head(std::ostream& out, const Provenance& p) {
-    out << "{\n  \"provenance\": " << provenance_json(p) << ",\n  \"reports\": [";
+void write_sweep_json_head(std::ostream& out, const Provenance& p, const std::vector<ImpactWarning>& warnings) {
+    out << "{\n  \"provenance\": " << provenance_json(p) << ",\n  \"warnings\": [";
+    for (std::size_t i = 0; i < warnings.size(); ++i) {
+        const ImpactWarning& w = warnings[i];
+        out << (i == 0 ? "\n    " : ",\n    ")
+            << fmt::format("{{\"kind\": {}, \"v0\": {}, \"value\": {}, \"limit\": {}}}",
+                           json_string(w.kind == WarningKind::large_overlap ? "large_overlap" : "many_steps"),
+                           json_number(w.v0), json_number(w.value), json_number(w.limit));
+    }
+    out << (warnings.empty() ? "],\n  \"reports\": [" : "\n  ],\n  \"reports\": [");
 }
 
 void write_sweep_json_report(std::ostream& out, const ImpactReport& rep, std::size_t i) {

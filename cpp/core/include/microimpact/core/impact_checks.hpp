@@ -3,6 +3,7 @@
 // too (check_impact, impact_warnings), with the same rules.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -41,13 +42,20 @@ struct ImpactWarning {
     double v0;
     double value;   // the overlap [m] or the estimated steps
     double limit;   // 0.05 R [m] or 1e7
+    std::size_t count = 0;   // a summary of several impacts: how many (0: one impact, the one at v0)
 };
 std::vector<ImpactWarning> impact_warnings(const Material& mat, double v0, const ReferenceOptions& options);
 
-// The same over a sweep's velocities: the first refusal, and each kind of warning once, at
-// its worst velocity.
+// The same over a sweep's velocities: the first refusal, and each kind of warning once, a
+// summary: how many impacts, and the worst of them (its v0, value and limit).
 void check_sweep(const Material& mat, const std::vector<double>& v0s, const ReferenceOptions& options);
 std::vector<ImpactWarning> sweep_warnings(const Material& mat, const std::vector<double>& v0s,
                                           const ReferenceOptions& options);
+// Merges `more` (one impact's warnings or another summary) into the summary `summary`, in
+// the order of WarningKind: the counts add up, the worst stays (the first of equals).
+void add_warnings(std::vector<ImpactWarning>& summary, const std::vector<ImpactWarning>& more);
+// Every warning of every impact of a sweep, in grid order (the detail of sweep --json).
+std::vector<ImpactWarning> each_impact_warnings(const Material& mat, const std::vector<double>& v0s,
+                                                const ReferenceOptions& options);
 
 }  // namespace microimpact

@@ -29,7 +29,8 @@ std::string failure_text(const ImpactReport& rep);
 // An impact that ran out of its max_steps.
 std::string unfinished_text(const ImpactReport& rep, std::int64_t max_steps);
 
-// A legal but suspicious impact (docs/model.md section 5.2).
+// A legal but suspicious impact (docs/model.md section 5.2), or a sweep's summary of such impacts
+// (count > 0: "N impacts overlap more than 0.05 R = ... (the largest about ..., at ... m/s): ...").
 std::string warning_text(const ImpactWarning& w);
 
 // The note printed when the default mass goes with another radius (docs/model.md section 1.1),

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "microimpact/core/case.hpp"
+#include "microimpact/core/impact_checks.hpp"
 #include "microimpact/core/impact_report.hpp"
 #include "microimpact/core/reference_integrator.hpp"
 #include "microimpact/core/thresholds.hpp"
@@ -62,9 +63,11 @@ std::string report_json(const ImpactReport& rep, const Provenance* p = nullptr);
 std::string thresholds_json(const Thresholds& th, const Provenance* p = nullptr);
 
 // `sweep --json`, one document written as the sweep goes (docs/formats.md):
-// {"provenance": {...}, "reports": [{...}, ...]}, each report on one line with the members
-// of report_json. The head, report i (i = 0, 1, ...), then the tail with their number.
-void write_sweep_json_head(std::ostream& out, const Provenance& p);
+// {"provenance": {...}, "warnings": [{...}, ...], "reports": [{...}, ...]}, the warnings of
+// every impact (core each_impact_warnings: kind, v0, value, limit), each report on one line
+// with the members of report_json. The head, report i (i = 0, 1, ...), then the tail with
+// their number.
+void write_sweep_json_head(std::ostream& out, const Provenance& p, const std::vector<ImpactWarning>& warnings);
 void write_sweep_json_report(std::ostream& out, const ImpactReport& rep, std::size_t i);
 void write_sweep_json_tail(std::ostream& out, std::size_t reports);
 // The provenance object alone, indented as a member of a top-level object.
