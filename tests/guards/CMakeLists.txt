@@ -11,7 +11,7 @@ endif()
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 
-# guard(NAME <test> CASE <data file> MODE run|sweep|thresholds [V0 v] RC n [REGEX re] [ABSENT re])
+# guard(NAME <test> CASE <data file> MODE run|sweep|thresholds|check [V0 v] RC n [REGEX re] [ABSENT re])
 function(guard)
   cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;CASE;MODE;V0;RC;REGEX;ABSENT" "")
   set(extra "")
@@ -64,6 +64,9 @@ guard(NAME large_overlap_warned CASE paper_fast MODE sweep RC 0
       REGEX "warning: [^\n]*: 2 impacts overlap more than 0\\.05 R = 3\\.000E-08 m \\(the largest about 6\\.[0-9]+E-08 m, at 5\\.0+E\\+001 m/s\\): Hertz theory holds only for h << R\n$")
 guard(NAME large_overlap_warned_run CASE paper_fast MODE run V0 50 RC 0
       REGEX "warning: [^\n]*: the largest overlap of an impact at 5\\.0+E\\+001 m/s is about 6\\.[0-9]+E-08 m > 0\\.05 R = 3\\.000E-08 m: Hertz theory holds only for h << R\n$")
+# More than 1e7 steps: a sweep's summary, the same words in both (checked, not run: 2e7 steps each).
+guard(NAME many_steps_summarised CASE many_steps MODE check RC 0
+      REGEX "warning: [^\n]*: 3 impacts take more than 1e7 steps \\(the most about 2\\.000E\\+07, at 1\\.0+E\\+000 m/s\\): the sweep will be slow\n$")
 # A numerical failure is never a COR (docs/model.md section 4.3): exit status 3, rows marked.
 guard(NAME failed_rows_marked CASE no_tail MODE sweep RC 3
       REGEX "warning: .*: 9 of 40 impacts failed \\(outcome failed, no COR\\); the first: numerical failure")

@@ -2,7 +2,7 @@
 # deck `microimpact deck` makes from it), checking what docs/model.md sections 1.4, 4.3 and 5.2 promise:
 # the same exit status in both, the same words on stderr after the program's name and the
 # file name, and, where both wrote a table, the same numbers (microimpact-compare, strict).
-#   cmake -DMI=... -DF90=... -DCMP=... -DCASE=x.toml -DWORK=dir -DMODE=run|sweep|thresholds
+#   cmake -DMI=... -DF90=... -DCMP=... -DCASE=x.toml -DWORK=dir -DMODE=run|sweep|thresholds|check
 #         [-DV0=v] -DEXPECT_RC=n [-DEXPECT_REGEX=re] [-DEXPECT_ABSENT=re] -P both_programs.cmake
 # EXPECT_REGEX must match the C++ stderr (and the Fortran's, with microimpact_f90); EXPECT_ABSENT
 # must match neither output table.
@@ -24,6 +24,10 @@ if(MODE STREQUAL "run")
   list(APPEND args_f ${V0})
 endif()
 list(APPEND args_f ${out_f})
+if(MODE STREQUAL "check")  # the pre-run checks and their warnings only: no table
+  set(args_c check ${CASE})
+  set(args_f check ${deck})
+endif()
 execute_process(COMMAND ${MI} ${args_c} RESULT_VARIABLE rc_c OUTPUT_QUIET ERROR_VARIABLE err_c)
 set(programs "C++")
 if(F90)
