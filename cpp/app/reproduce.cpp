@@ -138,13 +138,22 @@ std::map<std::string, Curve> compute_curves(const std::vector<CaseFile>& files, 
     return curves;
 }
 
+// The curve whose sweep has the worst warning of the summary `worst`.
+std::string curve_of(const std::map<std::string, Curve>& curves, const ImpactWarning& worst) {
+    for (const auto& [name, curve] : curves)
+        for (const ImpactWarning& w : curve.warnings)
+            if (w.kind == worst.kind && w.v0 == worst.v0 && w.value == worst.value) return name;
+    return "?";  // unreachable: the summary's worst is one curve's
+}
+
 // One warning of each kind for the whole command, not one per curve: how many impacts of all
-// the sweeps, the worst of them.
+// the sweeps, the worst of them and its curve.
 void warn_about_sweeps(const std::map<std::string, Curve>& curves, const fs::path& cases_dir) {
     std::vector<ImpactWarning> summary;
     for (const auto& entry : curves) add_warnings(summary, entry.second.warnings);
     for (const ImpactWarning& w : summary)
-        warn(cases_dir.string(), fmt::format("the sweeps of its {} cor_*.toml cases: {}", curves.size(), warning_text(w)));
+        warn(cases_dir.string(), fmt::format("the sweeps of its {} cor_*.toml cases (the worst in {}): {}",
+                                             curves.size(), curve_of(curves, w), warning_text(w)));
 }
 
 void write_summaries(const std::map<std::string, Curve>& curves, const fs::path& out_dir) {

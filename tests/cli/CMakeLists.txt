@@ -361,7 +361,7 @@ cli_failure(NAME out_unwritable_directory REGEX "/proc/microimpact.csv: cannot w
 add_test(NAME cli.reproduce_one_overlap_warning
          COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};reproduce;--no-figures;--cases;${DATA}/reproduce_fast;--out;${OUT}/reproduce_fast"
                  "-DABOUT=overlaps? more than"
-                 "-DEXPECT_REGEX=^microimpact: warning: [^ ]*/reproduce_fast: the sweeps of its 2 cor_\\*\\.toml cases: 4 impacts overlap more than 0\\.05 R = 3\\.000E-08 m \\(the largest about [0-9.]+E-08 m, at 5\\.0+E\\+001 m/s\\): Hertz theory holds only for h << R$"
+                 "-DEXPECT_REGEX=^microimpact: warning: [^ ]*/reproduce_fast: the sweeps of its 2 cor_\\*\\.toml cases \\(the worst in cor_pf300_fast\\): 4 impacts overlap more than 0\\.05 R = 3\\.000E-08 m \\(the largest about [0-9.]+E-08 m, at 5\\.0+E\\+001 m/s\\): Hertz theory holds only for h << R$"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/one_warning.cmake)
 cli_failure(NAME reproduce_out_unwritable REGEX "/proc/microimpact-repro/curves: cannot create the directory"
             COMMAND reproduce --no-figures --out /proc/microimpact-repro)
