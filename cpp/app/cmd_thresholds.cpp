@@ -66,15 +66,16 @@ std::vector<GridPoint> sweep_points(const LoadedCase& lc, unsigned jobs, Progres
     return points;
 }
 
-void write_thresholds(const ThresholdsOptions& o, const LoadedCase& lc, const Thresholds& th) {
+void write_thresholds(const ThresholdsOptions& o, const LoadedCase& lc, const Thresholds& th,
+                      const std::vector<ImpactWarning>& warnings) {
     const Provenance provenance{"thresholds", o.case_path, lc.c, "reference", v0_list_provenance(lc)};
     if (o.out_path.empty()) {
-        write_stdout(o.json ? thresholds_json(th, &provenance) + "\n" : human_thresholds(th, lc));
+        write_stdout(o.json ? thresholds_json(th, warnings, &provenance) + "\n" : human_thresholds(th, lc));
         return;
     }
     write_file_atomically(o.out_path, [&](std::ostream& out) {
         if (o.json) {
-            out << thresholds_json(th, &provenance) << '\n';
+            out << thresholds_json(th, warnings, &provenance) << '\n';
             return;
         }
         write_provenance(out, provenance, lc.mat);
@@ -86,7 +87,7 @@ int thresholds_command(const ThresholdsOptions& o) {
     const unsigned jobs = parse_jobs(o.jobs);
     LoadedCase lc = load_case(o.case_path);
     if (!o.v0_list.empty()) use_velocity_list(lc, o.v0_list);
-    prepare_sweep(lc);
+    const std::vector<double> v0s = prepare_sweep(lc);
     const std::optional<CasePlot> plot = o.plot.empty() ? std::nullopt : std::optional(prepare_plot(o.plot, o.out_path));
     ProgressDisplay progress;
     const std::string label = "thresholds " + case_name(o.case_path);
@@ -95,7 +96,7 @@ int thresholds_command(const ThresholdsOptions& o) {
     progress.status(label + ": locating the thresholds by bisection ...");
     const Thresholds th = locate_thresholds(lc, points);
     progress.finish();
-    write_thresholds(o, lc, th);
+    write_thresholds(o, lc, th, o.json ? each_impact_warnings(lc.mat, v0s, lc.c.reference) : std::vector<ImpactWarning>{});
     if (plot) draw_case_figure(*plot, lc, "thresholds", cor, &th);
     return 0;
 }
@@ -114,8 +115,10 @@ Command add_thresholds_command(CLI::App& parent) {
         "with --v0-list FILE, the velocities of FILE [m/s], one per line, ascending; any ascending\n"
         "grid will do: thresholds are bracketed by neighbouring points.\n"
         "Output: a readable table on stdout; --json: one JSON object {sticking_velocities, yield_velocity,\n"
-        "sticking}; --out FILE: the CSV table kind,v0[m/s],coincides_with_yield,from,to (or the JSON,\n"
-        "with --json) written to FILE instead. --plot FILE.png or FILE.svg: the COR curve drawn by\n"
+        "sticking, warnings (every impact's: an overlap above 0.05 R, more than 1e7 steps; stderr\n"
+        "gets their summary), provenance}; --out FILE: the CSV table\n"
+        "kind,v0[m/s],coincides_with_yield,from,to (or the JSON, with --json) written to FILE\n"
+        "instead. --plot FILE.png or FILE.svg: the COR curve drawn by\n"
         "gnuplot (exit status 1 without it) with v_Y (dotted line) and every v_c (triangle) marked,\n"
         "and beside it STEM.csv (v0 [m/s], COR [-]), STEM.marks.csv (the thresholds) and STEM.gp."));
     cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");

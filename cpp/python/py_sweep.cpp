@@ -219,7 +219,8 @@ py::tuple thresholds(const PyCase& pc, long long jobs_argument, const py::object
                                                         unfinished_text(*stopped_search, pc.c.reference.max_steps)));
     if (!error.is_none()) return py::make_tuple(py::none(), notice_list(notices), error);
     const Provenance provenance{"thresholds", pc.source, pc.c};
-    return py::make_tuple(thresholds_json(th, &provenance), notice_list(notices), py::none());
+    return py::make_tuple(thresholds_json(th, each_impact_warnings(pc.mat, v0s, pc.c.reference), &provenance),
+                          notice_list(notices), py::none());
 }
 
 }  // namespace

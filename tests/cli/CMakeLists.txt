@@ -277,6 +277,10 @@ cli_output(NAME run_trace FILE ${OUT}/trace.csv
            COMMAND run ${DATA}/empty.toml --v0 1 --trace ${OUT}/trace.csv)
 cli_output(NAME thresholds_json REGEX "\"yield_velocity\": 0\\.1[0-9]+,"
            COMMAND thresholds ${DATA}/small.toml --json --jobs 2)
+# Every impact's warning in the JSON (stderr: their summary), here 2 of the 3 of the grid.
+cli_output(NAME thresholds_json_warnings
+           REGEX "\"warnings\": \\[\n    {\"kind\": \"large_overlap\", \"v0\": 22\\.36[0-9]+, \"value\": 3\\.09[0-9]+e-08, \"limit\": 3e-08},\n    {\"kind\": \"large_overlap\", \"v0\": 50, \"value\": 6\\.9[0-9]+e-08, \"limit\": 3e-08}\n  \\],\n  \"provenance\""
+           COMMAND thresholds ${PROJECT_SOURCE_DIR}/tests/guards/data/paper_fast.toml --json)
 cli_output(NAME thresholds_csv FILE ${OUT}/thresholds.csv
            FILE_REGEX "\nkind,v0\\[m/s\\],coincides_with_yield,from,to\nyield,1\\.[0-9]+e-01,0,elastic,yielded\nsticking,[0-9.]+e-0[0-9],0,stick,rebound\n$"
            COMMAND thresholds ${DATA}/small.toml --out ${OUT}/thresholds.csv)

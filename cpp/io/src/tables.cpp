@@ -194,16 +194,24 @@ std::string report_json(const ImpactReport& rep, const Provenance* p) {
     return s + "}";
 }
 
-void write_sweep_json_head(std::ostream& out, const Provenance& p, const std::vector<ImpactWarning>& warnings) {
-    out << "{\n  \"provenance\": " << provenance_json(p) << ",\n  \"warnings\": [";
+namespace {
+
+// The member "warnings": [...] of a top-level object, one warning an object on a line.
+std::string warnings_member(const std::vector<ImpactWarning>& warnings) {
+    std::string s = "\"warnings\": [";
     for (std::size_t i = 0; i < warnings.size(); ++i) {
         const ImpactWarning& w = warnings[i];
-        out << (i == 0 ? "\n    " : ",\n    ")
-            << fmt::format("{{\"kind\": {}, \"v0\": {}, \"value\": {}, \"limit\": {}}}",
-                           json_string(w.kind == WarningKind::large_overlap ? "large_overlap" : "many_steps"),
-                           json_number(w.v0), json_number(w.value), json_number(w.limit));
+        s += fmt::format("{}{{\"kind\": {}, \"v0\": {}, \"value\": {}, \"limit\": {}}}", i == 0 ? "\n    " : ",\n    ",
+                         json_string(w.kind == WarningKind::large_overlap ? "large_overlap" : "many_steps"),
+                         json_number(w.v0), json_number(w.value), json_number(w.limit));
     }
-    out << (warnings.empty() ? "],\n  \"reports\": [" : "\n  ],\n  \"reports\": [");
+    return s + (warnings.empty() ? "]" : "\n  ]");
+}
+
+}  // namespace
+
+void write_sweep_json_head(std::ostream& out, const Provenance& p, const std::vector<ImpactWarning>& warnings) {
+    out << "{\n  \"provenance\": " << provenance_json(p) << ",\n  " << warnings_member(warnings) << ",\n  \"reports\": [";
 }
 
 void write_sweep_json_report(std::ostream& out, const ImpactReport& rep, std::size_t i) {
@@ -215,7 +223,7 @@ void write_sweep_json_report(std::ostream& out, const ImpactReport& rep, std::si
 
 void write_sweep_json_tail(std::ostream& out, std::size_t reports) { out << (reports ? "\n  ]\n}\n" : "]\n}\n"); }
 
-std::string thresholds_json(const Thresholds& th, const Provenance* p) {
+std::string thresholds_json(const Thresholds& th, const std::vector<ImpactWarning>& warnings, const Provenance* p) {
     std::string velocities, sticking;
     for (const StickingVelocity& s : th.sticking) {
         const std::string_view sep = velocities.empty() ? "" : ", ";
@@ -226,8 +234,8 @@ std::string thresholds_json(const Thresholds& th, const Provenance* p) {
                         json_string(to_string(s.above)), json_bool(s.coincides_with_yield));
     }
     return fmt::format(
-        "{{\n  \"sticking_velocities\": [{}],\n  \"yield_velocity\": {},\n  \"sticking\": [{}{}]{}\n}}",
-        velocities, json_number(th.yield_velocity), sticking, sticking.empty() ? "" : "\n  ",
+        "{{\n  \"sticking_velocities\": [{}],\n  \"yield_velocity\": {},\n  \"sticking\": [{}{}],\n  {}{}\n}}",
+        velocities, json_number(th.yield_velocity), sticking, sticking.empty() ? "" : "\n  ", warnings_member(warnings),
         p ? ",\n  \"provenance\": " + provenance_json(*p) : "");
 }
 

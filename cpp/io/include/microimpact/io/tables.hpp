@@ -60,7 +60,9 @@ private:
 // provenance object {program, version, implementation, command, case, integrator, inputs}
 // when one is given.
 std::string report_json(const ImpactReport& rep, const Provenance* p = nullptr);
-std::string thresholds_json(const Thresholds& th, const Provenance* p = nullptr);
+// thresholds_json has "warnings" too: every impact's of the sweep (as sweep --json's).
+std::string thresholds_json(const Thresholds& th, const std::vector<ImpactWarning>& warnings,
+                            const Provenance* p = nullptr);
 
 // `sweep --json`, one document written as the sweep goes (docs/formats.md):
 // {"provenance": {...}, "warnings": [{...}, ...], "reports": [{...}, ...]}, the warnings of
