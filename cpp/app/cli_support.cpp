@@ -1,7 +1,6 @@
 #include "cli_support.hpp"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -13,6 +12,7 @@
 #include "microimpact/core/sweep.hpp"
 #include "microimpact/io/atomic_file.hpp"
 #include "microimpact/io/case_file.hpp"
+#include "microimpact/io/case_syntax.hpp"
 #include "microimpact/io/messages.hpp"
 #include "microimpact/io/output_path.hpp"
 #include "microimpact/io/velocity_list.hpp"
@@ -71,7 +71,7 @@ std::vector<ProvenanceItem> v0_list_provenance(const LoadedCase& lc) {
     return {{"v0_list", lc.v0_list, json_string(lc.v0_list)}};
 }
 
-std::vector<double> prepare_sweep(const LoadedCase& lc) {
+std::vector<double> prepare_sweep(const LoadedCase& lc, std::vector<ImpactWarning>* warnings) {
     std::vector<double> v0s = velocity_grid(lc.c.grid);
     // The guard at the largest velocity: the last of the grid.
     const std::string key =
@@ -82,7 +82,10 @@ std::vector<double> prepare_sweep(const LoadedCase& lc) {
     } catch (const ParameterError& e) {
         throw input_error(e, lc.path);
     }
-    for (const ImpactWarning& w : sweep_warnings(lc.mat, v0s, lc.c.reference)) warn(lc.path, warning_text(w));
+    const std::vector<ImpactWarning> summary = sweep_warnings(lc.mat, v0s, lc.c.reference);
+    if (warnings) add_warnings(*warnings, summary);
+    else
+        for (const ImpactWarning& w : summary) warn(lc.path, warning_text(w));
     return v0s;
 }
 
@@ -131,15 +134,11 @@ void fail_on_numerical_failures(const LoadedCase& lc, const SweepSummary& summar
 }
 
 double parse_v0(const std::string& text) {
-    std::string_view s = text;
-    if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (s.empty() || end != s.data() + s.size() || (ec != std::errc() && ec != std::errc::result_out_of_range))
-        throw InputError(fmt::format("--v0: not a number: \"{}\"", text));
-    if (ec == std::errc::result_out_of_range || !(v > 0.0 && std::isfinite(v)))
+    const std::optional<double> v = number_value(text);
+    if (!v) throw InputError(fmt::format("--v0: not a number: \"{}\"", printable(text)));
+    if (!(*v > 0.0 && std::isfinite(*v)))
         throw InputError(fmt::format("--v0: must be a finite number > 0 (got \"{}\")", text));
-    return v;
+    return *v;
 }
 
 unsigned parse_jobs(long long jobs) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "microimpact/core/case.hpp"
+#include "microimpact/core/impact_checks.hpp"
 #include "microimpact/core/impact_report.hpp"
 #include "microimpact/core/thresholds.hpp"
 #include "microimpact/core/sweep.hpp"
@@ -63,8 +64,10 @@ void use_velocity_list(LoadedCase& lc, const std::string& path);
 std::vector<ProvenanceItem> v0_list_provenance(const LoadedCase& lc);
 
 // The velocities of a sweep or threshold search, checked the same way at every one of them
-// (the guard at the largest, v_max or the list's last); each kind of warning once.
-std::vector<double> prepare_sweep(const LoadedCase& lc);
+// (the guard at the largest, v_max or the list's last); each kind of warning once, a summary
+// (core sweep_warnings), on stderr, or added to `warnings` if given (reproduce: one summary
+// of all its sweeps).
+std::vector<double> prepare_sweep(const LoadedCase& lc, std::vector<ImpactWarning>* warnings = nullptr);
 
 // What a sweep met that is not a result: unfinished and failed impacts.
 struct SweepSummary {
@@ -90,7 +93,8 @@ void fail_on_numerical_failures(const LoadedCase& lc, const SweepSummary& summar
 void warn(const std::string& path, const std::string& text);
 void note(const std::string& path, const std::string& text);
 
-// --v0 as the Fortran reads V0: a finite number > 0, reported with the text as given.
+// --v0 as the Fortran reads V0: a number of the case-file language (number_value), finite and
+// > 0, reported with the text as given.
 double parse_v0(const std::string& text);
 
 // --jobs: 0 = all cores, at most max_jobs.

@@ -277,6 +277,10 @@ cli_output(NAME run_trace FILE ${OUT}/trace.csv
            COMMAND run ${DATA}/empty.toml --v0 1 --trace ${OUT}/trace.csv)
 cli_output(NAME thresholds_json REGEX "\"yield_velocity\": 0\\.1[0-9]+,"
            COMMAND thresholds ${DATA}/small.toml --json --jobs 2)
+# Every impact's warning in the JSON (stderr: their summary), here 2 of the 3 of the grid.
+cli_output(NAME thresholds_json_warnings
+           REGEX "\"warnings\": \\[\n    {\"kind\": \"large_overlap\", \"v0\": 22\\.36[0-9]+, \"value\": 3\\.09[0-9]+e-08, \"limit\": 3e-08},\n    {\"kind\": \"large_overlap\", \"v0\": 50, \"value\": 6\\.9[0-9]+e-08, \"limit\": 3e-08}\n  \\],\n  \"provenance\""
+           COMMAND thresholds ${PROJECT_SOURCE_DIR}/tests/guards/data/paper_fast.toml --json)
 cli_output(NAME thresholds_csv FILE ${OUT}/thresholds.csv
            FILE_REGEX "\nkind,v0\\[m/s\\],coincides_with_yield,from,to\nyield,1\\.[0-9]+e-01,0,elastic,yielded\nsticking,[0-9.]+e-0[0-9],0,stick,rebound\n$"
            COMMAND thresholds ${DATA}/small.toml --out ${OUT}/thresholds.csv)
@@ -305,6 +309,15 @@ foreach(v0 fast 0 -1 nan inf)
   endif()
   cli_failure(NAME bad_v0_${v0} REGEX "${regex}" NO_FILE ${OUT}/v0_${v0}.csv
               COMMAND run ${tiny} --v0 ${v0} --out ${OUT}/v0_${v0}.csv)
+endforeach()
+# --v0 is a number of the case-file language, as V0 of the Fortran (tests/fortran).
+foreach(entry IN LISTS MICROIMPACT_V0_NOT_NUMBERS)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 text)
+  literal_regex("${text}" regex)
+  cli_failure(NAME v0_text.${name} REGEX "--v0: not a number: \"${regex}\"$" NO_FILE ${OUT}/v0_text.csv
+              COMMAND run ${tiny} --v0 "${text}" --out ${OUT}/v0_text.csv)
 endforeach()
 # The velocity guard of docs/model.md also applies to the impact velocity of `run`.
 cli_failure(NAME v0_absurd_flag REGEX ".*tiny.toml: --v0: an impact at 1\\.0000000000000000E\\+006 m/s would overlap by about .* > R/2"
@@ -348,6 +361,12 @@ cli_failure(NAME thresholds_dev_full REGEX "/dev/full: cannot write: No space le
 cli_failure(NAME empty_out_name REGEX "sweep: --out: .*missing" COMMAND sweep ${tiny} "--out=")
 cli_failure(NAME out_unwritable_directory REGEX "/proc/microimpact.csv: cannot write: "
             NO_FILE /proc/microimpact.csv COMMAND sweep ${tiny} --out /proc/microimpact.csv)
+# One overlap warning for all the sweeps of reproduce (2 + 2 impacts of two cases), not one per case.
+add_test(NAME cli.reproduce_one_overlap_warning
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};reproduce;--no-figures;--cases;${DATA}/reproduce_fast;--out;${OUT}/reproduce_fast"
+                 "-DABOUT=overlaps? more than"
+                 "-DEXPECT_REGEX=^microimpact: warning: [^ ]*/reproduce_fast: the sweeps of its 2 cor_\\*\\.toml cases \\(the worst in cor_pf300_fast\\): 4 impacts overlap more than 0\\.05 R = 3\\.000E-08 m \\(the largest about [0-9.]+E-08 m, at 5\\.0+E\\+001 m/s\\): Hertz theory holds only for h << R$"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/one_warning.cmake)
 cli_failure(NAME reproduce_out_unwritable REGEX "/proc/microimpact-repro: cannot create the directory: "
             COMMAND reproduce --no-figures --out /proc/microimpact-repro)
 # An output directory takes its place as a whole: never the working directory (the test's).

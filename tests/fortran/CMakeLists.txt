@@ -17,7 +17,7 @@ add_test(NAME fortran.check.cor_elastic_d000 COMMAND ${F90} check ${MICROIMPACT_
 set_tests_properties(fortran.check.cor_elastic_d000 PROPERTIES LABELS "fortran" PASS_REGULAR_EXPRESSION "^valid\n$")
 add_test(NAME fortran.check.cor_pf500_d035 COMMAND ${F90} check ${MICROIMPACT_DECKS_DIR}/cor_pf500_d035.nml)
 set_tests_properties(fortran.check.cor_pf500_d035 PROPERTIES LABELS "fortran"
-                     PASS_REGULAR_EXPRESSION "^microimpact_f90: warning: [^\n]*h << R\nvalid\n$")
+                     PASS_REGULAR_EXPRESSION "^microimpact_f90: warning: [^\n]*: 12 impacts overlap more than 0\\.05 R [^\n]*h << R\nvalid\n$")
 foreach(case_file IN LISTS MICROIMPACT_TRAJ_CASES)
   get_filename_component(name ${case_file} NAME_WE)
   add_test(NAME fortran.run.${name}
@@ -79,6 +79,17 @@ set(good_deck ${MICROIMPACT_DECKS_DIR}/cor_elastic_d000.nml)
 fortran_bad_cli(unknown_mode "unknown mode \"sweeep\"" sweeep ${good_deck} ${OUT}/x.txt)
 fortran_bad_cli(v0_not_a_number "V0: not a number: \"fast\"" run ${good_deck} fast ${OUT}/x.txt)
 fortran_bad_cli(v0_negative "V0: must be a finite number > 0" run ${good_deck} -1 ${OUT}/x.txt)
+# V0 is a number of the case-file language, not a list-directed read (1,2 would be 1), as
+# --v0 of the C++ (tests/cli, cli.v0_text.*).
+foreach(entry IN LISTS MICROIMPACT_V0_NOT_NUMBERS)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 text)
+  literal_regex("${text}" regex)
+  fortran_bad_cli(v0_text.${name} "^microimpact_f90: error: V0: not a number: \"${regex}\"$"
+                  run ${good_deck} "${text}" ${OUT}/x.txt)
+endforeach()
+fortran_bad_cli(v0_dash_blank "^microimpact_f90: error: V0: not a number: \"- \"$" run ${good_deck} "- " ${OUT}/x.txt)
 fortran_bad_cli(v0_absent_from_deck "v0: not set in the deck" run ${good_deck} - ${OUT}/x.txt)
 fortran_bad_cli(check_arguments "check: expected DECK" check ${good_deck} ${OUT}/x.txt)
 fortran_bad_cli(missing_deck "no_such.nml: cannot open" sweep ${OUT}/no_such.nml ${OUT}/x.txt)

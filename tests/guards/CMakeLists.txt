@@ -11,7 +11,7 @@ endif()
 set(DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set(WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
 
-# guard(NAME <test> CASE <data file> MODE run|sweep|thresholds [V0 v] RC n [REGEX re] [ABSENT re])
+# guard(NAME <test> CASE <data file> MODE run|sweep|thresholds|check [V0 v] RC n [REGEX re] [ABSENT re])
 function(guard)
   cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;CASE;MODE;V0;RC;REGEX;ABSENT" "")
   set(extra "")
@@ -59,8 +59,14 @@ guard(NAME unfinished_run_warns CASE budget_1500 MODE run V0 1 RC 0
       REGEX "warning: .*: the impact at v0 = 1\\.0+E\\+000 m/s is unfinished after max_steps = 1500 steps")
 guard(NAME default_mass_noted CASE radius_without_mass MODE run V0 1 RC 0
       REGEX "note: .*: mass: not given, so the default .* kg is used: a density of 4\\.297E\\+02 kg/m\\^3")
+# A sweep's is one summary of its impacts (here 2 of 3) in both programs, not one per impact.
 guard(NAME large_overlap_warned CASE paper_fast MODE sweep RC 0
-      REGEX "warning: .*: the largest overlap of an impact at 5\\.0+E\\+001 m/s is about 6\\.[0-9]+E-08 m > 0\\.05 R")
+      REGEX "warning: [^\n]*: 2 impacts overlap more than 0\\.05 R = 3\\.000E-08 m \\(the largest about 6\\.[0-9]+E-08 m, at 5\\.0+E\\+001 m/s\\): Hertz theory holds only for h << R\n$")
+guard(NAME large_overlap_warned_run CASE paper_fast MODE run V0 50 RC 0
+      REGEX "warning: [^\n]*: the largest overlap of an impact at 5\\.0+E\\+001 m/s is about 6\\.[0-9]+E-08 m > 0\\.05 R = 3\\.000E-08 m: Hertz theory holds only for h << R\n$")
+# More than 1e7 steps: a sweep's summary, the same words in both (checked, not run: 2e7 steps each).
+guard(NAME many_steps_summarised CASE many_steps MODE check RC 0
+      REGEX "warning: [^\n]*: 3 impacts take more than 1e7 steps \\(the most about 2\\.000E\\+07, at 1\\.0+E\\+000 m/s\\): the sweep will be slow\n$")
 # A numerical failure is never a COR (docs/model.md section 4.3): exit status 3, rows marked.
 guard(NAME failed_rows_marked CASE no_tail MODE sweep RC 3
       REGEX "warning: .*: 9 of 40 impacts failed \\(outcome failed, no COR\\); the first: numerical failure")
@@ -68,3 +74,9 @@ guard(NAME failed_run_exit_3 CASE no_tail MODE run V0 0.011660562120594511 RC 3
       REGEX "error: .*: numerical failure of the impact at v0 = .* E_out = .* exceeds E_in")
 guard(NAME failed_thresholds_refused CASE no_tail MODE thresholds RC 3
       REGEX "error: .*: numerical failure of the impact at v0")
+# V0 / --v0 in the forms of a case file's number: read alike, the same numbers (the texts that
+# are not numbers: tests/cli cli.v0_text.*, tests/fortran fortran.bad_cli.v0_text.*).
+foreach(v0 "+1" "1E0" "0.5e+1" "4")
+  string(MAKE_C_IDENTIFIER "${v0}" id)
+  guard(NAME v0_text_${id} CASE empty MODE run V0 ${v0} RC 0)
+endforeach()
