@@ -15,6 +15,7 @@ add_executable(microimpact_f90
   io/messages.f90
   io/case_input.f90
   io/report_io.f90
+  io/file_identity.f90
   io/output_files.f90
   app/cli_support.f90
   app/microimpact_f90.f90)

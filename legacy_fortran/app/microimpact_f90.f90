@@ -24,6 +24,7 @@ program microimpact_f90
   use report_io, only: write_header, write_impact_table, write_thresholds, &
                        write_trace_columns, trace_to_file, trace_out
   use output_files, only: output_t, open_output, close_output, delete_file
+  use file_identity, only: same_file, own_descriptor
   implicit none
 
   character(len=:), allocatable :: mode, deck, out_path, trace_path, v0_text
@@ -79,7 +80,26 @@ contains
     case default
       call fail('unknown mode "'//mode//'" (expected sweep, thresholds, run or check)')
     end select
+    call check_distinct_files()
   end subroutine parse_arguments
+
+  ! No output replaces the deck or the other output (the C++ twin: check_distinct_files),
+  ! decided by the file system; a descriptor of this process is written in place and
+  ! replaces nothing.
+  subroutine check_distinct_files()
+    call refuse_output_on_deck('OUT', out_path)
+    call refuse_output_on_deck('TRACE', trace_path)
+    if (len(trace_path) == 0 .or. own_descriptor(out_path) >= 0 .or. own_descriptor(trace_path) >= 0) return
+    if (same_file(out_path, trace_path)) &
+      call fail('OUT '//out_path//' and TRACE '//trace_path//' are the same file: give one of them another name')
+  end subroutine check_distinct_files
+
+  subroutine refuse_output_on_deck(name, path)
+    character(len=*), intent(in) :: name, path
+    if (len(path) == 0 .or. own_descriptor(path) >= 0) return
+    if (same_file(path, deck)) &
+      call fail(name//' '//path//' is the deck '//deck//': an output never replaces an input')
+  end subroutine refuse_output_on_deck
 
   ! The derived constants, or a message naming the deck.
   subroutine derive_checked()
@@ -201,7 +221,7 @@ contains
 
   subroutine usage()
     integer :: i
-    character(len=*), parameter :: lines(22) = [character(len=86) :: &
+    character(len=*), parameter :: lines(23) = [character(len=86) :: &
       'usage: microimpact_f90 sweep      DECK OUT', &
       '       microimpact_f90 thresholds DECK OUT', &
       '       microimpact_f90 run        DECK V0 OUT [TRACE]', &
@@ -212,8 +232,8 @@ contains
       'take their defaults); `microimpact deck CASE --out DECK` turns a case file into one', &
       '(the build does it for cases/*.toml: build/decks/*.nml).', &
       '', &
-      '  sweep       one impact per velocity of the grid: v_min..v_max (n_points, grid = "log"', &
-      '              or "linear"), or the list velocities', &
+      '  sweep       one impact per velocity of the grid: v_min..v_max (n_points,', &
+      '              grid = "log" or "linear"), or the list velocities', &
       '  thresholds  critical sticking velocities and the yield velocity of that curve', &
       '  run         one impact at V0 m/s (V0 = - takes v0 from the deck); TRACE, if given,', &
       '              receives every step: step t h v F F_d branch; V0 is a number as in a', &
@@ -221,7 +241,8 @@ contains
       '  check       read and validate DECK, derive the constants, make the pre-run checks of', &
       '              a sweep and of an impact at v0 (if set); print valid. No simulation', &
       '', &
-      'Output: formatted text, every real in ES25.17E3, null for a missing value.', &
+      'Output: formatted text, every real in ES25.17E3, null for a missing value. OUT and', &
+      'TRACE never replace DECK or each other (refused); /dev/stdout is written in place.', &
       'Exit status: 0 success, 2 bad input or unwritable output (one line on stderr),', &
       '3 a numerical failure (docs/model.md section 4.3), 1 an internal error.']
     do i = 1, size(lines)

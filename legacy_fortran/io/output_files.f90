@@ -12,6 +12,7 @@
 module output_files
   use, intrinsic :: iso_c_binding, only: c_char, c_int, c_size_t, c_intptr_t, c_ptr, &
                                          c_null_char, c_f_pointer
+  use file_identity, only: own_descriptor
   implicit none
   private
   public :: output_t, open_output, put_line, close_output, delete_file, write_standard
@@ -56,6 +57,11 @@ module output_files
       integer(c_int), value :: fd
       integer(c_int) :: rc
     end function c_close
+    function c_dup(fd) bind(c, name='dup') result(copy)
+      import :: c_int
+      integer(c_int), value :: fd
+      integer(c_int) :: copy
+    end function c_dup
     function c_unlink(path) bind(c, name='unlink') result(rc)
       import :: c_char, c_int
       character(kind=c_char), intent(in) :: path(*)
@@ -75,8 +81,9 @@ module output_files
 
 contains
 
-  ! Open PATH for writing (created, or truncated, mode 0666 less the umask); OK false and MSG
-  ! set when it cannot be.
+  ! Open PATH for writing (created, or truncated, mode 0666 less the umask; a descriptor of
+  ! this process, /dev/stdout or /proc/self/fd/N, is written through as it is: a shell's `>>`
+  ! keeps appending); OK false and MSG set when it cannot be.
   subroutine open_output(path, out, ok, msg)
     character(len=*), intent(in) :: path
     type(output_t), intent(inout) :: out
@@ -86,7 +93,11 @@ contains
     if (.not. allocated(out%buffer)) allocate(character(len=BUFFER_SIZE) :: out%buffer)
     out%n = 0
     out%err = 0
-    out%fd = c_creat(path//c_null_char, int(o'666', c_int))
+    if (own_descriptor(path) >= 0) then
+      out%fd = c_dup(int(own_descriptor(path), c_int))
+    else
+      out%fd = c_creat(path//c_null_char, int(o'666', c_int))
+    end if
     ok = (out%fd >= 0)
     msg = ''
     if (.not. ok) msg = path//': cannot write: '//error_text(errno())
@@ -182,10 +193,10 @@ contains
   end subroutine write_standard
 
   ! Standard Fortran cannot tell a device from a file; never delete one (as root, deleting
-  ! /dev/full would remove the device node).
+  ! /dev/full would remove the device node), nor what a descriptor of this process names.
   logical function is_device(path)
     character(len=*), intent(in) :: path
-    is_device = (index(path, '/dev/') == 1)
+    is_device = (index(path, '/dev/') == 1 .or. own_descriptor(path) >= 0)
   end function is_device
 
   subroutine delete_file(path)

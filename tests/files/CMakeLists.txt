@@ -131,6 +131,10 @@ if(MICROIMPACT_WITH_FORTRAN)
              COMMAND ${CMAKE_COMMAND} "-DCMD=sh;-c;exec \"$0\" \"$@\" > /dev/full;${F90};${args}" -DEXPECT_RC=2
                      "-DEXPECT_REGEX=${stdout_full}" -P ${EXPECT_FAILURE})
   endforeach()
+  # OUT or TRACE on the deck or on each other refused however named; descriptors appended to.
+  add_test(NAME files.fortran_outputs
+           COMMAND sh ${HERE}/fortran_outputs.sh ${F90} ${MICROIMPACT_DECKS_DIR}/cor_pf500_d035.nml
+                   ${MICROIMPACT_DECKS_DIR}/traj_pf500_d035_v1.nml ${OUT}/fortran_outputs)
   add_test(NAME files.fortran_warning_stderr_dev_full
            COMMAND sh -c "exec \"$0\" check \"$1\" 2> /dev/full" ${F90} ${MICROIMPACT_DECKS_DIR}/cor_pf500_d035.nml)
   set_tests_properties(files.fortran_warning_stderr_dev_full PROPERTIES PASS_REGULAR_EXPRESSION "^valid\n$")
