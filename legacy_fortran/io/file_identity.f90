@@ -13,8 +13,8 @@ module file_identity
   ! The head of struct stat on 64-bit Linux (x86_64 and aarch64 alike: st_dev, then st_ino);
   ! the rest is room for the remainder of the structure (144 bytes on x86_64, 128 on aarch64).
   type, bind(c) :: stat_head_t
-    integer(c_long) :: dev = 0, ino = 0
-    integer(c_long) :: rest(32) = 0
+    integer(c_long) :: dev, ino
+    integer(c_long) :: rest(32)
   end type stat_head_t
 
   integer, parameter :: PATH_MAX = 4096
