@@ -56,6 +56,9 @@ void prepare_impact(const LoadedCase& lc, double v0, std::string_view key) {
 
 void use_velocity_list(LoadedCase& lc, const std::string& path) {
     VelocityList list = read_velocity_list(path);
+    if (list.duplicates > 0)
+        note(path, fmt::format("{} duplicate velocit{} dropped (a sweep computes each velocity once)", list.duplicates,
+                               list.duplicates == 1 ? "y" : "ies"));
     // The guard at the largest velocity, the last (docs/model.md section 1.4).
     try {
         check_velocity(lc.mat, list.velocities.back(), "v0");

@@ -199,7 +199,9 @@ int fit_command(const FitCommandOptions& o) {
                              {{"the case file " + o.case_path, o.case_path},
                               {"the --data file " + o.data_path, o.data_path}});
     const LoadedCase lc = load_case(o.case_path);
-    const CorData data = read_cor_data(o.data_path);
+    const CorDataFile file = read_cor_data(o.data_path);
+    const CorData& data = file.data;
+    for (const std::string& text : file.notes) warn(o.data_path, text);
     std::optional<StagedDirectory> set;
     if (!o.out_dir.empty()) set.emplace(o.out_dir, fit_set);
     ProgressDisplay progress;

@@ -24,11 +24,13 @@
 namespace microimpact::python {
 namespace {
 
-// The data: a file (read as the command line reads it) or the columns given (validated by
-// the core's rules; `data: COLUMN[i]: ...` names the point, 0-based).
-CorData fit_data(const std::string& path, const std::optional<std::vector<std::vector<double>>>& columns) {
+// The data: a file (read as the command line reads it, its notes the command line's warnings)
+// or the columns given (validated by the core's rules; `data: COLUMN[i]: ...` names the point,
+// 0-based).
+CorDataFile fit_data(const std::string& path, const std::optional<std::vector<std::vector<double>>>& columns) {
     if (!columns) return read_cor_data(path);
-    CorData d{(*columns)[0], (*columns)[1], (*columns)[2]};
+    CorDataFile file{{(*columns)[0], (*columns)[1], (*columns)[2]}, {}};
+    const CorData& d = file.data;
     if (d.cor.size() != d.v0.size())
         value_error(fmt::format("data: v0 and cor differ in length ({} and {})", d.v0.size(), d.cor.size()));
     try {
@@ -37,7 +39,7 @@ CorData fit_data(const std::string& path, const std::optional<std::vector<std::v
         value_error(e.key.empty() ? fmt::format("data: {}", e.what())
                                   : fmt::format("data: {}[{}]: {}", e.key, e.point, e.what()));
     }
-    return d;
+    return file;
 }
 
 // The free keys with their bounds (the given ones, else the defaults), as cmd_fit.cpp's
@@ -101,7 +103,8 @@ std::pair<std::string, std::vector<std::string>> fit(
     const std::vector<std::string>& free, const std::map<std::string, std::pair<double, double>>& bounds,
     const std::string& integrator, int starts, long long seed, long long jobs, int max_iterations,
     const py::object& progress) {
-    const CorData data = fit_data(data_path, columns);
+    const CorDataFile file = fit_data(data_path, columns);
+    const CorData& data = file.data;
     FitOptions f = fit_options(integrator, starts, seed, jobs, max_iterations);
     const std::string data_name = columns ? "data" : data_path;
     const std::vector<FreeKey> keys = checked_keys(pc, data, data_name, free, bounds);
@@ -123,7 +126,9 @@ std::pair<std::string, std::vector<std::string>> fit(
         0, progress);
     f.progress = nullptr;
     const Provenance provenance{"fit", pc.source, pc.c, to_string(f.integrator)};
-    return {fit_json(r, *th, {data_path, f}, provenance), fit_warnings(r)};
+    std::vector<std::string> warnings = file.notes;
+    for (std::string& w : fit_warnings(r)) warnings.push_back(std::move(w));
+    return {fit_json(r, *th, {data_path, f}, provenance), warnings};
 }
 
 }  // namespace

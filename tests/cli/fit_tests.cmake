@@ -6,8 +6,13 @@ set(FIT ${DATA}/fit)
 set(fit_start ${FIT}/start.toml)
 # Bad data files: name | the message after "microimpact: error: .../NAME.csv"
 set(fit_bad_data
-  "missing_cor|:1: cor: missing column \\(the header needs cor or cor\\[-\\]. found \"v0,sigma\"\\)$"
-  "missing_v0|:1: v0: missing column \\(the header needs v0 or v0\\[m/s\\]"
+  "missing_cor|:1: cor: missing column \\(the header needs one of cor, e, e_n, restitution, in any case, with an optional unit. found \"v0,sigma\"\\)$"
+  "missing_v0|:1: v0: missing column \\(the header needs one of v0, v_0, v, v_i, v_in, velocity, in any case"
+  "unit_mm|:1: v0: \"v0 \\[mm/s\\]\": unit mm/s, but v0 is read in m/s \\(convert the column\\)$"
+  "cor_percent|:1: cor: \"cor \\[%\\]\": unit %, but cor is read as a fraction \\(\\[-\\], \\[1\\] or no unit\\) \\(convert the column\\)$"
+  "ambiguous|:1: v0: two columns: \"v\" \\(column 1\\) and \"v_i\" \\(column 2\\)$"
+  "tab_row|:3: the row is not comma-separated as the header \\(line 1\\) is: \"1\t0\\.3\"$"
+  "decimal_comma|:3: the row is not tab-separated as the header \\(line 1\\) is: \"1\t0,3\"$"
   "not_number|:2: cor: not a number: \"abc\"$"
   "v0_zero|:4: v0: must be a finite number > 0 \\(got 0\\)$"
   "cor_above_two|:2: cor: must be <= 2 \\(got 2\\.5\\): a particle leaving with more than 4 times the energy it came with is no measurement of a COR$"
@@ -20,7 +25,7 @@ set(fit_bad_data
   "empty|: no header and no data \\(empty, or comments only\\)$"
   "comments_only|: no header and no data \\(empty, or comments only\\)$"
   "header_only|: no data rows after the header$"
-  "duplicate_column|:1: v0: column given twice$"
+  "duplicate_column|:1: v0: two columns: \"v0\" \\(column 1\\) and \"v0\\[m/s\\]\" \\(column 3\\)$"
   "short_row|:2: v0: missing field \\(the row has 1 fields\\)$"
   "two_points|: 2 data points for 2 free keys: at least 3 are needed$"
   "v0_too_fast|: v0: an impact at 1\\.0000000000000000E\\+006 m/s would overlap by about .* > R/2"
@@ -115,6 +120,15 @@ add_test(NAME cli.fit_not_converged
          COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};fit;${fit_start};--data;${FIT}/good.csv;--free;yield_strength,damping;--starts;1;--max-iterations;1;--json"
                  -DEXPECT_RC=4 "-DEXPECT_REGEX=\"yield_strength\": {\"value\": [0-9.e+]+.*\"converged\": false,\n  \"stop_reason\": \"iteration_limit\""
                  -P ${EXPECT_OUTPUT})
+# Data as they come (the shape of issue 20's file): headers v,e, tab-separated, repeated
+# velocities, COR values above 1 taken as data with one warning.
+add_test(NAME cli.fit_data.as_measured
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};fit;${fit_start};--data;${FIT}/measured_v_e.tsv;--free;damping"
+                 "-DABOUT=above 1"
+                 "-DEXPECT_REGEX=^microimpact: warning: [^ ]*measured_v_e.tsv: 3 COR values above 1 \\(measurement scatter\\), the largest 1\\.03 at v0 = 1\\.34 m/s$"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/one_warning.cmake)
+cli_output(NAME fit_data.as_measured_json REGEX "\n  \"n\": 10,\n"
+           COMMAND fit ${fit_start} --data ${FIT}/measured_v_e.tsv --free damping --json)
 add_test(NAME cli.fit_reads_its_own_sweep
          COMMAND ${CMAKE_COMMAND} -DMI=${MI} -DCASE=${FIT}/cor_above_one.toml -DDIR=${OUT}/fit_sweep
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/fit_reads_sweep.cmake)

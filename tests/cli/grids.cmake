@@ -25,7 +25,17 @@ cli_output(NAME v0_list FILE ${OUT}/v0_list.csv
            COMMAND sweep ${DATA}/tiny.toml --v0-list ${L}/good.txt --out ${OUT}/v0_list.csv)
 cli_output(NAME v0_list_thresholds REGEX "\"v0_list\": \"[^\"]*good.txt\",\n"
            COMMAND thresholds ${DATA}/small.toml --v0-list ${L}/good.txt --json)
+# A data file: its v0 column (V0 [m/s]) in any order, sorted, each velocity once, with a note.
+cli_output(NAME v0_list_data FILE ${OUT}/v0_list_data.csv
+           FILE_REGEX "\nv0\\[m/s\\],[^\n]+\n5\\.${digits}e-02,[^\n]+\n1\\.${digits}e-01,[^\n]+\n5\\.0+e-01,[^\n]+\n2\\.0+e\\+00,[^\n]+\n$"
+           COMMAND sweep ${DATA}/tiny.toml --v0-list ${L}/data.tsv --out ${OUT}/v0_list_data.csv)
+add_test(NAME cli.v0_list_data_note
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};thresholds;${DATA}/tiny.toml;--v0-list;${L}/data.tsv"
+                 "-DABOUT=duplicate" "-DEXPECT_REGEX=^microimpact: note: [^ ]*data.tsv: 2 duplicate velocities dropped"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/one_warning.cmake)
 set(v0_list_refused
+  "data_mm|data_mm.csv:1: v0: \"v \\[mm/s\\]\": unit mm/s, but v0 is read in m/s \\(convert the column\\)$"
+  "data_one|data_one.csv: must hold at least 2 velocities \\(got 1\\)$"
   "descending|descending.txt:3: v0: must be greater than the velocity before it \\(got 2\\.0000000000000001E-001 <= 5\\.0000000000000000E-001\\)$"
   "one|one.txt: must hold at least 2 velocities \\(got 1\\)$"
   "word|word.txt:2:1: v0: `fast` is not a value \\(numbers are written as "
@@ -37,8 +47,12 @@ foreach(entry IN LISTS v0_list_refused)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
   list(GET parts 1 regex)
+  file(GLOB list_file ${L}/${name}.*)
+  if(NOT list_file)
+    set(list_file ${L}/${name}.txt)  # no_such_list
+  endif()
   cli_failure(NAME v0_list_${name} REGEX ".*/${regex}" NO_FILE ${OUT}/v0_list_${name}.csv
-              COMMAND sweep ${DATA}/tiny.toml --v0-list ${L}/${name}.txt --out ${OUT}/v0_list_${name}.csv)
+              COMMAND sweep ${DATA}/tiny.toml --v0-list ${list_file} --out ${OUT}/v0_list_${name}.csv)
 endforeach()
 cli_failure(NAME v0_list_thresholds_refused REGEX ".*/descending.txt:3: v0: must be greater than"
             COMMAND thresholds ${DATA}/tiny.toml --v0-list ${L}/descending.txt)

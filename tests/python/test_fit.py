@@ -100,3 +100,14 @@ def test_ctrl_c_during_a_fit_is_a_keyboard_interrupt():
                           capture_output=True, text=True, timeout=800)
     assert done.returncode == 0, done.stderr
     assert done.stdout.splitlines() == ["interrupted", "then True"]
+
+
+def test_data_as_measured_warn_of_cor_above_one():
+    """A file as issue 20's (headers v,e, tab-separated, COR values above 1): read, and the
+    reader's note is a warning, as on the command line's stderr."""
+    data = SOURCE / "tests" / "cli" / "data" / "fit" / "measured_v_e.tsv"
+    case = microimpact.Case.from_file(SOURCE / "tests" / "cli" / "data" / "fit" / "start.toml")
+    with pytest.warns(microimpact.MicroimpactWarning,
+                      match=r"3 COR values above 1 \(measurement scatter\), the largest 1\.03 at v0 = 1\.34 m/s"):
+        report = case.fit(str(data), ["damping"], jobs=2)
+    assert report["n"] == 10
