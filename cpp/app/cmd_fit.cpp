@@ -243,11 +243,14 @@ constexpr std::string_view fit_details =
     "squares: GSL's trust-region solver (Levenberg-Marquardt) from several starts, the keys\n"
     "bounded (log scale for keys that span decades), a stick (COR 0) met by the model counted\n"
     "as a constraint met (docs/model.md section 12).\n"
-    "Data (--data): CSV with the columns v0 (or v0[m/s]) and cor (or cor[-]), optionally sigma\n"
-    "(or sigma[-], one standard deviation of the COR per point); other columns are ignored, `#`\n"
-    "lines are comments; v0 >= 1e-100 [m/s] as a case's v0, cor in [0, 2] (0 = stuck; above 1 is\n"
-    "measurement scatter, a residual like any other), sigma >= 1e-100; repeated v0 are\n"
-    "allowed. Without sigma the points weigh alike and the scatter is estimated from the\n"
+    "Data (--data): a table with the columns v0 (or v_0, v, v_i, v_in, velocity) and cor (or e,\n"
+    "e_n, restitution), optionally sigma (or err, error, sd: one standard deviation of the COR per\n"
+    "point), names in any case, each with an optional unit, `v0 [m/s]`, `V0 (m/s)`, `cor [-]` (a\n"
+    "unit that is not the column's is refused); comma-, tab- or blank-separated as the header is;\n"
+    "other columns are ignored, `#` lines are comments; v0 >= 1e-100 [m/s] as a case's v0, cor in\n"
+    "[0, 2] (0 = stuck; above 1 is measurement scatter, a residual like any other, said in one\n"
+    "warning), sigma >= 1e-100; repeated v0 are repeated measurements (docs/formats.md).\n"
+    "Without sigma the points weigh alike and the scatter is estimated from the\n"
     "residuals (chi2_reduced = residual variance; Student's t intervals).\n"
     "Free keys (--free): real material keys, e.g. yield_strength [Pa], damping [-],\n"
     "adhesion_force [N], radius [m], hamaker [J]. Default bounds: a factor 10 either side of\n"
@@ -277,7 +280,7 @@ Command add_fit_command(CLI::App& parent) {
     cmd->add_option("CASE", o->case_path, "case file: the fixed keys and the starting values")
         ->required()
         ->type_name("FILE");
-    cmd->add_option("--data", o->data_path, "measured COR data (CSV)")->required()->type_name("FILE");
+    cmd->add_option("--data", o->data_path, "measured COR data (CSV, TSV or blank-separated)")->required()->type_name("FILE");
     cmd->add_option("--free", o->free, "the keys to fit, comma-separated")
         ->required()
         ->delimiter(',')

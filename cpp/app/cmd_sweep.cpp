@@ -103,7 +103,8 @@ Command add_sweep_command(CLI::App& parent) {
         "n_points velocities from v_min to v_max, both ends included, log-spaced (grid = \"log\", the\n"
         "default) or evenly spaced (grid = \"linear\"); or the list velocities = [v1, v2, ...]; or,\n"
         "with --v0-list FILE, the velocities of FILE, one per line in m/s (# comments allowed),\n"
-        "ascending, which replace the case's grid.\n"
+        "ascending, or the v0 column of a COR data file (a header naming it: v0 [m/s], V, v_i, ...;\n"
+        "any order, sorted, repeats dropped with a note), which replace the case's grid.\n"
         "Output: CSV (docs/formats.md), comment lines with the case and its derived constants\n"
         "(E_star[Pa], k_H[N/m^1.5], ...), then the header v0[m/s],cor[-],outcome,yielded,h_U[m],...,\n"
         "W_adhesion[J] and one row per velocity; an empty field is null. --json: one JSON document\n"
@@ -124,7 +125,7 @@ Command add_sweep_command(CLI::App& parent) {
     cmd->add_option("--out", o->out_path, "write the CSV (or JSON) to FILE, whole or not at all (default: stdout)")
         ->type_name("FILE");
     cmd->add_flag("--json", o->json, "one JSON document instead of the CSV");
-    cmd->add_option("--v0-list", o->v0_list, "the velocities of FILE [m/s], one per line, instead of the case's grid")
+    cmd->add_option("--v0-list", o->v0_list, "the velocities of FILE [m/s], one per line or a data file's v0 column, instead of the case's grid")
         ->type_name("FILE");
     cmd->add_option("--plot", o->plot, "draw the COR curve into FILE.png or FILE.svg (gnuplot)")->type_name("FILE");
     cmd->add_option("--jobs", o->jobs, "worker threads, 0 = all cores")->type_name("N")->capture_default_str();

@@ -116,8 +116,9 @@ Command add_thresholds_command(CLI::App& parent) {
         "any velocity; no v_Y: it never yields on the grid. A sticking velocity that coincides with the\n"
         "yield (the pull-off jump of the \"tomas\" law) is reported at v_Y and flagged.\n"
         "The grid is the case's (log, linear or the list velocities, docs/model.md section 6.1) or,\n"
-        "with --v0-list FILE, the velocities of FILE [m/s], one per line, ascending; any ascending\n"
-        "grid will do: thresholds are bracketed by neighbouring points.\n"
+        "with --v0-list FILE, the velocities of FILE [m/s], one per line, ascending, or the v0 column\n"
+        "of a COR data file (a header naming it: v0 [m/s], V, v_i, ...; any order, sorted, repeats\n"
+        "dropped with a note); any grid will do: thresholds are bracketed by neighbouring points.\n"
         "Output: a readable table on stdout; --json: one JSON object {sticking_velocities, yield_velocity,\n"
         "sticking, warnings (every impact's: an overlap above 0.05 R, more than 1e7 steps; stderr\n"
         "gets their summary), provenance}; --out FILE: the CSV table\n"
@@ -128,7 +129,7 @@ Command add_thresholds_command(CLI::App& parent) {
     cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
     cmd->add_flag("--json", o->json, "JSON instead of the table");
     cmd->add_option("--out", o->out_path, "write to FILE (CSV, or JSON with --json)")->type_name("FILE");
-    cmd->add_option("--v0-list", o->v0_list, "the velocities of FILE [m/s], one per line, instead of the case's grid")
+    cmd->add_option("--v0-list", o->v0_list, "the velocities of FILE [m/s], one per line or a data file's v0 column, instead of the case's grid")
         ->type_name("FILE");
     cmd->add_option("--plot", o->plot, "draw the COR curve and its thresholds into FILE.png or FILE.svg (gnuplot)")
         ->type_name("FILE");
