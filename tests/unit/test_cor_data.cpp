@@ -97,7 +97,8 @@ BOOST_AUTO_TEST_CASE(comma_tab_and_blank_separators) {
           "v0   e\n0.5 0.25\n  2\t\t0.5  \n",                 // runs of blanks (spaces and tabs)
           "v0 [m/s]  cor (-)\n0.5 0.25\n2 0.5\n",            // blanks, a unit after a blank
           "v0 (m s^-1) cor\n0.5 0.25\n2 0.5\n",              // blanks, a unit with a blank in it
-          "# comment\r\n\r\nv0,cor\r\n# more\r\n0.5,0.25\r\n\r\n2,0.5\r\n"}) {  // comments, CRLF
+          "# comment\r\n\r\nv0,cor\r\n# more\r\n0.5,0.25\r\n\r\n2,0.5\r\n",  // comments, CRLF
+          "\xEF\xBB\xBF\"V0 [m/s]\",\"COR\"\r\n0.5,0.25\r\n2,0.5\r\n"}) {     // a spreadsheet's UTF-8 export
         const CorData d = read(text);
         BOOST_TEST(d.v0 == v0, text);
         BOOST_TEST(d.cor == cor, text);

@@ -30,6 +30,7 @@ struct Line {
 };
 
 std::vector<Line> content_lines(std::string_view text) {
+    if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // the byte order mark of a spreadsheet's UTF-8
     std::vector<Line> lines;
     std::size_t number = 0;
     while (!text.empty()) {
@@ -136,13 +137,15 @@ std::vector<std::string> header_names(std::string_view header, Separator s) {
     return names;
 }
 
-// A header name split into its name and its unit in brackets ("v0 [m/s]", "V0(m/s)").
+// A header name split into its name and its unit in brackets ("v0 [m/s]", "V0(m/s)"); a
+// spreadsheet may quote it ("\"v0 [m/s]\"").
 struct NameUnit {
     std::string name;
     std::optional<std::string_view> unit;
 };
 
 NameUnit name_and_unit(std::string_view field) {
+    if (field.size() >= 2 && field.front() == '"' && field.back() == '"') field = field.substr(1, field.size() - 2);
     const std::size_t open = field.find_first_of("[(");
     if (open == std::string_view::npos || field.back() != (field[open] == '[' ? ']' : ')'))
         return {lowercase(field), std::nullopt};
