@@ -12,8 +12,8 @@
 
 #include "case_value_syntax.hpp"
 #include "microimpact/core/sweep.hpp"
-#include "microimpact/io/cor_data.hpp"
 #include "microimpact/io/case_file.hpp"
+#include "microimpact/io/cor_data.hpp"
 #include "microimpact/io/messages.hpp"
 #include "microimpact/io/number_text.hpp"
 
