@@ -15,7 +15,6 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
-#include <spawn.h>
 #include <sys/statvfs.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -23,10 +22,8 @@
 #include "gnuplot_text.hpp"
 #include "microimpact/core/parallel.hpp"
 #include "microimpact/io/atomic_file.hpp"
-#include "microimpact/io/signal_cleanup.hpp"
 #include "microimpact/io/staged_directory.hpp"
-
-extern char** environ;
+#include "subprocess.hpp"
 
 namespace microimpact {
 
@@ -47,23 +44,6 @@ fs::path find_gnuplot() {
 }
 
 namespace {
-
-// Waits for the child to end and reaps it. The child stays registered for the signal
-// handler (which kills it) until it has ended; it is forgotten before it is reaped, so that
-// its process id cannot be taken by another process while it is registered.
-int wait_for(pid_t pid, const std::string& figure_name) {
-    SignalCleanup registered = SignalCleanup::child(pid);
-    siginfo_t info{};
-    while (::waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) < 0)
-        if (errno != EINTR)
-            throw std::runtime_error(fmt::format("{}: waiting for gnuplot: {}", figure_name, std::strerror(errno)));
-    registered.release();
-    int status = 0;
-    while (::waitpid(pid, &status, 0) < 0)
-        if (errno != EINTR)
-            throw std::runtime_error(fmt::format("{}: waiting for gnuplot: {}", figure_name, std::strerror(errno)));
-    return status;
-}
 
 // gnuplot's warnings (it draws anyway), for the user to see.
 std::vector<std::string> gnuplot_warnings(const fs::path& log) {
@@ -99,24 +79,14 @@ std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const GnuplotFigur
     const fs::path log = tmp.path() / "gnuplot.log";
     const std::string assignments = fmt::format("outdir = {}; datadir = {}", gnuplot_text::single_quote(tmp.path().string()),
                                                 gnuplot_text::single_quote(figures_dir.string()));
-    std::string arg0 = gnuplot.string(), arg1 = "-e", arg2 = assignments, arg3 = script.string();
-    char* argv[] = {arg0.data(), arg1.data(), arg2.data(), arg3.data(), nullptr};
-
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    pid_t pid = 0;
-    const int rc = ::posix_spawn(&pid, gnuplot.c_str(), &actions, nullptr, argv, environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (rc != 0)
-        throw std::runtime_error(fmt::format("{}: cannot run gnuplot ({}): {}: install gnuplot (Debian: gnuplot-nox) or {}",
-                                             figure_name, gnuplot.string(), std::strerror(rc), figure.way_out));
-    const int status = wait_for(pid, figure_name);
+    int status = 0;
+    try {
+        status = run_program({gnuplot.string(), "-e", assignments, script.string()}, figure_name, "/dev/null", log);
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error(fmt::format("{}: install gnuplot (Debian: gnuplot-nox) or {}", e.what(), figure.way_out));
+    }
     if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        const std::string what = WIFEXITED(status) ? fmt::format("exit status {}", WEXITSTATUS(status))
-                                                   : fmt::format("signal {}", WTERMSIG(status));
+        const std::string what = failure_text(status);
         throw std::runtime_error(fmt::format("{}: gnuplot failed on {} ({}): {}; {}", figure_name, script.string(),
                                              what, gnuplot_error_line(log), figure.way_out));
     }
