@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "fidelity_report.hpp"
 #include "figure_scripts.hpp"
 #include "gnuplot.hpp"
 #include "microimpact/core/impact_checks.hpp"
@@ -180,8 +181,9 @@ void reproduce(const ReproduceOptions& options) {
 
     const bool one_at_a_time = resolve_jobs(options.jobs, cor_files.size()) == 1;
     ProgressDisplay progress(options.progress, one_at_a_time);
-    // DIR's new set, made complete beside it before it takes DIR's place.
-    StagedDirectory set(out_dir, {"curves", "trajectories", "figures", "thresholds.csv", "thresholds.md"});
+    // DIR's new set, made complete beside it before it takes DIR's place. A report is always a
+    // member: an old one is not carried into a set it was not made from.
+    StagedDirectory set(out_dir, {"curves", "trajectories", "figures", "thresholds.csv", "thresholds.md", "report"});
     const fs::path staged = set.path();
     const Run run{options, cases_dir, staged / "curves", staged / "trajectories", staged / "figures",
                   cor_files.size() + traj_files.size(), progress};
@@ -194,6 +196,10 @@ void reproduce(const ReproduceOptions& options) {
         write_summaries(curves, staged);
         const std::vector<std::string> drawn = write_paper_figures(curves, trajectories, cases_dir, run.figures_dir);
         if (options.figures) draw_figures(gnuplot, run.figures_dir, drawn, options.jobs, options.progress);
+        if (options.report) {
+            write_fidelity_report({curves, trajectories, staged, options.fortran, options.figures, options.jobs});
+            if (options.progress) std::cerr << "report: the Fortran reference run and compared\n";
+        }
     });
     set.publish();
 }

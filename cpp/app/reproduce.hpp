@@ -4,6 +4,8 @@
 //   OUT/thresholds.csv, OUT/thresholds.md            per curve: v_c, v_Y, COR at 1/10/50 m/s
 //   OUT/figures/<fig>.csv (+ .marks.csv), <fig>.gp   the numbers of each figure and its script
 //   OUT/figures/<fig>.png, <fig>.svg                 drawn by gnuplot unless figures = false
+//   OUT/report/index.html                            the fidelity report when report = true
+//                                                    (fidelity_report.hpp)
 #pragma once
 
 #include <filesystem>
@@ -16,6 +18,8 @@ struct ReproduceOptions {
     unsigned jobs = 0;                  // 0 = all cores
     bool figures = true;                // run gnuplot (PNG and SVG); the figures' CSVs and
                                         // scripts are written either way
+    bool report = false;                // OUT/report: the Fortran run on the same decks, compared
+    std::filesystem::path fortran;      // the Fortran program of the report; empty = beside this one
     bool progress = true;               // progress on stderr: a live line on a terminal,
                                         // one line per curve otherwise
 };
