@@ -29,7 +29,7 @@ function(literal_regex text out)
   set(${out} "${regex}" PARENT_SCOPE)
 endfunction()
 
-foreach(dir fortran compare unit cli xval validity figures install structure guards files toolchain python)
+foreach(dir fortran compare unit cli xval validity figures install structure guards files toolchain python report)
   if(dir STREQUAL "fortran" AND NOT MICROIMPACT_WITH_FORTRAN)
     continue()
   endif()
