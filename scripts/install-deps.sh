@@ -16,7 +16,7 @@ packages=(cmake make g++ gfortran clang-19 flang-19 pkg-config
           libgsl-dev libboost-test-dev libtomlplusplus-dev libcli11-dev libfmt-dev
           libbenchmark-dev gnuplot-nox fonts-dejavu-core python3
           python3-dev pybind11-dev python3-pybind11 python3-numpy python3-pytest
-          python3-matplotlib python3-pandas
+          python3-matplotlib python3-pandas chromium
           lammps liblammps-dev python3-lammps mpi-default-dev mpi-default-bin dpkg-dev xz-utils)
 missing=()
 for p in "${packages[@]}"; do

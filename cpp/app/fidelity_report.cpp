@@ -77,9 +77,11 @@ Comparison measure(const Job& job, const Tools& tools) {
         argv.insert(argv.end(), job.fortran_args.begin(), job.fortran_args.end());
         const fs::path log = tools.work / (job.fortran_out.filename().string() + ".stderr");
         const int status = run_program(argv, job.case_name, "/dev/null", log);
-        if (!failure_text(status).empty())
-            return not_compared(job, fmt::format("not compared: the Fortran failed ({}): {}", failure_text(status),
-                                                 line_after(read_text(log), "")));
+        if (!failure_text(status).empty()) {
+            const std::string said = line_after(read_text(log), "");
+            return not_compared(job, fmt::format("not compared: the Fortran failed ({}){}", failure_text(status),
+                                                 said.empty() ? "" : ": " + said));
+        }
     }
     return compare_tables(job, tools);
 }

@@ -369,6 +369,9 @@ add_test(NAME cli.reproduce_one_overlap_warning
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/one_warning.cmake)
 cli_failure(NAME reproduce_out_unwritable REGEX "/proc/microimpact-repro: cannot create the directory: "
             COMMAND reproduce --no-figures --out /proc/microimpact-repro)
+# The report measures the figures' curves: it needs them drawn.
+cli_failure(NAME reproduce_report_needs_figures REGEX "reproduce: --no-figures excludes --report"
+            COMMAND reproduce --report --no-figures --out ${CMAKE_CURRENT_BINARY_DIR}/reproduce_report_no_figures)
 # An output directory takes its place as a whole: never the working directory (the test's).
 cli_failure(NAME set_out_working_directory
             REGEX "\\.: cannot create the directory: it holds the working directory, which is not replaced: give a directory of its own$"

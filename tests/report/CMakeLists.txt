@@ -1,7 +1,7 @@
 # The fidelity report of `microimpact reproduce --report` in a real browser (headless Chromium;
 # check_report.py): images load, the console is silent, the screenshot is not blank, every case
 # agrees; one Fortran output with one cell moved by 1 ULP turns that curve red at that cell; a
-# missing Fortran program turns every case red. SKIP (exit 77) without chromium, which
+# missing or failing Fortran program turns every case red. SKIP (exit 77) without chromium, which
 # scripts/install-deps.sh installs.
 set(check ${CMAKE_CURRENT_SOURCE_DIR}/check_report.py)
 set(work ${CMAKE_CURRENT_BINARY_DIR})
@@ -22,6 +22,9 @@ else()
   set_tests_properties(report.browser report.corrupted_fortran PROPERTIES LABELS "report" SKIP_RETURN_CODE 77
                        TIMEOUT 600 PROCESSORS 2)
 endif()
-add_test(NAME report.no_fortran
-         COMMAND ${Python3_EXECUTABLE} ${check} $<TARGET_FILE:microimpact> ${cases} ${work}/no_fortran --no-fortran)
-set_tests_properties(report.no_fortran PROPERTIES LABELS "report" SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2)
+foreach(fortran no_fortran failing_fortran)
+  string(REPLACE "_" "-" flag ${fortran})
+  add_test(NAME report.${fortran}
+           COMMAND ${Python3_EXECUTABLE} ${check} $<TARGET_FILE:microimpact> ${cases} ${work}/${fortran} --${flag})
+  set_tests_properties(report.${fortran} PROPERTIES LABELS "report" SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2)
+endforeach()

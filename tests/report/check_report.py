@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The fidelity report in a real browser (CTest label `report`).
 
-    check_report.py MICROIMPACT CASES WORK [--corrupt CASE ROW COLUMN PERTURB | --no-fortran]
+    check_report.py MICROIMPACT CASES WORK [--corrupt CASE ROW COLUMN PERTURB | --no-fortran | --failing-fortran]
                     [--screenshot FILE]
 
 Runs `microimpact reproduce --report` into WORK/set, opens WORK/set/report/index.html from disk
@@ -10,7 +10,8 @@ is silent, the screenshot is not blank, and the summary lists every case of CASE
 traj_*.toml) as agreeing. With --corrupt the Fortran program is a wrapper that moves one cell
 (ROW, COLUMN) of CASE's COR curve by one ULP (microimpact-perturb PERTURB): then CASE must be red
 in the summary, its COR curve's row must name that cell, and every other case must stay green.
-With --no-fortran the Fortran program does not exist: every case must be red, saying so.
+With --no-fortran the Fortran program does not exist, with --failing-fortran it is /bin/false:
+every case must be red, saying so.
 Exit 77 (CTest's SKIP_RETURN_CODE) when chromium is not installed."""
 import os, re, shutil, struct, subprocess, sys, zlib
 
@@ -109,9 +110,11 @@ def main():
     if corrupt:
         bin_dir = os.path.dirname(microimpact)
         command += ["--fortran", write_corrupting_fortran(work, os.path.join(bin_dir, "microimpact_f90"), corrupt[3], *corrupt[:3])]
-    no_fortran = "--no-fortran" in args
+    no_fortran = {"--no-fortran": (os.path.join(work, "no_such_f90"), "no_such_f90 was not found"),
+                  "--failing-fortran": ("/bin/false", "the Fortran failed (exit status 1)")}
+    no_fortran = next((no_fortran[a] for a in args if a in no_fortran), None)
     if no_fortran:
-        command += ["--fortran", os.path.join(work, "no_such_f90")]
+        command += ["--fortran", no_fortran[0]]
     made = subprocess.run(command, capture_output=True, text=True)
     page = os.path.join(work, "set", "report", "index.html")
     if made.returncode != 0 or made.stdout.strip() != page:
@@ -139,8 +142,8 @@ def main():
         line = re.search(rf'<tr class="differ" data-case="{case}" data-table="COR curve">.*?</tr>', dom)
         if not line or f"row {row}, column {column}" not in line.group(0) or "1 ulp" not in line.group(0):
             fail(f"{case}'s COR curve row does not name row {row}, column {column}, 1 ulp: {line.group(0) if line else None}")
-    if no_fortran and dom.count("no_such_f90 was not found") < len(rows):
-        fail("the page does not say on every case that the Fortran program was not found")
+    if no_fortran and dom.count(no_fortran[1]) < len(rows):
+        fail(f"the page does not say on every case: {no_fortran[1]}")
     print(f"ok: {len(rows)} cases, images {images.group(0)}, screenshot {screenshot}")
 
 main()
