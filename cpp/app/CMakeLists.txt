@@ -37,7 +37,8 @@ add_executable(microimpact
   gnuplot.cpp
   subprocess.cpp
   fidelity_report.cpp
-  report_html.cpp)
+  report_html.cpp
+  report_toolchains.cpp)
 target_link_libraries(microimpact PRIVATE microimpact_io CLI11::CLI11 fmt::fmt
                                           microimpact_numerics microimpact_warnings)
 set_target_properties(microimpact PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
@@ -45,6 +46,7 @@ target_compile_definitions(microimpact PRIVATE
   MICROIMPACT_DEFAULT_CASES_DIR="${MICROIMPACT_CASES_DIR}"
   MICROIMPACT_VERSION="${PROJECT_VERSION}"
   MICROIMPACT_COMMIT="${MICROIMPACT_COMMIT}"
+  MICROIMPACT_TOOLCHAINS_DOC="${PROJECT_SOURCE_DIR}/docs/toolchains.md"
   MICROIMPACT_CXX_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}, ${CMAKE_CXX_COMPILER}"
   MICROIMPACT_CXX_FP_FLAGS="${MICROIMPACT_FP_FLAGS}")
 

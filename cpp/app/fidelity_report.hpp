@@ -47,6 +47,10 @@ struct ReportProvenance {
 void write_report_html(std::ostream& out, const ReportInputs& in, const std::vector<Comparison>& comparisons,
                        const ReportProvenance& provenance);
 
+// The section of the toolchain matrix in docs/toolchains.md, or that it has not been run
+// (report_toolchains.cpp).
+void write_toolchain_matrix(std::ostream& out, const std::filesystem::path& toolchains_md);
+
 // Text as HTML character data or attribute value: & < > " ' escaped.
 std::string html_escape(std::string_view text);
 

@@ -210,6 +210,7 @@ void write_report_html(std::ostream& out, const ReportInputs& in, const Comparis
     for (const FigureSpec& fig : paper_figures()) write_figure(out, fig, in, comparisons);
     write_thresholds(out, in);
     write_trajectories(out, in);
+    write_toolchain_matrix(out, MICROIMPACT_TOOLCHAINS_DOC);
     write_provenance_table(out, p);
     out << "</main>\n</body>\n</html>\n";
 }

@@ -5,7 +5,8 @@
                     [--screenshot FILE]
 
 Runs `microimpact reproduce --report` into WORK/set, opens WORK/set/report/index.html from disk
-in headless Chromium and checks: every image loaded (the page's data-images="N/N"), the console
+in headless Chromium and checks: the toolchain section shows docs/toolchains.md's matrix (the
+docs beside CASES), every image loaded (the page's data-images="N/N"), the console
 is silent, the screenshot is not blank, and the summary lists every case of CASES (cor_*.toml,
 traj_*.toml) as agreeing. With --corrupt the Fortran program is a wrapper that moves one cell
 (ROW, COLUMN) of CASE's COR curve by one ULP (microimpact-perturb PERTURB): then CASE must be red
@@ -76,6 +77,16 @@ def check_screenshot(path):
     if len(colors) < 16 or dark < 100:
         fail(f"{path}: the screenshot looks blank ({len(colors)} colours, {dark} dark samples)")
 
+def check_toolchains(dom, toolchains_md):
+    section = re.search(r'<section id="toolchains">(.*?)</section>', dom, re.S)
+    if not section:
+        fail("the page has no toolchain section")
+    text = open(toolchains_md).read()
+    matrix = text[text.index("<!-- toolchain-matrix: begin"):] if "<!-- toolchain-matrix: begin" in text else ""
+    first_row = re.search(r"^\| -O\S* [^|]*\| (\w[^|]*?) \|", matrix, re.M)
+    if matrix and (not first_row or f"<td>{first_row.group(1)}</td>" not in section.group(1)):
+        fail(f"the toolchain section does not show the matrix of {toolchains_md}")
+
 def expected_cases(cases_dir):
     return sorted(f[:-5] for f in os.listdir(cases_dir) if f.endswith(".toml") and f.startswith(("cor_", "traj_")))
 
@@ -132,6 +143,7 @@ def main():
         fail(f"screenshot: {shot.returncode}, console {console}")
     check_screenshot(screenshot)
 
+    check_toolchains(dom, os.path.join(cases_dir, os.pardir, "docs", "toolchains.md"))
     rows = summary_rows(dom)
     for case in expected_cases(cases_dir):
         want = "differ" if no_fortran or (corrupt and case == corrupt[0]) else "agree"
