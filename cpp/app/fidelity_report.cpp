@@ -138,7 +138,7 @@ std::string machine() {
     return fmt::format("{} ({} {} {})", u.nodename, u.sysname, u.release, u.machine);
 }
 
-ReportProvenance provenance_of(const Tools& tools, const std::vector<Comparison>& comparisons) {
+ReportProvenance provenance_of(const Tools& tools) {
     ReportProvenance p{MICROIMPACT_VERSION, MICROIMPACT_COMMIT, MICROIMPACT_CXX_COMPILER, MICROIMPACT_CXX_FP_FLAGS,
                  tools.fortran.string(), "", "", machine()};
     // The Fortran says what compiled it in the header of each table it writes.
@@ -148,7 +148,7 @@ ReportProvenance provenance_of(const Tools& tools, const std::vector<Comparison>
             p.fortran_compiler = line_after(text, "# compiler: ") + "; flags: " + line_after(text, "# flags: ");
             break;
         }
-    if (p.fortran_compiler.empty() && !comparisons.empty()) p.fortran_compiler = "not run";
+    if (p.fortran_compiler.empty()) p.fortran_compiler = "not run";
     p.date = fmt::format("{:%Y-%m-%d %H:%M:%S} UTC", fmt::gmtime(std::chrono::system_clock::to_time_t(std::chrono::system_clock::now())));
     return p;
 }
@@ -174,7 +174,7 @@ void write_fidelity_report(const ReportInputs& in) {
     make_output_directory(tools.work);
     const std::vector<Comparison> comparisons = measure_all(in, tools);
     if (in.figures) copy_figures(in.set_dir / "figures", dir / "figures");
-    const ReportProvenance provenance = provenance_of(tools, comparisons);
+    const ReportProvenance provenance = provenance_of(tools);
     write_file_atomically(dir / "index.html",
                           [&](std::ostream& out) { write_report_html(out, in, comparisons, provenance); });
 }
