@@ -77,11 +77,12 @@ std::vector<std::string> case_names(const Comparisons& all) {
     return names;
 }
 
-// The case's tables and their verdicts, the ones that do not agree first.
+// The case's tables and their verdicts, the ones that do not agree first, with their worst cell.
 std::string verdicts_of(const Comparisons& all, const std::string& name) {
     std::string bad, good;
     for (const Comparison& c : all)
-        if (c.case_name == name) (c.agree ? good : bad) += (c.table + ": " + c.verdict + "; ");
+        if (c.case_name == name && c.agree) good += c.table + ": " + c.verdict + "; ";
+        else if (c.case_name == name) bad += c.table + ": " + c.verdict + (c.worst.empty() ? "" : ", worst at " + c.worst) + "; ";
     const std::string text = bad + good;
     return text.substr(0, text.size() - 2);
 }

@@ -154,6 +154,9 @@ def main():
         line = re.search(rf'<tr class="differ" data-case="{case}" data-table="COR curve">.*?</tr>', dom)
         if not line or f"row {row}, column {column}" not in line.group(0) or "1 ulp" not in line.group(0):
             fail(f"{case}'s COR curve row does not name row {row}, column {column}, 1 ulp: {line.group(0) if line else None}")
+        summary = re.search(rf'<tr class="differ" data-case="{case}">.*?</tr>', dom).group(0)
+        if f"worst at row {row}, column {column}" not in summary:
+            fail(f"{case}'s summary line does not name row {row}, column {column}: {summary}")
     if no_fortran and dom.count(no_fortran[1]) < len(rows):
         fail(f"the page does not say on every case: {no_fortran[1]}")
     print(f"ok: {len(rows)} cases, images {images.group(0)}, screenshot {screenshot}")
