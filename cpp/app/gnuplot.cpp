@@ -81,7 +81,10 @@ std::vector<std::string> run_gnuplot(const fs::path& gnuplot, const GnuplotFigur
                                                 gnuplot_text::single_quote(figures_dir.string()));
     int status = 0;
     try {
-        status = run_program({gnuplot.string(), "-e", assignments, script.string()}, figure_name, "/dev/null", log);
+        // The scripts are UTF-8 (set encoding utf8): in the C locale of a bare machine gnuplot
+        // warns for every figure that iconv cannot convert the degree sign; C.UTF-8 is glibc's own.
+        status = run_program({gnuplot.string(), "-e", assignments, script.string()}, figure_name, "/dev/null", log,
+                             {"LC_ALL=C.UTF-8"});
     } catch (const std::runtime_error& e) {
         throw std::runtime_error(fmt::format("{}: install gnuplot (Debian: gnuplot-nox) or {}", e.what(), figure.way_out));
     }

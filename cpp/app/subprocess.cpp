@@ -37,20 +37,40 @@ int wait_for(pid_t pid, const std::string& who, const std::string& program) {
     return status;
 }
 
+// This process's environment, each entry of `set_env` (NAME=VALUE) in place of its name's.
+std::vector<std::string> environment_with(const std::vector<std::string>& set_env) {
+    const auto name_of = [](const std::string& entry) { return entry.substr(0, entry.find('=') + 1); };
+    std::vector<std::string> env = set_env;
+    for (char** e = environ; *e != nullptr; ++e) {
+        const std::string entry(*e);
+        bool replaced = false;
+        for (const std::string& s : set_env) replaced = replaced || name_of(s) == name_of(entry);
+        if (!replaced) env.push_back(entry);
+    }
+    return env;
+}
+
+std::vector<char*> pointers_to(std::vector<std::string>& strings) {
+    std::vector<char*> pointers;
+    for (std::string& s : strings) pointers.push_back(s.data());
+    pointers.push_back(nullptr);
+    return pointers;
+}
+
 }  // namespace
 
-int run_program(const std::vector<std::string>& argv, const std::string& who, const fs::path& out, const fs::path& err) {
+int run_program(const std::vector<std::string>& argv, const std::string& who, const fs::path& out, const fs::path& err,
+                const std::vector<std::string>& set_env) {
     std::vector<std::string> args = argv;
-    std::vector<char*> pointers;
-    for (std::string& a : args) pointers.push_back(a.data());
-    pointers.push_back(nullptr);
+    std::vector<std::string> env = environment_with(set_env);
+    std::vector<char*> pointers = pointers_to(args), env_pointers = pointers_to(env);
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     pid_t pid = 0;
-    const int rc = ::posix_spawn(&pid, args[0].c_str(), &actions, nullptr, pointers.data(), environ);
+    const int rc = ::posix_spawn(&pid, args[0].c_str(), &actions, nullptr, pointers.data(), env_pointers.data());
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0) throw std::runtime_error(fmt::format("{}: cannot run {}: {}", who, args[0], std::strerror(rc)));
     return wait_for(pid, who, args[0]);

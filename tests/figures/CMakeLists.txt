@@ -40,6 +40,13 @@ add_test(NAME figures.every_figure_drawn
          COMMAND ${CMAKE_COMMAND} -DDIR=${_drawn}/figures -P ${CMAKE_CURRENT_SOURCE_DIR}/check_drawn.cmake)
 set_tests_properties(figures.every_figure_drawn PROPERTIES FIXTURES_REQUIRED figures_drawn LABELS "figures")
 
+# In the C locale of a bare machine (no LANG): gnuplot draws the UTF-8 scripts without a word
+# (it warned, for every figure, that iconv cannot convert the degree sign).
+add_test(NAME figures.c_locale_draws_quietly
+         COMMAND sh -c "LC_ALL=C LANG= \"$0\" reproduce --cases \"$1\" --out \"$2\" 2>&1 >/dev/null | grep 'gnuplot .*warning' && exit 1; exit 0"
+                 $<TARGET_FILE:microimpact> ${MICROIMPACT_CASES_DIR} ${CMAKE_CURRENT_BINARY_DIR}/c_locale)
+set_tests_properties(figures.c_locale_draws_quietly PROPERTIES LABELS "figures")
+
 # Without gnuplot: one line naming gnuplot and the way out, before any work, and no output.
 add_test(NAME figures.no_gnuplot_is_a_clear_error
          COMMAND ${CMAKE_COMMAND} -DEXPECT=1 "-DREGEX=^microimpact: error: gnuplot not found in PATH.*--no-figures\n$"
