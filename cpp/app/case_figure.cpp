@@ -62,7 +62,7 @@ std::vector<NamedFile> command_outputs(const std::string& out_path, const std::o
 }
 
 std::vector<NamedFile> command_inputs(const LoadedCase& lc) {
-    std::vector<NamedFile> files{{"the case file " + lc.path, lc.path}};
+    std::vector<NamedFile> files = case_file_input(lc.file);
     if (!lc.v0_list.empty()) files.push_back({"the --v0-list file " + lc.v0_list, lc.v0_list});
     return files;
 }

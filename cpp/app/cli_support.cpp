@@ -23,6 +23,11 @@ namespace {
 // The jobs flag: a bound keeps a typo from starting a million threads.
 constexpr long long max_jobs = 1024;
 
+// A ParameterError about the case as an InputError naming the file, or the --set that gave the key.
+InputError case_input_error(const LoadedCase& lc, const ParameterError& e) {
+    return input_error(e, error_source(e, lc.sets, lc.path));
+}
+
 }  // namespace
 
 void warn(const std::string& path, const std::string& text) {
@@ -33,14 +38,29 @@ void note(const std::string& path, const std::string& text) {
     std::cerr << "microimpact: note: " << path << ": " << text << '\n' << std::flush;
 }
 
-LoadedCase load_case(const std::string& path) {
-    LoadedCase lc{path, read_case_file(path), {}};
+void add_case_arguments(CLI::App* cmd, CaseArguments& args, const std::string& what) {
+    cmd->add_option("CASE", args.path, what + " (- reads it from standard input)")->required()->type_name("FILE");
+    cmd->add_option("--set", args.sets,
+                    "KEY=VALUE: a key of the case with this value, as a line of the\n"
+                    "file (a number, or a string in quotes or bare: adhesion_law=plastic-core);\n"
+                    "it replaces the file's value of KEY; repeat per key")
+        ->allow_extra_args(false)
+        ->type_name("KEY=VALUE");
+}
+
+LoadedCase load_case(const CaseArguments& args) {
+    const std::string source = case_source(args.path);
+    std::vector<CaseSetting> settings = case_settings(read_case_text(args.path), source, args.sets);
+    LoadedCase lc{source, case_from_settings(settings, source), {}};
+    for (CaseSetting& s : settings)
+        if (!s.origin.empty()) lc.sets.push_back(std::move(s));
+    lc.file = args.path;
     try {
         lc.mat = derive_material(lc.c.material);
     } catch (const ParameterError& e) {
-        throw input_error(e, path);
+        throw case_input_error(lc, e);
     }
-    if (const auto text = default_mass_note(lc.c.material)) note(path, *text);
+    if (const auto text = default_mass_note(lc.c.material)) note(source, *text);
     return lc;
 }
 
@@ -49,7 +69,7 @@ void prepare_impact(const LoadedCase& lc, double v0, std::string_view key) {
         check_velocity(lc.mat, v0, key);
         check_impact(lc.mat, v0, lc.c.reference);
     } catch (const ParameterError& e) {
-        throw input_error(e, lc.path);
+        throw case_input_error(lc, e);
     }
     for (const ImpactWarning& w : impact_warnings(lc.mat, v0, lc.c.reference)) warn(lc.path, warning_text(w));
 }
@@ -66,9 +86,21 @@ void use_velocity_list(LoadedCase& lc, const std::string& path) {
     lc.v0_list = path;
 }
 
-std::vector<ProvenanceItem> v0_list_provenance(const LoadedCase& lc) {
-    if (lc.v0_list.empty()) return {};
-    return {{"v0_list", lc.v0_list, json_string(lc.v0_list)}};
+std::vector<ProvenanceItem> case_provenance(const LoadedCase& lc, std::vector<ProvenanceItem> more) {
+    std::vector<ProvenanceItem> items;
+    if (!lc.sets.empty()) {
+        std::string text, json;
+        for (const CaseSetting& s : lc.sets) {
+            const CaseValue& v = s.entry.value;
+            const std::string set = s.entry.key + "=" + (v.type == ValueType::string ? "\"" + v.text + "\"" : v.text);
+            text += (text.empty() ? "--set " : " --set ") + set;
+            json += (json.empty() ? "" : ", ") + json_string(set);
+        }
+        items.push_back({"set", text, "[" + json + "]"});
+    }
+    if (!lc.v0_list.empty()) items.push_back({"v0_list", lc.v0_list, json_string(lc.v0_list)});
+    items.insert(items.end(), more.begin(), more.end());
+    return items;
 }
 
 std::vector<double> prepare_sweep(const LoadedCase& lc, std::vector<ImpactWarning>* warnings) {
@@ -80,7 +112,7 @@ std::vector<double> prepare_sweep(const LoadedCase& lc, std::vector<ImpactWarnin
         check_velocity(lc.mat, v0s.back(), key);
         check_sweep(lc.mat, v0s, lc.c.reference);
     } catch (const ParameterError& e) {
-        throw input_error(e, lc.path);
+        throw case_input_error(lc, e);
     }
     const std::vector<ImpactWarning> summary = sweep_warnings(lc.mat, v0s, lc.c.reference);
     if (warnings) add_warnings(*warnings, summary);
@@ -166,6 +198,11 @@ void check_distinct_files(const std::vector<NamedFile>& outputs, const std::vect
             if (same_file(outputs[i].path, in.path))
                 throw InputError(fmt::format("{} is {}: an output never replaces an input", outputs[i].what, in.what));
     }
+}
+
+std::vector<NamedFile> case_file_input(const std::string& path) {
+    if (path == "-") return {};
+    return {{"the case file " + path, path}};
 }
 
 std::vector<NamedFile> directory_outputs(const std::string& dir, const std::vector<std::string>& names) {

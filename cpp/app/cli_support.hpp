@@ -13,9 +13,12 @@
 #include "microimpact/core/impact_report.hpp"
 #include "microimpact/core/thresholds.hpp"
 #include "microimpact/core/sweep.hpp"
+#include "microimpact/io/case_syntax.hpp"
 #include "microimpact/io/tables.hpp"
 #include "microimpact/kernels/material.hpp"
 #include "progress.hpp"
+
+#include <CLI/CLI.hpp>
 
 #ifndef MICROIMPACT_VERSION
 #define MICROIMPACT_VERSION "unknown"
@@ -42,15 +45,25 @@ inline constexpr int exit_not_converged = 4;
 
 // A case file, validated, with its derived constants.
 struct LoadedCase {
-    std::string path;
+    std::string path;           // as messages name it: <stdin> for `-`
     Case c;
     Material mat;
     std::string v0_list = {};   // the file whose velocities replaced the case's grid (--v0-list), if any
+    std::vector<CaseSetting> sets = {};  // the values given by --set, in order
+    std::string file = {};      // CASE as given (- for standard input)
 };
 
-// Read, validate and derive; every problem is an InputError naming the file. The note on a
-// default mass with another radius goes to stderr.
-LoadedCase load_case(const std::string& path);
+// CASE and --set KEY=VALUE (repeatable), the arguments of every command that reads a case.
+struct CaseArguments {
+    std::string path;
+    std::vector<std::string> sets = {};
+};
+void add_case_arguments(CLI::App* cmd, CaseArguments& args, const std::string& what = "case file");
+
+// Read (`-`: standard input), apply the --set values as lines of the file, validate and derive;
+// every problem is an InputError naming the file or the --set. The note on a default mass with
+// another radius goes to stderr.
+LoadedCase load_case(const CaseArguments& args);
 
 // One impact at v0 (set by `key`): the physical-range guard and the scheme's limits
 // (docs/model.md sections 1.4 and 5.2) as InputErrors naming the file; warnings to stderr.
@@ -60,8 +73,9 @@ void prepare_impact(const LoadedCase& lc, double v0, std::string_view key);
 // as the key velocities is, and by the guard at the largest, the messages naming FILE:LINE.
 void use_velocity_list(LoadedCase& lc, const std::string& path);
 
-// What the provenance adds for --v0-list: `# v0_list: FILE`, "v0_list": FILE (nothing without).
-std::vector<ProvenanceItem> v0_list_provenance(const LoadedCase& lc);
+// What the provenance adds for --set and --v0-list: `# set: --set KEY=VALUE ...`, "set":
+// ["KEY=VALUE", ...]; `# v0_list: FILE`, "v0_list": FILE (nothing without them); then `more`.
+std::vector<ProvenanceItem> case_provenance(const LoadedCase& lc, std::vector<ProvenanceItem> more = {});
 
 // The velocities of a sweep or threshold search, checked the same way at every one of them
 // (the guard at the largest, v_max or the list's last); each kind of warning once, a summary
@@ -109,6 +123,9 @@ struct NamedFile {
     std::string what;
     std::filesystem::path path;
 };
+
+// The case file among a command's inputs (none for standard input), for check_distinct_files.
+std::vector<NamedFile> case_file_input(const std::string& path);
 
 // Before any work: an InputError when two outputs are one file or an output is an input, as
 // the file system decides it (output_path.hpp: after `.`, `..` and links, the same inode

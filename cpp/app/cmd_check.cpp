@@ -10,8 +10,8 @@
 namespace microimpact {
 namespace {
 
-int check_command(const std::string& case_path) {
-    const LoadedCase lc = load_case(case_path);
+int check_command(const CaseArguments& input) {
+    const LoadedCase lc = load_case(input);
     prepare_sweep(lc);
     if (lc.c.v0) prepare_impact(lc, *lc.c.v0, "v0");
     write_stdout("valid\n");
@@ -21,7 +21,7 @@ int check_command(const std::string& case_path) {
 }  // namespace
 
 Command add_check_command(CLI::App& parent) {
-    auto case_path = std::make_shared<std::string>();
+    auto input = std::make_shared<CaseArguments>();
     CLI::App* cmd = parent.add_subcommand("check", "check a case file without simulating");
     cmd->footer(help_footer(
         "Reads CASE, checks its syntax (docs/model.md section 1.3), keys, types and values (section\n"
@@ -30,8 +30,8 @@ Command add_check_command(CLI::App& parent) {
         "would refuse before simulating, with the same warnings. Prints \"valid\"; otherwise the\n"
         "one-line message of those commands. `microimpact_f90 check DECK` does the same with the\n"
         "case's deck (`microimpact deck`)."));
-    cmd->add_option("CASE", *case_path, "case file")->required()->type_name("FILE");
-    return {cmd, [case_path] { return check_command(*case_path); }};
+    add_case_arguments(cmd, *input);
+    return {cmd, [input] { return check_command(*input); }};
 }
 
 }  // namespace microimpact

@@ -12,14 +12,14 @@ namespace microimpact {
 namespace {
 
 struct DeckOptions {
-    std::string case_path;
+    CaseArguments input;
     std::string out_path;
 };
 
 int deck_command(const DeckOptions& o) {
     if (!o.out_path.empty())
-        check_distinct_files({{"--out " + o.out_path, o.out_path}}, {{"the case file " + o.case_path, o.case_path}});
-    const std::string deck = case_to_deck(read_case_text(o.case_path), o.case_path);
+        check_distinct_files({{"--out " + o.out_path, o.out_path}}, case_file_input(o.input.path));
+    const std::string deck = case_to_deck(read_case_text(o.input.path), case_source(o.input.path), o.input.sets);
     if (o.out_path.empty())
         write_stdout(deck);
     else
@@ -38,7 +38,7 @@ Command add_deck_command(CLI::App& parent) {
         "read by the same lexer and key table as every other subcommand, and refused with the same\n"
         "message; values are not checked here (microimpact_f90 checks them, as `check` does).\n"
         "Example: microimpact deck cases/cor_pf500_d035.toml --out cor_pf500_d035.nml"));
-    cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
+    add_case_arguments(cmd, o->input);
     cmd->add_option("--out", o->out_path, "write the deck to FILE, whole or not at all (default: stdout)")
         ->type_name("FILE");
     return {cmd, [o] { return deck_command(*o); }};

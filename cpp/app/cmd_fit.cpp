@@ -32,7 +32,8 @@ namespace {
 namespace fs = std::filesystem;
 
 struct FitCommandOptions {
-    std::string case_path, data_path, out_dir;
+    CaseArguments input;
+    std::string data_path, out_dir;
     std::vector<std::string> free, bounds;
     std::string integrator = "adaptive";
     bool json = false, no_figures = false;
@@ -175,7 +176,7 @@ struct FitRun {
 // The set is written into the staging directory and takes DIR's place when complete.
 void write_outputs(const FitRun& run, const StagedDirectory& set) {
     const fs::path dir = set.path();
-    const Provenance provenance{"fit", run.o.case_path, run.lc.c, to_string(run.f.integrator)};
+    const Provenance provenance{"fit", run.lc.path, run.lc.c, to_string(run.f.integrator), case_provenance(run.lc)};
     const FitRequest request{run.o.data_path, run.f};
     write_file_atomically(dir / "fit.json", [&](std::ostream& out) {
         out << fit_json(run.fit, run.th, request, provenance) << '\n';
@@ -186,7 +187,7 @@ void write_outputs(const FitRun& run, const StagedDirectory& set) {
         write_fit_csv(out, run.fit);
     });
     const FitBand band = curve_band(run.fit, run.data, run.f);
-    for (const FigureFile& file : fit_figure_files(run.fit, band, run.th, run.o.case_path, run.o.data_path))
+    for (const FigureFile& file : fit_figure_files(run.fit, band, run.th, run.lc.path, run.o.data_path))
         write_file_atomically(dir / file.name, [&](std::ostream& out) { out << file.text; });
     if (!run.o.no_figures)
         for (const std::string& w : run_gnuplot(require_gnuplot(), {dir, "fit"}))
@@ -194,16 +195,17 @@ void write_outputs(const FitRun& run, const StagedDirectory& set) {
 }
 
 int fit_command(const FitCommandOptions& o) {
-    if (!o.out_dir.empty())
-        check_distinct_files(directory_outputs(o.out_dir, fit_set),
-                             {{"the case file " + o.case_path, o.case_path},
-                              {"the --data file " + o.data_path, o.data_path}});
-    const LoadedCase lc = load_case(o.case_path);
+    if (!o.out_dir.empty()) {
+        std::vector<NamedFile> inputs = case_file_input(o.input.path);
+        inputs.push_back({"the --data file " + o.data_path, o.data_path});
+        check_distinct_files(directory_outputs(o.out_dir, fit_set), inputs);
+    }
+    const LoadedCase lc = load_case(o.input);
     const CorData data = read_cor_data(o.data_path);
     std::optional<StagedDirectory> set;
     if (!o.out_dir.empty()) set.emplace(o.out_dir, fit_set);
     ProgressDisplay progress;
-    const FitOptions f = fit_options(o, progress, "fit " + case_name(o.case_path));
+    const FitOptions f = fit_options(o, progress, "fit " + case_name(lc.path));
     std::vector<FreeKey> keys;
     FitResult fit;
     try {
@@ -220,17 +222,17 @@ int fit_command(const FitCommandOptions& o) {
     } catch (const FitStartError& e) {
         throw InputError(fmt::format("{}: {}", o.data_path, e.what()));
     }
-    progress.status("fit " + case_name(o.case_path) + ": the thresholds of the fitted curve ...");
+    progress.status("fit " + case_name(lc.path) + ": the thresholds of the fitted curve ...");
     const FittedThresholds th = fitted_thresholds(fit.fitted, f.integrator, f.jobs);
     if (!o.out_dir.empty()) {
-        progress.status("fit " + case_name(o.case_path) + ": the band of the fitted curve and the figure ...");
+        progress.status("fit " + case_name(lc.path) + ": the band of the fitted curve and the figure ...");
         set->within([&] { write_outputs({o, lc, data, f, fit, th}, *set); });
         set->publish();
     }
     progress.finish();
-    const Provenance provenance{"fit", o.case_path, lc.c, to_string(f.integrator)};
+    const Provenance provenance{"fit", lc.path, lc.c, to_string(f.integrator), case_provenance(lc)};
     write_stdout(o.json ? fit_json(fit, th, {o.data_path, f}, provenance) + "\n"
-                        : fit_text_report(fit, th, o.case_path, o.data_path, f.integrator));
+                        : fit_text_report(fit, th, lc.path, o.data_path, f.integrator));
     for (const std::string& w : fit_warnings(fit)) warn(o.data_path, w);
     return fit.converged ? 0 : exit_not_converged;
 }
@@ -272,9 +274,7 @@ Command add_fit_command(CLI::App& parent) {
     auto o = std::make_shared<FitCommandOptions>();
     CLI::App* cmd = parent.add_subcommand("fit", "fit free keys of a case to measured COR data");
     cmd->footer(help_footer(fit_details));
-    cmd->add_option("CASE", o->case_path, "case file: the fixed keys and the starting values")
-        ->required()
-        ->type_name("FILE");
+    add_case_arguments(cmd, o->input, "case file: the fixed keys and the starting values");
     cmd->add_option("--data", o->data_path, "measured COR data (CSV)")->required()->type_name("FILE");
     cmd->add_option("--free", o->free, "the keys to fit, comma-separated")
         ->required()

@@ -23,7 +23,7 @@ namespace microimpact {
 namespace {
 
 struct RunOptions {
-    std::string case_path;
+    CaseArguments input;
     std::string v0_text;
     CLI::Option* v0_option = nullptr;  // given or not
     std::string trace_path;
@@ -77,7 +77,7 @@ double impact_velocity(const RunOptions& o, const LoadedCase& lc) {
     else if (lc.c.v0)
         v0 = *lc.c.v0;
     else
-        throw InputError(fmt::format("--v0: not given, and {} has no v0 key", o.case_path));
+        throw InputError(fmt::format("--v0: not given, and {} has no v0 key", lc.path));
     prepare_impact(lc, v0, given ? "--v0" : "v0");
     return v0;
 }
@@ -92,7 +92,7 @@ ImpactReport simulate(const RunOptions& o, const LoadedCase& lc, double v0, std:
 void write_report_table(const RunOptions& o, const LoadedCase& lc, const ImpactReport& rep) {
     try {
         write_file_atomically(o.out_path, [&](std::ostream& out) {
-            write_provenance(out, {"run", o.case_path, lc.c, o.integrator}, lc.mat);
+            write_provenance(out, {"run", lc.path, lc.c, o.integrator, case_provenance(lc)}, lc.mat);
             out << "# integrator: " << o.integrator << '\n';
             write_impact_csv(out, {rep});
         });
@@ -112,17 +112,17 @@ int run_command(const RunOptions& o) {
     if (o.integrator == "adaptive" && !o.trace_path.empty())
         throw InputError("--trace: only available with --integrator reference");
     const std::int64_t trace_every = parse_trace_every(o.trace_every);
-    const LoadedCase lc = load_case(o.case_path);
+    const LoadedCase lc = load_case(o.input);
     std::vector<NamedFile> outputs;
     if (!o.trace_path.empty()) outputs.push_back({"--trace " + o.trace_path, o.trace_path});
     if (!o.out_path.empty()) outputs.push_back({"--out " + o.out_path, o.out_path});
-    check_distinct_files(outputs, {{"the case file " + o.case_path, o.case_path}});
+    check_distinct_files(outputs, case_file_input(o.input.path));
     const double v0 = impact_velocity(o, lc);
     const ImpactReport rep = simulate(o, lc, v0, trace_every);
     if (!o.out_path.empty()) write_report_table(o, lc, rep);
-    const Provenance provenance{"run", o.case_path, lc.c, o.integrator};
-    write_stdout(o.json ? report_json(rep, &provenance) + "\n" : human_report(rep, o.case_path, o.integrator));
-    if (rep.outcome == Outcome::unfinished) warn(o.case_path, unfinished_text(rep, lc.c.reference.max_steps));
+    const Provenance provenance{"run", lc.path, lc.c, o.integrator, case_provenance(lc)};
+    write_stdout(o.json ? report_json(rep, &provenance) + "\n" : human_report(rep, lc.path, o.integrator));
+    if (rep.outcome == Outcome::unfinished) warn(lc.path, unfinished_text(rep, lc.c.reference.max_steps));
     fail_on_numerical_failures(lc, {rep});
     return 0;
 }
@@ -142,7 +142,7 @@ Command add_run_command(CLI::App& parent) {
         "step as step,t[s],h[m],v[m/s],F[N],F_d[N],branch (reference integrator only); with\n"
         "--trace-every N only every N-th step, step 0 and the last step. A trace expected above\n"
         "1 GB (2 Hertz contact times / dt steps, 140 bytes a row) is written after a warning."));
-    cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
+    add_case_arguments(cmd, o->input);
     o->v0_option =
         cmd->add_option("--v0", o->v0_text,
                         "impact velocity [m/s], a number as in a case file (1, 0.5, 2.5e-1), finite and > 0 "

@@ -27,7 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ScatterFlags {
-    std::string case_path;
+    CaseArguments input;
     std::vector<std::string> vary;
     long long samples = 0;
     std::string seed;
@@ -155,8 +155,8 @@ int scatter_command(const ScatterFlags& f) {
     const ScatterRequest req = parse_request(f);
     if (!f.out_dir.empty())
         check_distinct_files(directory_outputs(f.out_dir, scatter_set()),
-                             {{"the case file " + f.case_path, f.case_path}});
-    const LoadedCase lc = load_case(f.case_path);
+                             case_file_input(f.input.path));
+    const LoadedCase lc = load_case(f.input);
     prepare_sweep(lc);
     const bool figure = !f.out_dir.empty() && !f.no_figures;
     const fs::path gnuplot = figure ? require_gnuplot() : fs::path();
@@ -169,7 +169,8 @@ int scatter_command(const ScatterFlags& f) {
                                         [&](std::size_t done, std::size_t total) { progress.bar(label, done, total); });
     progress.finish();
     const std::int64_t failed = warn_unknown_outcomes(lc, r);
-    const Provenance prov{"scatter", lc.path, lc.c, to_string(req.integrator), scatter_provenance(req, draws)};
+    const Provenance prov{"scatter", lc.path, lc.c, to_string(req.integrator),
+                          case_provenance(lc, scatter_provenance(req, draws))};
     if (set) {
         set->within([&] {
             write_outputs(set->path(), lc, req, draws, r, prov);
@@ -206,7 +207,7 @@ Command add_scatter_command(CLI::App& parent) {
         "other files in DIR are kept).\n"
         "Unfinished and failed impacts are left out of the bands and counted. A progress bar goes to\n"
         "stderr when it is a terminal. docs/model.md section 11 says how everything is computed."));
-    cmd->add_option("CASE", f->case_path, "case file")->required()->type_name("FILE");
+    add_case_arguments(cmd, f->input);
     // One value per --vary, so that the case file after it is not taken for a second one.
     cmd->add_option("--vary", f->vary, "KEY=DIST, one --vary per varied key")
         ->required()

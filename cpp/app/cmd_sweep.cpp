@@ -20,7 +20,7 @@ namespace microimpact {
 namespace {
 
 struct SweepOptions {
-    std::string case_path;
+    CaseArguments input;
     std::string out_path;
     std::string v0_list;
     std::string plot;
@@ -44,7 +44,7 @@ std::string plot_summary(const CasePlot& plot, const LoadedCase& lc, const std::
 // of a few rows (core stream_sweep).
 int sweep_command(const SweepOptions& o) {
     const unsigned jobs = parse_jobs(o.jobs);
-    LoadedCase lc = load_case(o.case_path);
+    LoadedCase lc = load_case(o.input);
     if (!o.v0_list.empty()) use_velocity_list(lc, o.v0_list);
     const std::vector<double> v0s = prepare_sweep(lc);
     // With --plot the table goes to --out only; stdout, terminal or not, gets plot_summary.
@@ -58,11 +58,11 @@ int sweep_command(const SweepOptions& o) {
     ProgressDisplay progress(!rows_on_terminal);
     SweepSummary summary;
     std::vector<CorPoint> points;
-    const Provenance provenance{"sweep", o.case_path, lc.c, "reference", v0_list_provenance(lc)};
+    const Provenance provenance{"sweep", lc.path, lc.c, "reference", case_provenance(lc)};
     const auto keep_point = [&](const ImpactReport& r) {
         if (plot) points.push_back({r.v0, r.cor});
     };
-    const std::string label = "sweep " + case_name(o.case_path);
+    const std::string label = "sweep " + case_name(lc.path);
     const auto fill = [&](std::ostream& out) {
         points.clear();  // a retried fill starts over
         if (o.json) write_sweep_json_head(out, provenance, each_impact_warnings(lc.mat, v0s, lc.c.reference));
@@ -120,7 +120,7 @@ Command add_sweep_command(CLI::App& parent) {
         "an input, are refused before the sweep.\n"
         "A progress bar goes to stderr when it is a terminal (and the rows do not go to the same\n"
         "terminal)."));
-    cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
+    add_case_arguments(cmd, o->input);
     cmd->add_option("--out", o->out_path, "write the CSV (or JSON) to FILE, whole or not at all (default: stdout)")
         ->type_name("FILE");
     cmd->add_flag("--json", o->json, "one JSON document instead of the CSV");

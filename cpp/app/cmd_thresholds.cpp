@@ -17,7 +17,7 @@ namespace microimpact {
 namespace {
 
 struct ThresholdsOptions {
-    std::string case_path;
+    CaseArguments input;
     std::string out_path;
     std::string v0_list;
     std::string plot;
@@ -69,7 +69,7 @@ std::vector<GridPoint> sweep_points(const LoadedCase& lc, unsigned jobs, Progres
 // On stdout, or --out filled and returned to be published with the figure.
 std::optional<PreparedOutput> write_thresholds(const ThresholdsOptions& o, const LoadedCase& lc, const Thresholds& th,
                                                const std::vector<ImpactWarning>& warnings) {
-    const Provenance provenance{"thresholds", o.case_path, lc.c, "reference", v0_list_provenance(lc)};
+    const Provenance provenance{"thresholds", lc.path, lc.c, "reference", case_provenance(lc)};
     if (o.out_path.empty()) {
         write_stdout(o.json ? thresholds_json(th, warnings, &provenance) + "\n" : human_thresholds(th, lc));
         return std::nullopt;
@@ -86,13 +86,13 @@ std::optional<PreparedOutput> write_thresholds(const ThresholdsOptions& o, const
 
 int thresholds_command(const ThresholdsOptions& o) {
     const unsigned jobs = parse_jobs(o.jobs);
-    LoadedCase lc = load_case(o.case_path);
+    LoadedCase lc = load_case(o.input);
     if (!o.v0_list.empty()) use_velocity_list(lc, o.v0_list);
     const std::vector<double> v0s = prepare_sweep(lc);
     const std::optional<CasePlot> plot = o.plot.empty() ? std::nullopt : std::optional(prepare_plot(o.plot));
     check_distinct_files(command_outputs(o.out_path, plot, true), command_inputs(lc));
     ProgressDisplay progress;
-    const std::string label = "thresholds " + case_name(o.case_path);
+    const std::string label = "thresholds " + case_name(lc.path);
     std::vector<CorPoint> cor;
     const std::vector<GridPoint> points = sweep_points(lc, jobs, progress, label, plot ? &cor : nullptr);
     progress.status(label + ": locating the thresholds by bisection ...");
@@ -125,7 +125,7 @@ Command add_thresholds_command(CLI::App& parent) {
         "instead. --plot FILE.png or FILE.svg: the COR curve drawn by\n"
         "gnuplot (exit status 1 without it) with v_Y (dotted line) and every v_c (triangle) marked,\n"
         "and beside it STEM.csv (v0 [m/s], COR [-]), STEM.marks.csv (the thresholds) and STEM.gp."));
-    cmd->add_option("CASE", o->case_path, "case file")->required()->type_name("FILE");
+    add_case_arguments(cmd, o->input);
     cmd->add_flag("--json", o->json, "JSON instead of the table");
     cmd->add_option("--out", o->out_path, "write to FILE (CSV, or JSON with --json)")->type_name("FILE");
     cmd->add_option("--v0-list", o->v0_list, "the velocities of FILE [m/s], one per line, instead of the case's grid")

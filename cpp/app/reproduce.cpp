@@ -60,7 +60,7 @@ struct Run {
 Curve compute_curve(const CaseFile& file, const Run& run) {
     const auto start = std::chrono::steady_clock::now();
     run.progress.item_status(run.total, file.name + ": started");
-    Curve curve{file, load_case(file.path.string()), {}, {}, {}};
+    Curve curve{file, load_case({file.path.string()}), {}, {}, {}};
     const LoadedCase& lc = curve.lc;
     curve.grid = run_sweep(lc.mat, prepare_sweep(lc, &curve.warnings), lc.c.reference, 1, [&](std::size_t done, std::size_t n) {
         run.progress.item_status(run.total, fmt::format("{}: {}/{} impacts", file.name, done, n));
@@ -106,7 +106,7 @@ private:
 Trajectory compute_trajectory(const CaseFile& file, const Run& run) {
     const auto start = std::chrono::steady_clock::now();
     run.progress.item_status(run.total, file.name + ": started");
-    Trajectory traj{file, load_case(file.path.string()), {}, {}};
+    Trajectory traj{file, load_case({file.path.string()}), {}, {}};
     const LoadedCase& lc = traj.lc;
     if (!lc.c.v0)
         throw InputError(fmt::format("{}: v0: not set (a trajectory case needs its impact velocity)", lc.path));

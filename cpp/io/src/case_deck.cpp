@@ -21,9 +21,11 @@ std::string deck_value(const CaseValue& v) {
     return list;
 }
 
-std::string case_to_deck(std::string_view text, const std::string& source) {
-    std::string deck = fmt::format("! generated from {} by microimpact deck; do not edit\n&case\n", printable(source));
-    for (const CaseSetting& s : case_settings(text, source))
+std::string case_to_deck(std::string_view text, const std::string& source, std::span<const std::string> sets) {
+    std::string from = printable(source);
+    for (const std::string& set : sets) from += " --set " + printable(set);
+    std::string deck = fmt::format("! generated from {} by microimpact deck; do not edit\n&case\n", from);
+    for (const CaseSetting& s : case_settings(text, source, sets))
         deck += fmt::format("  {} = {}\n", s.key->name, deck_value(s.entry.value));
     return deck + "/\n";
 }

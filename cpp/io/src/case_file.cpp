@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -72,12 +73,13 @@ GridSpacing grid_spacing(const std::string& text, const std::string& source) {
 }
 
 // A list is the whole grid: it excludes the keys of a computed one (docs/model.md section 1.4).
-void refuse_grid_keys_with_list(const std::vector<std::string_view>& given, const std::string& source) {
+void refuse_grid_keys_with_list(std::span<const CaseSetting> settings, const std::vector<std::string_view>& given,
+                                const std::string& source) {
     for (const std::string_view other : {"v_min", "v_max", "n_points", "grid"})
-        if (std::find(given.begin(), given.end(), other) != given.end())
-            throw CaseValueError(message(ParameterError("velocities", Rule::both_given,
-                                                        std::string(other) + ": a list is the whole grid", 0.0),
-                                         source));
+        if (std::find(given.begin(), given.end(), other) != given.end()) {
+            const ParameterError e("velocities", Rule::both_given, std::string(other) + ": a list is the whole grid", 0.0);
+            throw CaseValueError(message(e, error_source(e, settings, source)));
+        }
 }
 
 }  // namespace
@@ -94,16 +96,18 @@ Case case_from_settings(std::span<const CaseSetting> settings, const std::string
     // The substrate defaults to the particle, also when the particle's values are overridden.
     if (!was_given("substrate_young")) c.material.substrate_young = c.material.young;
     if (!was_given("substrate_poisson")) c.material.substrate_poisson = c.material.poisson;
-    if (words.adhesion_law) c.material.adhesion_law = adhesion_law(*words.adhesion_law, source);
-    if (words.grid) c.grid.spacing = grid_spacing(*words.grid, source);
+    // A message names the --set that gave the key it is about, or the file.
+    const auto source_of = [&](std::string_view key) { return key_source(key, settings, source); };
+    if (words.adhesion_law) c.material.adhesion_law = adhesion_law(*words.adhesion_law, source_of("adhesion_law"));
+    if (words.grid) c.grid.spacing = grid_spacing(*words.grid, source_of("grid"));
     if (was_given("velocities")) {
-        refuse_grid_keys_with_list(given, source);
+        refuse_grid_keys_with_list(settings, given, source);
         c.grid = list_grid(std::move(c.grid.velocities));
     }
     try {
         validate_case(c);
     } catch (const ParameterError& err) {
-        throw CaseValueError(message(err, source));
+        throw CaseValueError(message(err, error_source(err, settings, source)));
     }
     return c;
 }
@@ -111,6 +115,23 @@ Case case_from_settings(std::span<const CaseSetting> settings, const std::string
 Case parse_case(std::string_view text, const std::string& source) {
     return case_from_settings(case_settings(text, source), source);
 }
+
+namespace {
+
+// At most max_bytes of `in`, named `name` in messages.
+std::string read_stream(std::istream& in, const std::string& name, std::size_t max_bytes, std::string_view what) {
+    std::string text;
+    std::array<char, 65536> chunk{};
+    while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+        text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+        if (text.size() > max_bytes)
+            throw InputError(fmt::format("{}: cannot read: larger than {} bytes, not {}", name, max_bytes, what));
+    }
+    if (in.bad()) throw InputError(fmt::format("{}: cannot read: {}", name, std::strerror(errno)));
+    return text;
+}
+
+}  // namespace
 
 std::string read_text_file(const std::string& path, std::size_t max_bytes, std::string_view what) {
     std::error_code ec;
@@ -123,18 +144,15 @@ std::string read_text_file(const std::string& path, std::size_t max_bytes, std::
         throw InputError(
             fmt::format("{}: cannot open: {}", path, err != 0 ? std::strerror(err) : "cannot open the file"));
     }
-    std::string text;
-    std::array<char, 65536> chunk{};
-    while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
-        text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
-        if (text.size() > max_bytes)
-            throw InputError(fmt::format("{}: cannot read: larger than {} bytes, not {}", path, max_bytes, what));
-    }
-    if (in.bad()) throw InputError(fmt::format("{}: cannot read: {}", path, std::strerror(errno)));
-    return text;
+    return read_stream(in, path, max_bytes, what);
 }
 
-std::string read_case_text(const std::string& path) { return read_text_file(path, max_case_file_bytes, "a case file"); }
+std::string case_source(const std::string& path) { return path == "-" ? std::string(standard_input) : path; }
+
+std::string read_case_text(const std::string& path) {
+    if (path == "-") return read_stream(std::cin, case_source(path), max_case_file_bytes, "a case file");
+    return read_text_file(path, max_case_file_bytes, "a case file");
+}
 
 Case read_case_file(const std::string& path) { return parse_case(read_case_text(path), path); }
 

@@ -98,10 +98,12 @@ std::size_t lex_key(std::string_view line, std::size_t start, const Place& at) {
 }
 
 // The lines of a case file, one after the other: numbered from 1, a CR before the LF dropped
-// (CRLF, as TOML allows), each checked for its characters as it is handed out.
+// (CRLF, as TOML allows), each checked for its characters as it is handed out. Text given
+// outside a file (`numbered` false: a --set) has no line numbers: its places are line 0.
 class Lines {
 public:
-    Lines(std::string_view text, const std::string& source) : text_(text), source_(source) {}
+    Lines(std::string_view text, const std::string& source, bool numbered)
+        : text_(text), source_(source), numbered_(numbered) {}
     // The next line, or nothing at the end of the text. `in_array`: a line inside an array,
     // ASCII throughout (its comments too).
     std::optional<std::string_view> next(bool in_array) {
@@ -115,13 +117,14 @@ public:
         check_characters(line, !in_array && first < line.size() && line[first] == '#', in_array, at());
         return line;
     }
-    std::size_t number() const { return number_; }
-    Place at() const { return Place{source_, number_, 1, {}}; }
+    std::size_t number() const { return numbered_ ? number_ : 0; }
+    Place at() const { return Place{source_, number(), 1, {}}; }
     const std::string& source() const { return source_; }
 
 private:
     std::string_view text_;
     const std::string& source_;
+    bool numbered_;
     std::size_t start_ = 0, number_ = 0;
 };
 
@@ -208,11 +211,10 @@ void refuse_duplicate(const std::vector<CaseEntry>& entries, const CaseEntry& e,
                fmt::format("duplicate key, first set at line {}", first->line));
 }
 
-}  // namespace
-
-std::vector<CaseEntry> lex_case(std::string_view text, const std::string& source) {
+// The entries of `text`, each key once; `numbered`: places with line and column (a file).
+std::vector<CaseEntry> lex_entries(std::string_view text, const std::string& source, bool numbered) {
     std::vector<CaseEntry> entries;
-    Lines lines(text, source);
+    Lines lines(text, source, numbered);
     while (const std::optional<std::string_view> line = lines.next(false)) {
         const std::size_t first = skip_blanks(*line, 0);
         if (first == line->size() || (*line)[first] == '#') continue;
@@ -221,6 +223,19 @@ std::vector<CaseEntry> lex_case(std::string_view text, const std::string& source
         entries.push_back(std::move(e));
     }
     return entries;
+}
+
+}  // namespace
+
+std::vector<CaseEntry> lex_case(std::string_view text, const std::string& source) {
+    return lex_entries(text, source, true);
+}
+
+CaseEntry lex_setting(std::string_view text, const std::string& source) {
+    std::vector<CaseEntry> entries = lex_entries(text, source, false);
+    if (entries.size() != 1)
+        throw InputError(fmt::format("{}: expected one KEY=VALUE (a key of the case file, = and its value)", source));
+    return std::move(entries.front());
 }
 
 }  // namespace microimpact

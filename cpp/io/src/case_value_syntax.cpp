@@ -14,6 +14,7 @@ namespace microimpact::case_syntax {
 
 void refuse(const Place& at, std::size_t offset, std::string_view what) {
     const std::string key = at.key.empty() ? std::string() : std::string(at.key) + ": ";
+    if (at.line == 0) throw InputError(fmt::format("{}: {}{}", at.source, key, what));
     throw InputError(fmt::format("{}:{}:{}: {}{}", at.source, at.line, at.column + offset, key, what));
 }
 

@@ -14,12 +14,12 @@ namespace microimpact::case_syntax {
 // Where a piece of text is, for messages "SOURCE:LINE:COLUMN: KEY: what".
 struct Place {
     const std::string& source;
-    std::size_t line;
+    std::size_t line;     // 0: text given outside a file (--set), named without a position
     std::size_t column;   // of the text's first byte
     std::string_view key; // empty before the key is known
 };
 
-// Throws InputError naming the place `offset` bytes after `at`.
+// Throws InputError naming the place `offset` bytes after `at` (only the source for line 0).
 [[noreturn]] void refuse(const Place& at, std::size_t offset, std::string_view what);
 
 // The value at the start of `rest` (the rest of the line from the value's first byte) and the

@@ -41,8 +41,14 @@ struct CaseSetting;  // case_syntax.hpp: a key of case_keys() with a value of a 
 // Case(**keys) makes its settings from keywords.
 Case case_from_settings(std::span<const CaseSetting> settings, const std::string& source);
 
-// The text of a case file, at most 1 MiB. Throws InputError (cannot open, is a directory,
-// too large), the message naming the file.
+// The case path `-` is standard input, named so in messages and provenance.
+inline constexpr std::string_view standard_input = "<stdin>";
+
+// The name of the case at `path` in messages and provenance: the path, or <stdin> for `-`.
+std::string case_source(const std::string& path);
+
+// The text of a case file (`-`: standard input), at most 1 MiB. Throws InputError (cannot
+// open, is a directory, too large), the message naming the file (case_source).
 std::string read_case_text(const std::string& path);
 
 // The same for any input text file of at most `max_bytes`; `what` it should be ("a case file")

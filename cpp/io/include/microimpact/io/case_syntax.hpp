@@ -6,12 +6,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "microimpact/core/case_keys.hpp"
 #include "microimpact/io/case_file.hpp"
+#include "microimpact/kernels/parameter_error.hpp"
 
 namespace microimpact {
 
@@ -46,16 +48,36 @@ struct CaseEntry {
 // and for a key set twice.
 std::vector<CaseEntry> lex_case(std::string_view text, const std::string& source);
 
+// One `KEY=VALUE` given outside a file (`--set`), lexed as a line of a case file; messages
+// "SOURCE: KEY: what", without line and column. InputError unless it is exactly one entry.
+CaseEntry lex_setting(std::string_view text, const std::string& source);
+
 // An entry together with the key of case_keys() it sets; its value has a type the key takes.
 struct CaseSetting {
     const CaseKey* key = nullptr;
     CaseEntry entry;
+    std::string origin = {};  // "--set KEY=VALUE" for a value from the command line; empty: the case's text
 };
 
 // lex_case, then, in file order, each key looked up in case_keys() and its value's type checked
 // (InputError "SOURCE:LINE:COLUMN: KEY: what"). toml++ reads the same text as a second opinion:
 // it must find the same keys and values, otherwise std::logic_error (an internal error).
 std::vector<CaseSetting> case_settings(std::string_view text, const std::string& source);
+
+// case_settings of the text with `sets` (each KEY=VALUE, as `--set` gives it) applied in order:
+// each lexed, looked up and typed as a line of the file (a bare word after a word key such as
+// adhesion_law is the string it spells), replacing the file's value of its key or added after
+// the file's keys; messages name "--set KEY=VALUE". A key in two sets is refused.
+std::vector<CaseSetting> case_settings(std::string_view text, const std::string& source,
+                                       std::span<const std::string> sets);
+
+// The source a message about `key` (velocities[N]: velocities) names: the origin of its setting
+// when that came from a --set, `source` otherwise.
+std::string key_source(std::string_view key, std::span<const CaseSetting> settings, const std::string& source);
+
+// The same for `e`: its key, or (two keys that exclude each other, a key that needs another)
+// the other key.
+std::string error_source(const ParameterError& e, std::span<const CaseSetting> settings, const std::string& source);
 
 // toml++ as a second opinion on what lex_case accepted: it must read `text` as a table of exactly
 // these keys with the same values (NaN's sign aside: toml++ 3.3 reads -nan as +nan). Throws
