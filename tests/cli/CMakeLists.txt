@@ -8,25 +8,25 @@ set(EXPECT_FAILURE ${PROJECT_SOURCE_DIR}/tests/cmake/expect_failure.cmake)
 set(EXPECT_OUTPUT ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake)
 file(MAKE_DIRECTORY ${OUT})
 
-# cli_failure(NAME <test> REGEX <stderr regex> [NO_FILE <path>] COMMAND <args of microimpact>...)
+# cli_failure(NAME <test> REGEX <stderr regex> [NO_FILE <path>] [INPUT <stdin file>] COMMAND <args of microimpact>...)
 function(cli_failure)
-  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;REGEX;NO_FILE" "COMMAND")
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;REGEX;NO_FILE;INPUT" "COMMAND")
   string(REPLACE ";" "\\;" regex "^microimpact: error: ${arg_REGEX}")
   add_test(NAME cli.${arg_NAME}
            COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};${arg_COMMAND}" -DEXPECT_RC=2
-                   "-DEXPECT_REGEX=${regex}" "-DNO_FILES=${arg_NO_FILE}" -P ${EXPECT_FAILURE})
+                   "-DEXPECT_REGEX=${regex}" "-DNO_FILES=${arg_NO_FILE}" "-DINPUT=${arg_INPUT}" -P ${EXPECT_FAILURE})
 endfunction()
 
-# cli_output(NAME <test> REGEX <stdout regex> [FILE <path> FILE_REGEX <regex>] COMMAND ...)
+# cli_output(NAME <test> REGEX <stdout regex> [FILE <path> FILE_REGEX <regex>] [INPUT <stdin file>] COMMAND ...)
 function(cli_output)
-  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;REGEX;FILE;FILE_REGEX" "COMMAND")
+  cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;REGEX;FILE;FILE_REGEX;INPUT" "COMMAND")
   set(file_args "")
   if(arg_FILE)
     set(file_args "-DFILE=${arg_FILE}" "-DFILE_REGEX=${arg_FILE_REGEX}")
   endif()
   add_test(NAME cli.${arg_NAME}
            COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};${arg_COMMAND}" "-DEXPECT_REGEX=${arg_REGEX}"
-                   ${file_args} -P ${EXPECT_OUTPUT})
+                   ${file_args} "-DINPUT=${arg_INPUT}" -P ${EXPECT_OUTPUT})
 endfunction()
 
 # ---- case files that are not in the case-file language (docs/model.md section 1.3) -----
@@ -385,6 +385,7 @@ add_test(NAME cli.write_fails_halfway
 include(${CMAKE_CURRENT_SOURCE_DIR}/grids.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/scatter_tests.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fit_tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/set_tests.cmake)
 
 get_property(_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_tests} PROPERTIES LABELS cli)

@@ -1,14 +1,19 @@
 # Run a command that must succeed: exit status EXPECT_RC (default 0), stdout matching
 # EXPECT_REGEX, and, if FILE is given, that file existing with contents matching FILE_REGEX
-# (FILE is removed before the run, so a stale copy cannot pass).
-#   cmake -DCMD="prog;arg;..." -DEXPECT_REGEX=... [-DFILE=path -DFILE_REGEX=...] -P expect_output.cmake
+# (FILE is removed before the run, so a stale copy cannot pass). INPUT: a file fed to its
+# standard input.
+#   cmake -DCMD="prog;arg;..." -DEXPECT_REGEX=... [-DFILE=path -DFILE_REGEX=...] [-DINPUT=file] -P expect_output.cmake
 if(NOT DEFINED EXPECT_RC)
   set(EXPECT_RC 0)
 endif()
 if(DEFINED FILE)
   file(REMOVE "${FILE}")
 endif()
-execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(input_args "")
+if(INPUT)
+  set(input_args INPUT_FILE "${INPUT}")
+endif()
+execute_process(COMMAND ${CMD} ${input_args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc STREQUAL "${EXPECT_RC}")
   message(FATAL_ERROR "exit status ${rc}, expected ${EXPECT_RC}\nstderr: ${err}\nstdout: ${out}")
 endif()

@@ -2,12 +2,17 @@
 # (one line), and no file left at each path of NO_FILES (a ;-list, removed before the run).
 # ALLOW_WARNINGS: "prog: warning: ..." lines about the case may come before that line.
 # NO_GLOB: a pattern (a temporary file's, say) that nothing may match after the run.
+# INPUT: a file fed to the command's standard input.
 #   cmake -DCMD="prog;arg;..." -DEXPECT_RC=2 -DEXPECT_REGEX=... -DNO_FILES=... [-DALLOW_WARNINGS=1]
-#         [-DNO_GLOB=pattern] -P expect_failure.cmake
+#         [-DNO_GLOB=pattern] [-DINPUT=file] -P expect_failure.cmake
 foreach(f IN LISTS NO_FILES)
   file(REMOVE "${f}")
 endforeach()
-execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(input_args "")
+if(INPUT)
+  set(input_args INPUT_FILE "${INPUT}")
+endif()
+execute_process(COMMAND ${CMD} ${input_args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 set(err_lines "${err}")
 if(ALLOW_WARNINGS)
   string(REGEX REPLACE "[^\n]*: warning: [^\n]*\n" "" err_lines "${err}")

@@ -131,10 +131,8 @@ std::vector<CaseSetting> case_settings(std::string_view text, const std::string&
         const auto old = std::find_if(settings.begin(), settings.end(), same_key);
         if (old != settings.end() && !old->origin.empty())
             throw InputError(fmt::format("{}: {}: set twice by --set (first by {})", s.origin, s.key->name, old->origin));
-        if (old != settings.end())
-            *old = std::move(s);  // the command line's value in place of the file's
-        else
-            settings.push_back(std::move(s));
+        if (old != settings.end()) settings.erase(old);  // the command line's value, not the file's
+        settings.push_back(std::move(s));
     }
     return settings;
 }

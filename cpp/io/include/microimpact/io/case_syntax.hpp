@@ -66,8 +66,9 @@ std::vector<CaseSetting> case_settings(std::string_view text, const std::string&
 
 // case_settings of the text with `sets` (each KEY=VALUE, as `--set` gives it) applied in order:
 // each lexed, looked up and typed as a line of the file (a bare word after a word key such as
-// adhesion_law is the string it spells), replacing the file's value of its key or added after
-// the file's keys; messages name "--set KEY=VALUE". A key in two sets is refused.
+// adhesion_law is the string it spells), in place of the file's value of its key: the file's
+// other settings in file order, then the sets in command-line order. Messages name
+// "--set KEY=VALUE"; a key in two sets is refused.
 std::vector<CaseSetting> case_settings(std::string_view text, const std::string& source,
                                        std::span<const std::string> sets);
 

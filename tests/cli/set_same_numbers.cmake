@@ -1,0 +1,20 @@
+# `sweep CASE --set SET` gives the numbers of `sweep WRITTEN` (CASE with SET written into it),
+# ULP by ULP, and not those of `sweep CASE`.
+#   cmake -DMI=... -DCMP=... -DCASE=... -DSET=K=V -DWRITTEN=... -DWORK=dir -P set_same_numbers.cmake
+file(MAKE_DIRECTORY ${WORK})
+foreach(run "set;${CASE};--set;${SET}" "written;${WRITTEN}" "plain;${CASE}")
+  list(POP_FRONT run name)
+  execute_process(COMMAND ${MI} sweep ${run} --out ${WORK}/${name}.csv RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc STREQUAL "0")
+    message(FATAL_ERROR "sweep ${run}: exit status ${rc}\n${err}")
+  endif()
+endforeach()
+execute_process(COMMAND ${CMP} ${WORK}/set.csv ${WORK}/written.csv RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc STREQUAL "0")
+  message(FATAL_ERROR "--set ${SET} and the value in the file differ:\n${out}")
+endif()
+execute_process(COMMAND ${CMP} ${WORK}/set.csv ${WORK}/plain.csv RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(rc STREQUAL "0")
+  message(FATAL_ERROR "--set ${SET} changed nothing:\n${out}")
+endif()
+message(STATUS "--set ${SET}: the numbers of the file with the value")
