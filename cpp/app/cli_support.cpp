@@ -41,9 +41,9 @@ void note(const std::string& path, const std::string& text) {
 void add_case_arguments(CLI::App* cmd, CaseArguments& args, const std::string& what) {
     cmd->add_option("CASE", args.path, what + " (- reads it from standard input)")->required()->type_name("FILE");
     cmd->add_option("--set", args.sets,
-                    "KEY=VALUE: a key of the case with this value, as a line of the\n"
-                    "file (a number, or a string in quotes or bare: adhesion_law=plastic-core);\n"
-                    "it replaces the file's value of KEY; repeat per key")
+                    "the case's KEY set to VALUE, read as a line of the case file (a\n"
+                    "number; a string in quotes, or bare: adhesion_law=plastic-core),\n"
+                    "in place of the file's value of KEY; once per key, repeatable")
         ->allow_extra_args(false)
         ->type_name("KEY=VALUE");
 }
