@@ -97,3 +97,42 @@ BOOST_AUTO_TEST_CASE(toml_disagreeing_with_the_lexer_is_an_internal_error) {
     BOOST_CHECK_THROW(confirm_with_toml("radius = 007", lex_case("radius = 7", "x.toml"), "x.toml"),
                       std::logic_error);
 }
+
+// --set KEY=VALUE: a line of the file in place of the file's line of KEY, the sets last in
+// command-line order, messages naming the --set without a position.
+BOOST_AUTO_TEST_CASE(sets_replace_the_files_values_as_lines_of_the_file) {
+    const std::vector<std::string> sets = {"damping=0.5", "adhesion_law=plastic-core", "n_points = 3"};
+    const std::vector<CaseSetting> settings = case_settings("damping = 0.1\nradius = 1e-6\n", "x.toml", sets);
+    BOOST_REQUIRE_EQUAL(settings.size(), 4u);
+    BOOST_TEST(settings[0].entry.key == "radius");
+    BOOST_TEST(settings[0].origin.empty());
+    BOOST_TEST(settings[1].entry.value.real == 0.5);
+    BOOST_TEST(settings[1].origin == "--set damping=0.5");
+    BOOST_TEST(settings[2].entry.value.text == "plastic-core");
+    BOOST_TEST(settings[3].entry.value.integer == 3);
+    const Case c = case_from_settings(settings, "x.toml");
+    BOOST_TEST(c.material.damping == 0.5);
+    BOOST_TEST((c.material.adhesion_law == AdhesionLaw::plastic_core));
+}
+
+BOOST_AUTO_TEST_CASE(a_bad_set_is_named_by_the_set) {
+    const auto message = [](const std::string& text, const std::vector<std::string>& sets) {
+        try {
+            (void)case_from_settings(case_settings(text, "x.toml", sets), "x.toml");
+        } catch (const InputError& e) {
+            return std::string(e.what());
+        }
+        return std::string();
+    };
+    BOOST_TEST(message("", {"radius=x"}).starts_with("--set radius=x: radius: `x` is not a value"));
+    BOOST_TEST(message("", {"Radius=1"}) == "--set Radius=1: Radius: unknown key (keys are lower case: radius)");
+    BOOST_TEST(message("", {"damping=1", "damping=2"}) ==
+               "--set damping=2: damping: set twice by --set (first by --set damping=1)");
+    BOOST_TEST(message("mass = 1e-15\n", {"density=2000"}) ==
+               "--set density=2000: density: cannot be given together with mass");
+    BOOST_TEST(message("density = 2000\n", {"mass=1e-15"}) ==
+               "--set mass=1e-15: density: cannot be given together with mass");
+    BOOST_TEST(message("radius = -1\n", {"damping=0.1"}).starts_with("x.toml: radius: must be"));
+    BOOST_TEST(case_to_deck("damping = 0.1\n", "c.toml", std::vector<std::string>{"damping=0.2"}) ==
+               "! generated from c.toml --set damping=0.2 by microimpact deck; do not edit\n&case\n  damping = 0.2\n/\n");
+}
