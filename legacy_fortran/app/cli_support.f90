@@ -11,11 +11,12 @@ module cli_support
   use impact_checks, only: check_impact, check_sweep, warning_t, impact_warnings, sweep_warnings
   use messages, only: error_text, failure_text, warning_text, integer_text
   use output_files, only: output_t, open_output, close_output, write_standard, STDOUT_FD, STDERR_FD
+  use file_identity, only: same_file, own_descriptor
   implicit none
   private
   public :: c_exit, fail, fail_numerical, warn, note, say, print_line, prepare_impact, &
             prepare_sweep, warn_about_sweep, argument, open_checked, close_checked, &
-            EXIT_NUMERICAL_FAILURE
+            check_distinct_files, EXIT_NUMERICAL_FAILURE
 
   ! A result that broke a validity check (docs/model.md section 4.3).
   integer(c_int), parameter :: EXIT_NUMERICAL_FAILURE = 3_c_int
@@ -160,5 +161,24 @@ contains
     call close_output(out, ok, msg)
     if (.not. ok) call fail(trim(msg))
   end subroutine close_checked
+
+  ! No output replaces the deck or the other output (the C++ twin: check_distinct_files),
+  ! decided by the file system; a descriptor of this process is written in place and
+  ! replaces nothing. TRACE_PATH may be empty.
+  subroutine check_distinct_files(deck, out_path, trace_path)
+    character(len=*), intent(in) :: deck, out_path, trace_path
+    call refuse_output_on_deck('OUT', out_path, deck)
+    call refuse_output_on_deck('TRACE', trace_path, deck)
+    if (len(trace_path) == 0 .or. own_descriptor(out_path) >= 0 .or. own_descriptor(trace_path) >= 0) return
+    if (same_file(out_path, trace_path)) &
+      call fail('OUT '//out_path//' and TRACE '//trace_path//' are the same file: give one of them another name')
+  end subroutine check_distinct_files
+
+  subroutine refuse_output_on_deck(name, path, deck)
+    character(len=*), intent(in) :: name, path, deck
+    if (len(path) == 0 .or. own_descriptor(path) >= 0) return
+    if (same_file(path, deck)) &
+      call fail(name//' '//path//' is the deck '//deck//': an output never replaces an input')
+  end subroutine refuse_output_on_deck
 
 end module cli_support

@@ -9,6 +9,8 @@
 ! formatted text (docs/formats.md). Bad input: one line on stderr naming the problem, exit
 ! status 2, and no output file left behind. The main program of the app layer: it reads
 ! (io), computes (core, kernels) and writes (io).
+! Long function: the program's own lines are its use list, its dispatch and the comments of the
+! modes it contains.
 program microimpact_f90
   use, intrinsic :: iso_c_binding, only: c_int
   use mi_kinds, only: dp
@@ -20,11 +22,11 @@ program microimpact_f90
   use impact, only: report_t, simulate_impact, OUTCOME_UNFINISHED, OUTCOME_FAILED
   use sweep, only: velocity_grid, run_sweep, threshold_t, find_thresholds, GRID_LIST, list_key
   use cli_support, only: c_exit, fail, fail_numerical, warn, note, say, print_line, prepare_impact, &
-                         prepare_sweep, warn_about_sweep, argument, open_checked, close_checked
+                         prepare_sweep, warn_about_sweep, argument, open_checked, close_checked, &
+                         check_distinct_files
   use report_io, only: write_header, write_impact_table, write_thresholds, &
                        write_trace_columns, trace_to_file, trace_out
   use output_files, only: output_t, open_output, close_output, delete_file
-  use file_identity, only: same_file, own_descriptor
   implicit none
 
   character(len=:), allocatable :: mode, deck, out_path, trace_path, v0_text
@@ -80,26 +82,9 @@ contains
     case default
       call fail('unknown mode "'//mode//'" (expected sweep, thresholds, run or check)')
     end select
-    call check_distinct_files()
+    call check_distinct_files(deck, out_path, trace_path)
   end subroutine parse_arguments
 
-  ! No output replaces the deck or the other output (the C++ twin: check_distinct_files),
-  ! decided by the file system; a descriptor of this process is written in place and
-  ! replaces nothing.
-  subroutine check_distinct_files()
-    call refuse_output_on_deck('OUT', out_path)
-    call refuse_output_on_deck('TRACE', trace_path)
-    if (len(trace_path) == 0 .or. own_descriptor(out_path) >= 0 .or. own_descriptor(trace_path) >= 0) return
-    if (same_file(out_path, trace_path)) &
-      call fail('OUT '//out_path//' and TRACE '//trace_path//' are the same file: give one of them another name')
-  end subroutine check_distinct_files
-
-  subroutine refuse_output_on_deck(name, path)
-    character(len=*), intent(in) :: name, path
-    if (len(path) == 0 .or. own_descriptor(path) >= 0) return
-    if (same_file(path, deck)) &
-      call fail(name//' '//path//' is the deck '//deck//': an output never replaces an input')
-  end subroutine refuse_output_on_deck
 
   ! The derived constants, or a message naming the deck.
   subroutine derive_checked()

@@ -73,6 +73,19 @@ void remove_tree_at(int dir_fd, const char* name, int depth) {
     ::unlinkat(dir_fd, name, AT_REMOVEDIR);
 }
 
+// A tree that other threads of the program may still be writing into (a sweep's rows, a
+// figure's table): renamed first (PATH~, still hidden debris), so that no thread can create
+// anything in it by its path any more, then removed.
+void remove_tree_away(char* path) {
+    const std::size_t n = std::strlen(path);
+    if (n + 2 > path_capacity) return remove_tree_at(AT_FDCWD, path, 0);
+    char moved[path_capacity];
+    std::memcpy(moved, path, n);
+    moved[n] = '~';
+    moved[n + 1] = '\0';
+    remove_tree_at(AT_FDCWD, ::rename(path, moved) == 0 ? moved : path, 0);
+}
+
 extern "C" void clean_up_and_reraise(int sig) {
     const int saved_errno = errno;
     char path[path_capacity];
@@ -89,7 +102,7 @@ extern "C" void clean_up_and_reraise(int sig) {
     for (const Slot& s : table)
         if (stable_read(s, directory, path, pid)) ::rmdir(path);
     for (const Slot& s : table)
-        if (stable_read(s, tree, path, pid)) remove_tree_at(AT_FDCWD, path, 0);
+        if (stable_read(s, tree, path, pid)) remove_tree_away(path);
     errno = saved_errno;
     // SA_RESETHAND restored the default action; the signal is blocked while this handler
     // runs, so it is delivered, and ends the process, as soon as the handler returns.
