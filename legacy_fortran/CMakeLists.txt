@@ -6,6 +6,7 @@ add_executable(microimpact_f90
   ${CMAKE_CURRENT_BINARY_DIR}/mi_version.f90
   kernels/mi_kinds.f90
   kernels/parameter_error.f90
+  kernels/restitution.f90
   kernels/material.f90
   kernels/contact_law.f90
   core/impact.f90
@@ -32,7 +33,8 @@ set(MICROIMPACT_DECKS_DIR ${CMAKE_BINARY_DIR}/decks CACHE INTERNAL "")
 file(MAKE_DIRECTORY ${MICROIMPACT_DECKS_DIR})
 set(_decks "")
 foreach(case_file IN LISTS MICROIMPACT_COR_CASES MICROIMPACT_TRAJ_CASES MICROIMPACT_SPHERE_COR_CASES
-                          MICROIMPACT_SPHERE_TRAJ_CASES MICROIMPACT_GRID_COR_CASES)
+                          MICROIMPACT_SPHERE_TRAJ_CASES MICROIMPACT_GRID_COR_CASES
+                          MICROIMPACT_LITERATURE_COR_CASES)
   get_filename_component(name ${case_file} NAME_WE)
   set(deck ${MICROIMPACT_DECKS_DIR}/${name}.nml)
   add_custom_command(OUTPUT ${deck}

@@ -6,6 +6,8 @@
 
 #include "cli_support.hpp"
 #include "commands.hpp"
+#include "microimpact/io/number_text.hpp"
+#include "microimpact/io/tables.hpp"
 
 namespace microimpact {
 namespace {
@@ -14,7 +16,11 @@ int check_command(const std::string& case_path) {
     const LoadedCase lc = load_case(case_path);
     prepare_sweep(lc);
     if (lc.c.v0) prepare_impact(lc, *lc.c.v0, "v0");
-    write_stdout("valid\n");
+    std::string text = "valid\n";
+    for (const DerivedInput& d : derived_inputs(lc.c.material, lc.mat))
+        text += "  " + std::string(d.name) + " = " + format_real(d.value) + " " + std::string(d.unit) + " (" +
+                std::string(d.how) + ")\n";
+    write_stdout(text);
     return 0;
 }
 
@@ -27,9 +33,11 @@ Command add_check_command(CLI::App& parent) {
         "Reads CASE, checks its syntax (docs/model.md section 1.3), keys, types and values (section\n"
         "1.4), derives the constants and makes the pre-run checks (section 5.2) of a sweep over its\n"
         "grid and, if the case has one, of an impact at its v0: everything sweep, thresholds and run\n"
-        "would refuse before simulating, with the same warnings. Prints \"valid\"; otherwise the\n"
-        "one-line message of those commands. `microimpact_f90 check DECK` does the same with the\n"
-        "case's deck (`microimpact deck`)."));
+        "would refuse before simulating, with the same warnings. Prints \"valid\" (and, for a case\n"
+        "with effective_modulus, restitution, surface_energy or work_of_adhesion, what they set:\n"
+        "E_star, damping, adhesion_force, hamaker, gamma, kappa_p; docs/model.md section 1.5);\n"
+        "otherwise the one-line message of those commands. `microimpact_f90 check DECK` does the\n"
+        "same with the case's deck (`microimpact deck`)."));
     cmd->add_option("CASE", *case_path, "case file")->required()->type_name("FILE");
     return {cmd, [case_path] { return check_command(*case_path); }};
 }

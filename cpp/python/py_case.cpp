@@ -57,7 +57,9 @@ KeyKind kind_of(const CaseKey& key) {
             if constexpr (std::is_same_v<T, double>) return KeyKind::real;
             else if constexpr (std::is_same_v<T, std::optional<double>>) return KeyKind::optional_real;
             else if constexpr (std::is_same_v<T, std::int64_t>) return KeyKind::integer;
-            else if constexpr (std::is_same_v<T, AdhesionLaw> || std::is_same_v<T, GridSpacing>) return KeyKind::word;
+            else if constexpr (std::is_same_v<T, AdhesionLaw> || std::is_same_v<T, GridSpacing> ||
+                               std::is_same_v<T, PullOff>)
+                return KeyKind::word;
             else {
                 static_assert(std::is_same_v<T, std::vector<double>>, "a new kind of key: say how Python gives and shows it");
                 return KeyKind::velocity_list;
@@ -68,7 +70,9 @@ KeyKind kind_of(const CaseKey& key) {
 
 // The words a word key takes, as the reader's type error says them.
 std::string word_choices(const CaseKey& key) {
-    return std::holds_alternative<GridSpacingSlot>(key.slot) ? "\"log\" or \"linear\"" : "\"tomas\" or \"plastic-core\"";
+    if (std::holds_alternative<GridSpacingSlot>(key.slot)) return "\"log\" or \"linear\"";
+    if (std::holds_alternative<PullOffSlot>(key.slot)) return "\"dmt\", \"jkr\" or \"tomas\"";
+    return "\"tomas\" or \"plastic-core\"";
 }
 
 bool is_instance(const py::handle& value, const char* abc) {
@@ -227,6 +231,10 @@ py::dict case_values(const PyCase& pc) {
     py::dict d;
     Case& slots = const_cast<Case&>(pc.c);  // the slots are only read
     for (const CaseKey& key : case_keys()) {
+        if (set_by_literature_key(pc.c.material, key.name)) {  // None, as the tables' inputs
+            d[py::str(std::string(key.name))] = py::none();
+            continue;
+        }
         d[py::str(std::string(key.name))] = std::visit(
             [&](auto get) -> py::object {
                 using T = std::remove_cvref_t<decltype(get(slots))>;
@@ -234,6 +242,9 @@ py::dict case_values(const PyCase& pc) {
                 else if constexpr (std::is_same_v<T, std::optional<double>>)
                     return get(slots) ? py::object(py::float_(*get(slots))) : py::object(py::none());
                 else if constexpr (std::is_same_v<T, std::int64_t>) return py::int_(get(slots));
+                else if constexpr (std::is_same_v<T, PullOff>)
+                    return get(slots) == PullOff::none ? py::object(py::none())
+                                                       : py::object(py::str(std::string(to_string(get(slots)))));
                 else if constexpr (std::is_same_v<T, AdhesionLaw> || std::is_same_v<T, GridSpacing>)
                     return py::str(std::string(to_string(get(slots))));
                 else {

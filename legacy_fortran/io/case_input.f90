@@ -6,7 +6,8 @@
 ! list is as long as the values given.
 module case_input
   use mi_kinds, only: dp, i8
-  use material, only: ADH_TOMAS, ADH_PLASTIC_CORE
+  use material, only: ADH_TOMAS, ADH_PLASTIC_CORE, PULL_NONE, PULL_DMT, PULL_JKR, PULL_TOMAS, &
+                      refuse_if_replaced
   use case_data, only: case_t, validate_case
   use sweep, only: GRID_LOG, GRID_LINEAR, GRID_LIST, MAX_GRID_POINTS
   use parameter_error, only: param_error_t, fail_detail, RULE_BOTH_GIVEN
@@ -17,6 +18,8 @@ module case_input
 
   ! Marks a name the deck did not set (for the defaults that depend on other names).
   real(dp), parameter :: ABSENT = -huge(1.0_dp)
+  ! Marks an absent word key (no text of the case-file language holds a control character).
+  character(len=*), parameter :: ABSENT_WORD = achar(1)
   ! The longest number text of the case-file language (docs/model.md section 1.3).
   integer, parameter :: MAX_NUMBER_LENGTH = 64
   ! The longest list of velocities a deck may give (the limit of the list, docs/model.md
@@ -27,12 +30,15 @@ module case_input
   real(dp) :: young, poisson, substrate_young, substrate_poisson
   real(dp) :: a0, adhesion_force, hamaker, yield_strength, damping, tail_eps
   real(dp) :: v_min, v_max, v0
+  real(dp) :: effective_modulus, surface_energy, work_of_adhesion, restitution
+  character(len=64) :: pull_off
   integer(i8) :: n_hertz, n_gap, max_steps, n_points
   character(len=64) :: adhesion_law, grid
   real(dp), allocatable :: velocities(:)
   namelist /case/ radius, mass, density, radius2, mass2, density2, young, poisson, &
                   substrate_young, substrate_poisson, a0, adhesion_force, hamaker, &
-                  yield_strength, damping, adhesion_law, tail_eps, n_hertz, n_gap, max_steps, &
+                  yield_strength, damping, adhesion_law, tail_eps, effective_modulus, &
+                  surface_energy, work_of_adhesion, pull_off, restitution, n_hertz, n_gap, max_steps, &
                   v_min, v_max, n_points, grid, velocities, v0
 
   ! The grid's keys as the first read left them, and which of them the deck gives.
@@ -73,8 +79,23 @@ contains
             '" (expected "tomas" or "plastic-core")'
       return
     end select
+    select case (trim(pull_off))
+    case (ABSENT_WORD)
+      c%material%pull_off = PULL_NONE
+    case ('dmt')
+      c%material%pull_off = PULL_DMT
+    case ('jkr')
+      c%material%pull_off = PULL_JKR
+    case ('tomas')
+      c%material%pull_off = PULL_TOMAS
+    case default
+      msg = trim(path)//': pull_off: unknown value "'//trim(pull_off)// &
+            '" (expected "dmt", "jkr" or "tomas")'
+      return
+    end select
     call to_grid(c, given, path, err, msg)
     if (len_trim(msg) > 0) return
+    call refuse_replaced_keys(c, err)
     if (.not. err%failed) call validate_case(c, err)
     if (err%failed) then
       msg = error_text(path, err)
@@ -134,17 +155,22 @@ contains
     radius2 = ABSENT
     mass2 = ABSENT
     density2 = ABSENT
-    young = 75.0e9_dp
-    poisson = 0.17_dp
+    young = ABSENT
+    poisson = ABSENT
     substrate_young = ABSENT
     substrate_poisson = ABSENT
     a0 = 0.336e-9_dp
-    adhesion_force = 5.0e-9_dp
-    hamaker = 3.216e-20_dp
+    adhesion_force = ABSENT
+    hamaker = ABSENT
     yield_strength = ABSENT
-    damping = 0.0_dp
+    damping = ABSENT
     adhesion_law = 'tomas'
     tail_eps = 0.01_dp
+    effective_modulus = ABSENT
+    surface_energy = ABSENT
+    work_of_adhesion = ABSENT
+    pull_off = ABSENT_WORD
+    restitution = ABSENT
     n_hertz = 2000_i8
     n_gap = 20_i8
     max_steps = 100000000_i8
@@ -190,18 +216,24 @@ contains
     call optional_value(radius2, c%material%has_radius2, c%material%radius2)
     call optional_value(mass2, c%material%has_mass2, c%material%mass2)
     call optional_value(density2, c%material%has_density2, c%material%density2)
-    c%material%young = young
-    c%material%poisson = poisson
-    c%material%substrate_young = merge(young, substrate_young, substrate_young == ABSENT)
-    c%material%substrate_poisson = merge(poisson, substrate_poisson, substrate_poisson == ABSENT)
+    c%material%young = merge(75.0e9_dp, young, young == ABSENT)
+    c%material%poisson = merge(0.17_dp, poisson, poisson == ABSENT)
+    c%material%substrate_young = merge(c%material%young, substrate_young, substrate_young == ABSENT)
+    c%material%substrate_poisson = merge(c%material%poisson, substrate_poisson, substrate_poisson == ABSENT)
     c%material%a0 = a0
-    c%material%adhesion_force = adhesion_force
-    c%material%hamaker = hamaker
+    c%material%adhesion_force = merge(5.0e-9_dp, adhesion_force, adhesion_force == ABSENT)
+    c%material%hamaker_given = (hamaker /= ABSENT)
+    c%material%hamaker = merge(3.216e-20_dp, hamaker, hamaker == ABSENT)
     c%material%elastic = (yield_strength == ABSENT)
     c%material%yield_strength = yield_strength
-    c%material%damping = damping
+    c%material%damping = merge(0.0_dp, damping, damping == ABSENT)
     c%material%adhesion_law = ADH_TOMAS
     c%material%tail_eps = tail_eps
+    call optional_value(effective_modulus, c%material%has_effective_modulus, c%material%effective_modulus)
+    call optional_value(surface_energy, c%material%has_surface_energy, c%material%surface_energy)
+    call optional_value(work_of_adhesion, c%material%has_work_of_adhesion, c%material%work_of_adhesion)
+    c%material%pull_off = PULL_NONE
+    call optional_value(restitution, c%material%has_restitution, c%material%restitution)
     c%reference%n_hertz = n_hertz
     c%reference%n_gap = n_gap
     c%reference%max_steps = max_steps
@@ -253,6 +285,19 @@ contains
                                              other//': a list is the whole grid', 0.0_dp)
     end subroutine both_given
   end subroutine to_grid
+
+  ! A key given together with the literature's alternative that replaces it (docs/model.md
+  ! section 1.5), in the order of the keys, as refuse_replaced_keys in cpp/io/src/case_file.cpp.
+  subroutine refuse_replaced_keys(c, err)
+    type(case_t), intent(in) :: c
+    type(param_error_t), intent(inout) :: err
+    if (young /= ABSENT) call refuse_if_replaced(c%material, 'young', err)
+    if (poisson /= ABSENT) call refuse_if_replaced(c%material, 'poisson', err)
+    if (substrate_young /= ABSENT) call refuse_if_replaced(c%material, 'substrate_young', err)
+    if (substrate_poisson /= ABSENT) call refuse_if_replaced(c%material, 'substrate_poisson', err)
+    if (adhesion_force /= ABSENT) call refuse_if_replaced(c%material, 'adhesion_force', err)
+    if (damping /= ABSENT) call refuse_if_replaced(c%material, 'damping', err)
+  end subroutine refuse_replaced_keys
 
   ! A key without a default: given or not, and its value.
   subroutine optional_value(x, given, value)

@@ -5,7 +5,7 @@ module report_io
   use, intrinsic :: iso_fortran_env, only: compiler_version, compiler_options
   use mi_kinds, only: dp, i8
   use mi_version, only: VERSION
-  use material, only: material_t, ADH_TOMAS
+  use material, only: material_t, ADH_TOMAS, PULL_NONE, PULL_DMT, PULL_JKR
   use case_data, only: case_t
   use impact, only: report_t, outcome_name, OUTCOME_REBOUND, OUTCOME_STICK
   use sweep, only: threshold_t, grid_name, GRID_LIST
@@ -61,25 +61,36 @@ contains
     type(output_t), intent(inout) :: out
     type(case_t), intent(in) :: c
     character(len=12) :: law
+    logical :: moduli, energy
     law = 'tomas'
     if (c%material%adhesion_law /= ADH_TOMAS) law = 'plastic-core'
+    ! What a literature key sets (docs/model.md section 1.5) is null among the inputs.
+    moduli = .not. c%material%has_effective_modulus
+    energy = c%material%has_surface_energy .or. c%material%has_work_of_adhesion
     call input_real(out, 'radius[m]', c%material%radius, .true.)
     call input_real(out, 'mass[kg]', c%material%mass, c%material%has_mass)
     call input_real(out, 'density[kg/m^3]', c%material%density, c%material%has_density)
     call input_real(out, 'radius2[m]', c%material%radius2, c%material%has_radius2)
     call input_real(out, 'mass2[kg]', c%material%mass2, c%material%has_mass2)
     call input_real(out, 'density2[kg/m^3]', c%material%density2, c%material%has_density2)
-    call input_real(out, 'young[Pa]', c%material%young, .true.)
-    call input_real(out, 'poisson[-]', c%material%poisson, .true.)
-    call input_real(out, 'substrate_young[Pa]', c%material%substrate_young, .true.)
-    call input_real(out, 'substrate_poisson[-]', c%material%substrate_poisson, .true.)
+    call input_real(out, 'young[Pa]', c%material%young, moduli)
+    call input_real(out, 'poisson[-]', c%material%poisson, moduli)
+    call input_real(out, 'substrate_young[Pa]', c%material%substrate_young, moduli)
+    call input_real(out, 'substrate_poisson[-]', c%material%substrate_poisson, moduli)
     call input_real(out, 'a0[m]', c%material%a0, .true.)
-    call input_real(out, 'adhesion_force[N]', c%material%adhesion_force, .true.)
-    call input_real(out, 'hamaker[J]', c%material%hamaker, .true.)
+    call input_real(out, 'adhesion_force[N]', c%material%adhesion_force, .not. energy)
+    call input_real(out, 'hamaker[J]', c%material%hamaker, c%material%hamaker_given .or. .not. energy)
     call input_real(out, 'yield_strength[Pa]', c%material%yield_strength, .not. c%material%elastic)
-    call input_real(out, 'damping[-]', c%material%damping, .true.)
+    call input_real(out, 'damping[-]', c%material%damping, .not. c%material%has_restitution)
     call put_line(out, '# input: adhesion_law = '//trim(law))
     call input_real(out, 'tail_eps[-]', c%material%tail_eps, .true.)
+    call input_real(out, 'effective_modulus[Pa]', c%material%effective_modulus, &
+                    c%material%has_effective_modulus)
+    call input_real(out, 'surface_energy[J/m^2]', c%material%surface_energy, c%material%has_surface_energy)
+    call input_real(out, 'work_of_adhesion[J/m^2]', c%material%work_of_adhesion, &
+                    c%material%has_work_of_adhesion)
+    call put_line(out, '# input: pull_off = '//pull_off_name(c%material%pull_off))
+    call input_real(out, 'restitution[-]', c%material%restitution, c%material%has_restitution)
     call input_integer(out, 'n_hertz[-]', c%reference%n_hertz)
     call input_integer(out, 'n_gap[-]', c%reference%n_gap)
     call input_integer(out, 'max_steps[-]', c%reference%max_steps)
@@ -94,6 +105,22 @@ contains
     end if
     call input_real(out, 'v0[m/s]', c%v0, c%has_v0)
   end subroutine write_inputs
+
+  ! The word of a pull-off rule, null for none.
+  function pull_off_name(rule) result(s)
+    integer, intent(in) :: rule
+    character(len=:), allocatable :: s
+    select case (rule)
+    case (PULL_NONE)
+      s = 'null'
+    case (PULL_DMT)
+      s = 'dmt'
+    case (PULL_JKR)
+      s = 'jkr'
+    case default
+      s = 'tomas'
+    end select
+  end function pull_off_name
 
   ! [v1, v2, ...], each as real_field writes it (filled in place: a list may be long).
   function list_text(v) result(s)

@@ -2,6 +2,7 @@
 ! computed once per case. Kernel layer: no input, no output.
 module material
   use mi_kinds, only: dp, pi
+  use restitution, only: hertz_tsuji_cor, damping_for_restitution
   use parameter_error, only: param_error_t, fail_real, fail_detail, RULE_POSITIVE, &
                              RULE_NON_NEGATIVE, RULE_POISSON_RATIO, RULE_MICRO_RADIUS, &
                              RULE_TAIL_EPS_RANGE, RULE_KAPPA_TOMAS, RULE_KAPPA_PLASTIC_CORE, &
@@ -11,10 +12,13 @@ module material
   private
   public :: material_params_t, material_t, validate_material, derive_material, &
             particle_mass, sphere_volume, overlap_estimate, check_velocity, &
-            ADH_TOMAS, ADH_PLASTIC_CORE, DEFAULT_MASS
+            ADH_TOMAS, ADH_PLASTIC_CORE, DEFAULT_MASS, PULL_NONE, PULL_DMT, PULL_JKR, &
+            PULL_TOMAS, refuse_if_replaced
 
   ! The adhesion laws of docs/model.md section 3.1.
   integer, parameter :: ADH_TOMAS = 1, ADH_PLASTIC_CORE = 2
+  ! How a surface energy gives F_H0 (docs/model.md section 1.5); NONE: adhesion_force is the input.
+  integer, parameter :: PULL_NONE = 0, PULL_DMT = 1, PULL_JKR = 2, PULL_TOMAS = 3
   ! The particle's mass when neither mass nor density is given [kg].
   real(dp), parameter :: DEFAULT_MASS = 1.8e-15_dp
   ! The valid ranges of docs/model.md section 1.4 beyond "finite and > 0"; the words are the
@@ -24,6 +28,7 @@ module material
   real(dp), parameter :: MIN_YOUNG = 1.0e3_dp, MAX_YOUNG = 1.0e13_dp
   real(dp), parameter :: MIN_A0 = 1.0e-11_dp, MAX_A0 = 1.0e-8_dp, MAX_HAMAKER = 1.0e-17_dp
   real(dp), parameter :: MAX_YIELD = 1.0e12_dp, MAX_DAMPING = 2.0_dp, MIN_TAIL_EPS = 1.0e-4_dp
+  real(dp), parameter :: MAX_SURFACE_ENERGY = 10.0_dp, MAX_WORK_OF_ADHESION = 20.0_dp
   character(len=*), parameter :: &
     TEXT_RADIUS_MIN = 'must be >= 1e-9 m: below a nanometre the continuum contact model does not hold', &
     TEXT_RADIUS2_MAX = 'must be <= 1 m: for a larger body give no radius2 (a plane)', &
@@ -37,6 +42,12 @@ module material
     TEXT_YIELD_MAX = 'must be <= 1e12 Pa: stronger than any solid', &
     TEXT_DAMPING_MAX = 'must be <= 2: with stronger Tsuji damping the contact does not end '// &
                        '(docs/model.md section 3.4)', &
+    TEXT_SURFACE_ENERGY_MAX = 'must be <= 10 J/m^2: surface energies of solids are 0.01 to 5 J/m^2', &
+    TEXT_WORK_OF_ADHESION_MAX = 'must be <= 20 J/m^2: twice the surface energy of a solid (0.01 to 5 J/m^2)', &
+    TEXT_RESTITUTION_MIN = 'must be >= 0.0018674427, the COR of damping = 2: a smaller one needs a '// &
+                           'damping beyond its valid range (docs/model.md section 3.4)', &
+    TEXT_IMPLIED_HAMAKER = 'implies hamaker = 24 pi a0^2 gamma > 1e-17 J, beyond the Hamaker constants '// &
+                           'of solids (give hamaker)', &
     TEXT_TAIL_EPS_MIN = 'must be >= 1e-4: a tail reaching beyond 99 a0 has no physical basis '// &
                         'and costs n_gap steps per a0'
 
@@ -53,6 +64,13 @@ module material
     real(dp) :: damping
     integer :: adhesion_law
     real(dp) :: tail_eps
+    ! The literature's alternatives (docs/model.md section 1.5), each excluding the keys it sets.
+    logical :: has_effective_modulus, has_surface_energy, has_work_of_adhesion
+    real(dp) :: effective_modulus, surface_energy, work_of_adhesion   ! valid where has_* is true
+    integer :: pull_off            ! PULL_NONE: no surface energy
+    logical :: has_restitution
+    real(dp) :: restitution        ! e in (0, 1]: sets alpha_d; valid if has_restitution
+    logical :: hamaker_given       ! false: a surface energy sets hamaker
   end type material_params_t
 
   type material_t
@@ -117,6 +135,14 @@ contains
     if (.not. err%failed .and. .not. (p%tail_eps > 0.0_dp .and. p%tail_eps <= 1.0_dp)) &
       call fail_real(err, 'tail_eps', RULE_TAIL_EPS_RANGE, p%tail_eps)
     call at_least(err, 'tail_eps', p%tail_eps, MIN_TAIL_EPS, TEXT_TAIL_EPS_MIN)
+    call validate_literature_keys(p, err)
+    if (p%has_restitution) then
+      ! e in (0, 1] (the words of tail_eps's range), not below the COR of the largest damping.
+      if (.not. err%failed .and. .not. (p%restitution > 0.0_dp .and. p%restitution <= 1.0_dp)) &
+        call fail_real(err, 'restitution', RULE_TAIL_EPS_RANGE, p%restitution)
+      if (.not. err%failed .and. .not. (p%restitution >= hertz_tsuji_cor(MAX_DAMPING))) &
+        call fail_detail(err, 'restitution', RULE_BOUND, TEXT_RESTITUTION_MIN, p%restitution)
+    end if
   contains
     subroutine validate_modulus(key, E)
       character(len=*), intent(in) :: key
@@ -138,6 +164,131 @@ contains
         call fail_real(err, key, RULE_POISSON_RATIO, x)
     end subroutine poisson_ratio
   end subroutine validate_material
+
+  ! The literature's alternatives (docs/model.md section 1.5), after the keys they set; the
+  ! same rules in the same order as validate_literature_keys in cpp/kernels/src/material.cpp.
+  subroutine validate_literature_keys(p, err)
+    type(material_params_t), intent(in) :: p
+    type(param_error_t), intent(inout) :: err
+    character(len=:), allocatable :: energy_key
+    real(dp) :: value
+    if (p%has_effective_modulus) then
+      call positive(err, 'effective_modulus', p%effective_modulus)
+      call at_least(err, 'effective_modulus', p%effective_modulus, MIN_YOUNG, TEXT_YOUNG_MIN)
+      call at_most(err, 'effective_modulus', p%effective_modulus, MAX_YOUNG, TEXT_YOUNG_MAX)
+    end if
+    if (p%has_surface_energy) then
+      call non_negative(err, 'surface_energy', p%surface_energy)
+      call at_most(err, 'surface_energy', p%surface_energy, MAX_SURFACE_ENERGY, TEXT_SURFACE_ENERGY_MAX)
+    end if
+    if (p%has_work_of_adhesion) then
+      if (p%has_surface_energy .and. .not. err%failed) &
+        call fail_detail(err, 'work_of_adhesion', RULE_BOTH_GIVEN, 'surface_energy: w = 2 gamma', &
+                         p%work_of_adhesion)
+      call non_negative(err, 'work_of_adhesion', p%work_of_adhesion)
+      call at_most(err, 'work_of_adhesion', p%work_of_adhesion, MAX_WORK_OF_ADHESION, &
+                   TEXT_WORK_OF_ADHESION_MAX)
+    end if
+    if (err%failed) return
+    if (p%pull_off /= PULL_NONE .and. .not. (p%has_surface_energy .or. p%has_work_of_adhesion)) &
+      call fail_detail(err, 'pull_off', RULE_NEEDS_KEY, 'surface_energy or work_of_adhesion', 0.0_dp)
+    if (err%failed .or. .not. (p%has_surface_energy .or. p%has_work_of_adhesion)) return
+    energy_key = 'work_of_adhesion'
+    value = p%work_of_adhesion
+    if (p%has_surface_energy) then
+      energy_key = 'surface_energy'
+      value = p%surface_energy
+    end if
+    if (p%pull_off == PULL_NONE) then
+      call fail_detail(err, energy_key, RULE_NEEDS_KEY, 'pull_off ("dmt", "jkr" or "tomas")', value)
+    else if (.not. p%hamaker_given .and. &
+             .not. (hamaker_of_surface_energy(surface_energy_of(p), p%a0) <= MAX_HAMAKER)) then
+      call fail_detail(err, energy_key, RULE_BOUND, TEXT_IMPLIED_HAMAKER, value)
+    end if
+  end subroutine validate_literature_keys
+
+  ! ERR is set (the replacing key, RULE_BOTH_GIVEN) when KEY, given, is replaced by one of the
+  ! literature's alternatives: effective_modulus replaces young, poisson, substrate_young and
+  ! substrate_poisson; a surface energy replaces adhesion_force; restitution replaces damping.
+  subroutine refuse_if_replaced(p, key, err)
+    type(material_params_t), intent(in) :: p
+    character(len=*), intent(in) :: key
+    type(param_error_t), intent(inout) :: err
+    if (err%failed) return
+    select case (key)
+    case ('young', 'poisson', 'substrate_young', 'substrate_poisson')
+      if (p%has_effective_modulus) call fail_detail(err, 'effective_modulus', RULE_BOTH_GIVEN, key// &
+        ': E_star = 2 effective_modulus replaces young, poisson, substrate_young and substrate_poisson', 0.0_dp)
+    case ('adhesion_force')
+      if (p%has_surface_energy) then
+        call fail_detail(err, 'surface_energy', RULE_BOTH_GIVEN, &
+                         key//': the pull_off rule sets adhesion_force from it', 0.0_dp)
+      else if (p%has_work_of_adhesion) then
+        call fail_detail(err, 'work_of_adhesion', RULE_BOTH_GIVEN, &
+                         key//': the pull_off rule sets adhesion_force from it', 0.0_dp)
+      end if
+    case ('damping')
+      if (p%has_restitution) call fail_detail(err, 'restitution', RULE_BOTH_GIVEN, &
+                                              key//': it sets damping to the alpha_d of that COR', 0.0_dp)
+    end select
+  end subroutine refuse_if_replaced
+
+  ! Finite and >= 0.
+  subroutine non_negative(err, key, x)
+    type(param_error_t), intent(inout) :: err
+    character(len=*), intent(in) :: key
+    real(dp), intent(in) :: x
+    if (.not. err%failed .and. .not. (x >= 0.0_dp .and. x <= huge(x))) &
+      call fail_real(err, key, RULE_NON_NEGATIVE, x)
+  end subroutine non_negative
+
+  ! E_star (Tomas's, twice Johnson's): from effective_modulus or the moduli. Operation order
+  ! as tomas_modulus in cpp/kernels/src/material.cpp, and so are the functions below.
+  pure real(dp) function tomas_modulus(p)
+    type(material_params_t), intent(in) :: p
+    if (p%has_effective_modulus) then
+      tomas_modulus = 2.0_dp*p%effective_modulus
+    else
+      tomas_modulus = 2.0_dp / ((1.0_dp - p%poisson*p%poisson)/p%young &
+                                + (1.0_dp - p%substrate_poisson*p%substrate_poisson)/p%substrate_young)
+    end if
+  end function tomas_modulus
+
+  ! gamma of a case giving surface_energy or work_of_adhesion (w / 2).
+  pure real(dp) function surface_energy_of(p)
+    type(material_params_t), intent(in) :: p
+    if (p%has_surface_energy) then
+      surface_energy_of = p%surface_energy
+    else
+      surface_energy_of = p%work_of_adhesion/2.0_dp
+    end if
+  end function surface_energy_of
+
+  ! The Hamaker constant 24 pi a0^2 gamma that a surface energy implies.
+  pure real(dp) function hamaker_of_surface_energy(gamma, a0)
+    real(dp), intent(in) :: gamma, a0
+    hamaker_of_surface_energy = 24.0_dp*pi*a0*a0*gamma
+  end function hamaker_of_surface_energy
+
+  ! F_H0 by the rule p%pull_off for the effective radius R; adhesion_force without one.
+  pure real(dp) function pull_off_force(p, R)
+    type(material_params_t), intent(in) :: p
+    real(dp), intent(in) :: R
+    real(dp) :: gamma, w
+    pull_off_force = p%adhesion_force
+    if (p%pull_off == PULL_NONE) return
+    gamma = surface_energy_of(p)
+    w = 2.0_dp*gamma
+    if (p%has_work_of_adhesion) w = p%work_of_adhesion
+    select case (p%pull_off)
+    case (PULL_DMT)
+      pull_off_force = 2.0_dp*pi*R*w
+    case (PULL_JKR)
+      pull_off_force = 1.5_dp*pi*R*w
+    case (PULL_TOMAS)
+      pull_off_force = hamaker_of_surface_energy(gamma, p%a0)*R/(6.0_dp*p%a0*p%a0)
+    end select
+  end function pull_off_force
 
   ! The two bodies: radii, masses or densities (not both), a density only with a radius.
   subroutine validate_bodies(p, err)
@@ -227,7 +378,7 @@ contains
     type(material_params_t), intent(in) :: p
     type(material_t), intent(out) :: mat
     type(param_error_t), intent(inout) :: err
-    real(dp) :: m1, m2
+    real(dp) :: m1, m2, hamaker
 
     m1 = particle_mass(p)
     mat%R = p%radius
@@ -239,18 +390,21 @@ contains
       mat%m = (m1*m2)/(m1 + m2)
     end if
     mat%a0 = p%a0
-    mat%F_H0 = p%adhesion_force
+    mat%F_H0 = pull_off_force(p, mat%R)
     mat%alpha_d = p%damping
+    if (p%has_restitution) mat%alpha_d = damping_for_restitution(p%restitution)
     mat%tail_eps = p%tail_eps
     mat%elastic = p%elastic
     mat%adhesion_law = p%adhesion_law
 
-    mat%E_star = 2.0_dp / ((1.0_dp - p%poisson*p%poisson)/p%young &
-                           + (1.0_dp - p%substrate_poisson*p%substrate_poisson)/p%substrate_young)
+    mat%E_star = tomas_modulus(p)
     mat%E_j = mat%E_star / 2.0_dp
     mat%k_H = (2.0_dp/3.0_dp) * mat%E_star * sqrt(mat%R)
-    mat%p_vdW = p%hamaker / (6.0_dp*pi*mat%a0*mat%a0*mat%a0)
-    mat%gamma = p%hamaker / (24.0_dp*pi*mat%a0*mat%a0)
+    hamaker = p%hamaker
+    if ((p%has_surface_energy .or. p%has_work_of_adhesion) .and. .not. p%hamaker_given) &
+      hamaker = hamaker_of_surface_energy(surface_energy_of(p), p%a0)
+    mat%p_vdW = hamaker / (6.0_dp*pi*mat%a0*mat%a0*mat%a0)
+    mat%gamma = hamaker / (24.0_dp*pi*mat%a0*mat%a0)
     mat%s_c = mat%a0 * (1.0_dp/sqrt(mat%tail_eps) - 1.0_dp)
     mat%damp_coef = mat%alpha_d * sqrt(mat%m*mat%k_H)
     mat%h_eq = (mat%F_H0/mat%k_H)**(2.0_dp/3.0_dp)

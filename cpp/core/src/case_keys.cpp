@@ -9,7 +9,7 @@ namespace microimpact {
 namespace {
 
 // Captureless lambdas: each returns the member that the key names.
-const std::array<CaseKey, 26> keys{{
+const std::array<CaseKey, 31> keys{{
     {"radius", "m", +[](Case& c) -> double& { return c.material.radius; }},
     {"mass", "kg", +[](Case& c) -> std::optional<double>& { return c.material.mass; }},
     {"density", "kg/m^3", +[](Case& c) -> std::optional<double>& { return c.material.density; }},
@@ -27,6 +27,11 @@ const std::array<CaseKey, 26> keys{{
     {"damping", "-", +[](Case& c) -> double& { return c.material.damping; }},
     {"adhesion_law", "", +[](Case& c) -> AdhesionLaw& { return c.material.adhesion_law; }},
     {"tail_eps", "-", +[](Case& c) -> double& { return c.material.tail_eps; }},
+    {"effective_modulus", "Pa", +[](Case& c) -> std::optional<double>& { return c.material.effective_modulus; }},
+    {"surface_energy", "J/m^2", +[](Case& c) -> std::optional<double>& { return c.material.surface_energy; }},
+    {"work_of_adhesion", "J/m^2", +[](Case& c) -> std::optional<double>& { return c.material.work_of_adhesion; }},
+    {"pull_off", "", +[](Case& c) -> PullOff& { return c.material.pull_off; }},
+    {"restitution", "-", +[](Case& c) -> std::optional<double>& { return c.material.restitution; }},
     {"n_hertz", "-", +[](Case& c) -> std::int64_t& { return c.reference.n_hertz; }},
     {"n_gap", "-", +[](Case& c) -> std::int64_t& { return c.reference.n_gap; }},
     {"max_steps", "-", +[](Case& c) -> std::int64_t& { return c.reference.max_steps; }},

@@ -31,7 +31,7 @@ constexpr std::size_t max_case_file_bytes = 1 << 20;
 
 // The texts of the word keys, checked after the types of all keys, as the Fortran does.
 struct WordTexts {
-    std::optional<std::string> adhesion_law, grid;
+    std::optional<std::string> adhesion_law, grid, pull_off;
 };
 
 // Store one value into its key's slot; case_settings checked that its type fits.
@@ -48,6 +48,8 @@ void assign(Case& c, WordTexts& words, const CaseSetting& s) {
                 words.adhesion_law = v.text;
             } else if constexpr (std::is_same_v<T, GridSpacing>) {
                 words.grid = v.text;
+            } else if constexpr (std::is_same_v<T, PullOff>) {
+                words.pull_off = v.text;
             } else {
                 static_assert(std::is_same_v<T, std::vector<double>>);
                 slot(c).clear();
@@ -62,6 +64,27 @@ AdhesionLaw adhesion_law(const std::string& text, const std::string& source) {
     if (text == "plastic-core") return AdhesionLaw::plastic_core;
     throw CaseValueError(with_source(
         source, fmt::format("adhesion_law: unknown value \"{}\" (expected \"tomas\" or \"plastic-core\")", printable(text))));
+}
+
+PullOff pull_off(const std::string& text, const std::string& source) {
+    for (const PullOff rule : {PullOff::dmt, PullOff::jkr, PullOff::tomas})
+        if (text == to_string(rule)) return rule;
+    throw CaseValueError(with_source(
+        source, fmt::format("pull_off: unknown value \"{}\" (expected \"dmt\", \"jkr\" or \"tomas\")", printable(text))));
+}
+
+// A key that a literature alternative of the case replaces (docs/model.md section 1.5), in
+// the order of the keys.
+void refuse_replaced_keys(const MaterialParameters& p, const std::vector<std::string_view>& given,
+                          const std::string& source) {
+    for (const std::string_view key : {"young", "poisson", "substrate_young", "substrate_poisson", "adhesion_force", "damping"}) {
+        if (std::find(given.begin(), given.end(), key) == given.end()) continue;
+        try {
+            refuse_if_replaced(p, key);
+        } catch (const ParameterError& err) {
+            throw CaseValueError(message(err, source));
+        }
+    }
 }
 
 GridSpacing grid_spacing(const std::string& text, const std::string& source) {
@@ -95,11 +118,14 @@ Case case_from_settings(std::span<const CaseSetting> settings, const std::string
     if (!was_given("substrate_young")) c.material.substrate_young = c.material.young;
     if (!was_given("substrate_poisson")) c.material.substrate_poisson = c.material.poisson;
     if (words.adhesion_law) c.material.adhesion_law = adhesion_law(*words.adhesion_law, source);
+    if (words.pull_off) c.material.pull_off = pull_off(*words.pull_off, source);
+    c.material.hamaker_given = was_given("hamaker");
     if (words.grid) c.grid.spacing = grid_spacing(*words.grid, source);
     if (was_given("velocities")) {
         refuse_grid_keys_with_list(given, source);
         c.grid = list_grid(std::move(c.grid.velocities));
     }
+    refuse_replaced_keys(c.material, given, source);
     try {
         validate_case(c);
     } catch (const ParameterError& err) {

@@ -64,6 +64,8 @@ std::string_view expected_type(const KeySlot& slot, ValueType type) {
                 return type == ValueType::string ? "" : "a string (\"tomas\" or \"plastic-core\")";
             } else if constexpr (std::is_same_v<T, GridSpacing>) {
                 return type == ValueType::string ? "" : "a string (\"log\" or \"linear\")";
+            } else if constexpr (std::is_same_v<T, PullOff>) {
+                return type == ValueType::string ? "" : "a string (\"dmt\", \"jkr\" or \"tomas\")";
             } else {
                 static_assert(std::is_same_v<T, std::vector<double>>);
                 return type == ValueType::array ? "" : "an array of velocities (velocities = [0.1, 0.5, 2])";

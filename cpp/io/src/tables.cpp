@@ -62,7 +62,10 @@ std::optional<std::string> key_value(const Case& c, const CaseKey& key, bool jso
     return std::visit(
         [&](auto get) -> std::optional<std::string> {
             using T = std::remove_cvref_t<decltype(get(slots))>;
-            if constexpr (std::is_same_v<T, AdhesionLaw> || std::is_same_v<T, GridSpacing>) {
+            if constexpr (std::is_same_v<T, PullOff>) {
+                if (get(slots) == PullOff::none) return std::nullopt;
+                return json ? json_string(to_string(get(slots))) : std::string(to_string(get(slots)));
+            } else if constexpr (std::is_same_v<T, AdhesionLaw> || std::is_same_v<T, GridSpacing>) {
                 return json ? json_string(to_string(get(slots))) : std::string(to_string(get(slots)));
             } else if constexpr (std::is_same_v<T, std::int64_t>) {
                 return std::to_string(get(slots));
@@ -79,7 +82,36 @@ std::optional<std::string> key_value(const Case& c, const CaseKey& key, bool jso
 
 std::string unit_suffix(const CaseKey& key) { return key.unit.empty() ? "" : "[" + std::string(key.unit) + "]"; }
 
+// An input's value in the provenance: null where a literature key sets it instead.
+std::string input_value(const Case& c, const CaseKey& key, bool json) {
+    if (set_by_literature_key(c.material, key.name)) return "null";
+    return key_value(c, key, json).value_or("null");
+}
+
+std::string_view pull_off_formula(PullOff rule) {
+    switch (rule) {
+        case PullOff::dmt: return "pull_off \"dmt\": 2 pi R w";
+        case PullOff::jkr: return "pull_off \"jkr\": (3/2) pi R w";
+        case PullOff::tomas: return "pull_off \"tomas\": C_H R / (6 a0^2), C_H = 24 pi a0^2 gamma";
+        case PullOff::none: break;
+    }
+    return "adhesion_force";
+}
+
 }  // namespace
+
+std::vector<DerivedInput> derived_inputs(const MaterialParameters& p, const Material& mat) {
+    std::vector<DerivedInput> d;
+    if (p.effective_modulus) d.push_back({"E_star", "Pa", mat.E_star, "2 effective_modulus"});
+    if (p.restitution) d.push_back({"damping", "-", mat.alpha_d, "the alpha_d whose Hertz-Tsuji COR is restitution"});
+    if (!p.surface_energy && !p.work_of_adhesion) return d;
+    d.push_back({"adhesion_force", "N", mat.F_H0, pull_off_formula(p.pull_off)});
+    if (!p.hamaker_given)
+        d.push_back({"hamaker", "J", hamaker_of_surface_energy(surface_energy_of(p), p.a0), "24 pi a0^2 gamma"});
+    d.push_back({"gamma", "J/m^2", mat.gamma, "hamaker / (24 pi a0^2)"});
+    if (!mat.elastic) d.push_back({"kappa_p", "-", mat.kappa_p, "p_vdW / p_f"});
+    return d;
+}
 
 void write_provenance(std::ostream& out, const Provenance& p, const Material& mat) {
     out << "# microimpact " << p.command << '\n'
@@ -87,22 +119,26 @@ void write_provenance(std::ostream& out, const Provenance& p, const Material& ma
         << "# case: " << p.case_path << '\n';
     for (const ProvenanceItem& item : p.extra) out << "# " << item.name << ": " << item.text << '\n';
     for (const CaseKey& key : case_keys())
-        out << "# input: " << key.name << unit_suffix(key) << " = " << key_value(p.c, key, false).value_or("null")
-            << '\n';
+        out << "# input: " << key.name << unit_suffix(key) << " = " << input_value(p.c, key, false) << '\n';
+    for (const DerivedInput& d : derived_inputs(p.c.material, mat))
+        out << "# derived: " << d.name << "[" << d.unit << "] = " << format_real(d.value) << " (" << d.how << ")\n";
     write_material_comments(out, mat);
 }
 
 std::string provenance_json(const Provenance& p) {
-    std::string inputs, extra;
+    std::string inputs, extra, derived;
     for (const ProvenanceItem& item : p.extra) extra += fmt::format("    \"{}\": {},\n", item.name, item.json);
     for (const CaseKey& key : case_keys())
-        inputs += fmt::format("{}\n      \"{}\": {}", inputs.empty() ? "" : ",", key.name,
-                              key_value(p.c, key, true).value_or("null"));
+        inputs += fmt::format("{}\n      \"{}\": {}", inputs.empty() ? "" : ",", key.name, input_value(p.c, key, true));
+    // Only a case with literature keys has the member: the others' documents keep their bytes.
+    for (const DerivedInput& d : derived_inputs(p.c.material, derive_material(p.c.material)))
+        derived += fmt::format("{}\n      \"{}\": {}", derived.empty() ? "" : ",", d.name, json_number(d.value));
+    if (!derived.empty()) derived = fmt::format(",\n    \"derived\": {{{}\n    }}", derived);
     return fmt::format("{{\n    \"program\": \"microimpact\",\n    \"version\": \"{}\",\n"
                        "    \"implementation\": \"C++ port\",\n    \"command\": {},\n    \"case\": {},\n"
-                       "    \"integrator\": {},\n{}    \"inputs\": {{{}\n    }}\n  }}",
+                       "    \"integrator\": {},\n{}    \"inputs\": {{{}\n    }}{}\n  }}",
                        MICROIMPACT_VERSION, json_string(p.command), json_string(p.case_path),
-                       json_string(p.integrator), extra, inputs);
+                       json_string(p.integrator), extra, inputs, derived);
 }
 
 void write_material_comments(std::ostream& out, const Material& mat) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "microimpact/kernels/parameter_error.hpp"
+#include "microimpact/kernels/restitution.hpp"
 
 namespace microimpact {
 namespace {
@@ -30,6 +31,13 @@ constexpr Bound hamaker_max{1e-17, "must be <= 1e-17 J: Hamaker constants of sol
 constexpr Bound yield_max{1e12, "must be <= 1e12 Pa: stronger than any solid"};
 constexpr Bound damping_max{2.0, "must be <= 2: with stronger Tsuji damping the contact does not end "
                                  "(docs/model.md section 3.4)"};
+constexpr Bound surface_energy_max{10.0, "must be <= 10 J/m^2: surface energies of solids are 0.01 to 5 J/m^2"};
+constexpr Bound work_of_adhesion_max{20.0, "must be <= 20 J/m^2: twice the surface energy of a solid (0.01 to 5 J/m^2)"};
+constexpr const char* restitution_min_text =
+    "must be >= 0.0018674427, the COR of damping = 2: a smaller one needs a damping beyond its valid range "
+    "(docs/model.md section 3.4)";
+constexpr const char* implied_hamaker_text =
+    "implies hamaker = 24 pi a0^2 gamma > 1e-17 J, beyond the Hamaker constants of solids (give hamaker)";
 constexpr Bound tail_eps_min{1e-4, "must be >= 1e-4: a tail reaching beyond 99 a0 has no physical basis "
                                    "and costs n_gap steps per a0"};
 
@@ -95,7 +103,100 @@ void validate_modulus(std::string_view key, double E) {
     require_at_most(key, E, young_max);
 }
 
+// The literature's alternatives (docs/model.md section 1.5), after the keys they set.
+void validate_literature_keys(const MaterialParameters& p) {
+    if (p.effective_modulus) validate_modulus("effective_modulus", *p.effective_modulus);
+    if (p.surface_energy) {
+        require_non_negative("surface_energy", *p.surface_energy);
+        require_at_most("surface_energy", *p.surface_energy, surface_energy_max);
+    }
+    if (p.work_of_adhesion) {
+        if (p.surface_energy)
+            throw ParameterError("work_of_adhesion", Rule::both_given, "surface_energy: w = 2 gamma", *p.work_of_adhesion);
+        require_non_negative("work_of_adhesion", *p.work_of_adhesion);
+        require_at_most("work_of_adhesion", *p.work_of_adhesion, work_of_adhesion_max);
+    }
+    const char* energy_key = p.surface_energy ? "surface_energy" : "work_of_adhesion";
+    const bool energy = p.surface_energy || p.work_of_adhesion;
+    if (p.pull_off != PullOff::none && !energy)
+        throw ParameterError("pull_off", Rule::needs_key, "surface_energy or work_of_adhesion", 0.0);
+    if (!energy) return;
+    const double value = p.surface_energy ? *p.surface_energy : *p.work_of_adhesion;
+    if (p.pull_off == PullOff::none)
+        throw ParameterError(energy_key, Rule::needs_key, "pull_off (\"dmt\", \"jkr\" or \"tomas\")", value);
+    if (!p.hamaker_given && !(hamaker_of_surface_energy(surface_energy_of(p), p.a0) <= hamaker_max.value))
+        throw ParameterError(energy_key, Rule::bound, implied_hamaker_text, value);
+}
+
+// e in (0, 1], and not below the COR of the largest damping.
+void validate_restitution(double e) {
+    // The words of tail_eps's range: (0, 1].
+    if (!(e > 0.0 && e <= 1.0)) throw ParameterError("restitution", Rule::tail_eps_range, e);
+    if (!(e >= hertz_tsuji_cor(damping_max.value))) throw ParameterError("restitution", Rule::bound, restitution_min_text, e);
+}
+
 }  // namespace
+
+std::string_view to_string(PullOff rule) {
+    switch (rule) {
+        case PullOff::none: return "";
+        case PullOff::dmt: return "dmt";
+        case PullOff::jkr: return "jkr";
+        case PullOff::tomas: break;
+    }
+    return "tomas";
+}
+
+std::string_view replacing_key(const MaterialParameters& p, std::string_view key) {
+    if (p.effective_modulus &&
+        (key == "young" || key == "poisson" || key == "substrate_young" || key == "substrate_poisson"))
+        return "effective_modulus";
+    if (key == "adhesion_force" && p.surface_energy) return "surface_energy";
+    if (key == "adhesion_force" && p.work_of_adhesion) return "work_of_adhesion";
+    if (key == "damping" && p.restitution) return "restitution";
+    return "";
+}
+
+bool set_by_literature_key(const MaterialParameters& p, std::string_view key) {
+    if (key == "hamaker") return !p.hamaker_given && (p.surface_energy || p.work_of_adhesion);
+    return !replacing_key(p, key).empty();
+}
+
+void refuse_if_replaced(const MaterialParameters& p, std::string_view key) {
+    const std::string_view by = replacing_key(p, key);
+    if (by.empty()) return;
+    const std::string why =
+        by == "effective_modulus" ? ": E_star = 2 effective_modulus replaces young, poisson, substrate_young and substrate_poisson"
+        : by == "restitution"     ? ": it sets damping to the alpha_d of that COR"
+                                  : ": the pull_off rule sets adhesion_force from it";
+    throw ParameterError(std::string(by), Rule::both_given, std::string(key) + why, 0.0);
+}
+
+// Operation order as in legacy_fortran/kernels/material.f90 (tomas_modulus and below).
+double tomas_modulus(const MaterialParameters& p) {
+    if (p.effective_modulus) return 2.0 * *p.effective_modulus;
+    return 2.0 / ((1.0 - p.poisson * p.poisson) / p.young +
+                  (1.0 - p.substrate_poisson * p.substrate_poisson) / p.substrate_young);
+}
+
+double surface_energy_of(const MaterialParameters& p) {
+    return p.surface_energy ? *p.surface_energy : *p.work_of_adhesion / 2.0;
+}
+
+double hamaker_of_surface_energy(double gamma, double a0) { return 24.0 * std::numbers::pi * a0 * a0 * gamma; }
+
+double pull_off_force(const MaterialParameters& p, double R) {
+    using std::numbers::pi;
+    const double gamma = surface_energy_of(p);
+    const double w = p.work_of_adhesion ? *p.work_of_adhesion : 2.0 * gamma;
+    switch (p.pull_off) {
+        case PullOff::dmt: return 2.0 * pi * R * w;
+        case PullOff::jkr: return 1.5 * pi * R * w;
+        case PullOff::tomas: return hamaker_of_surface_energy(gamma, p.a0) * R / (6.0 * p.a0 * p.a0);
+        case PullOff::none: break;
+    }
+    return p.adhesion_force;
+}
 
 std::string_view to_string(AdhesionLaw law) {
     switch (law) {
@@ -140,6 +241,8 @@ void validate_material(const MaterialParameters& p) {
     require_at_most("damping", p.damping, damping_max);
     if (!(p.tail_eps > 0.0 && p.tail_eps <= 1.0)) throw ParameterError("tail_eps", Rule::tail_eps_range, p.tail_eps);
     require_at_least("tail_eps", p.tail_eps, tail_eps_min);
+    validate_literature_keys(p);
+    if (p.restitution) validate_restitution(*p.restitution);
 }
 
 // Operation order as derive_material in legacy_fortran/kernels/material.f90. A plane and a
@@ -153,18 +256,19 @@ Material derive_material(const MaterialParameters& p) {
     mat.R = p.radius2 ? (p.radius * *p.radius2) / (p.radius + *p.radius2) : p.radius;
     mat.m = m2 ? (m1 * *m2) / (m1 + *m2) : m1;
     mat.a0 = p.a0;
-    mat.F_H0 = p.adhesion_force;
-    mat.alpha_d = p.damping;
+    mat.F_H0 = pull_off_force(p, mat.R);
+    mat.alpha_d = p.restitution ? damping_for_restitution(*p.restitution) : p.damping;
     mat.tail_eps = p.tail_eps;
     mat.elastic = !p.yield_strength.has_value();
     mat.adhesion_law = p.adhesion_law;
 
-    mat.E_star = 2.0 / ((1.0 - p.poisson * p.poisson) / p.young +
-                        (1.0 - p.substrate_poisson * p.substrate_poisson) / p.substrate_young);
+    mat.E_star = tomas_modulus(p);
     mat.E_j = mat.E_star / 2.0;
     mat.k_H = (2.0 / 3.0) * mat.E_star * std::sqrt(mat.R);
-    mat.p_vdW = p.hamaker / (6.0 * pi * mat.a0 * mat.a0 * mat.a0);
-    mat.gamma = p.hamaker / (24.0 * pi * mat.a0 * mat.a0);
+    const bool energy = p.surface_energy || p.work_of_adhesion;
+    const double hamaker = energy && !p.hamaker_given ? hamaker_of_surface_energy(surface_energy_of(p), p.a0) : p.hamaker;
+    mat.p_vdW = hamaker / (6.0 * pi * mat.a0 * mat.a0 * mat.a0);
+    mat.gamma = hamaker / (24.0 * pi * mat.a0 * mat.a0);
     mat.s_c = mat.a0 * (1.0 / std::sqrt(mat.tail_eps) - 1.0);
     mat.damp_coef = mat.alpha_d * std::sqrt(mat.m * mat.k_H);
     mat.h_eq = std::pow(mat.F_H0 / mat.k_H, 2.0 / 3.0);

@@ -19,9 +19,10 @@ using OptionalRealSlot = std::optional<double>& (*)(Case&);
 using IntegerSlot = std::int64_t& (*)(Case&);
 using AdhesionLawSlot = AdhesionLaw& (*)(Case&);
 using GridSpacingSlot = GridSpacing& (*)(Case&);
+using PullOffSlot = PullOff& (*)(Case&);                    // PullOff::none: not given
 using VelocityListSlot = std::vector<double>& (*)(Case&);   // velocities: the one list key
 using KeySlot = std::variant<RealSlot, OptionalRealSlot, IntegerSlot, AdhesionLawSlot, GridSpacingSlot,
-                             VelocityListSlot>;
+                             PullOffSlot, VelocityListSlot>;
 
 struct CaseKey {
     std::string_view name;

@@ -19,6 +19,17 @@ namespace microimpact {
 // `# name = value` comment lines with the derived constants (docs/formats.md).
 void write_material_comments(std::ostream& out, const Material& mat);
 
+// A value that the literature's keys of a case set (docs/model.md section 1.5) and how.
+struct DerivedInput {
+    std::string_view name, unit;
+    double value;
+    std::string_view how;
+};
+
+// What effective_modulus, restitution, surface_energy or work_of_adhesion set in `mat`; empty
+// without them.
+std::vector<DerivedInput> derived_inputs(const MaterialParameters& p, const Material& mat);
+
 // What a command adds to the provenance (scatter: the sampling): `# NAME: TEXT` in a table's
 // head, "NAME": JSON in the provenance object.
 struct ProvenanceItem {
@@ -37,7 +48,8 @@ struct Provenance {
 };
 
 // The head of every table: `# microimpact COMMAND`, `# program: ...`, `# case: PATH`, the
-// extra items, `# input: KEY[UNIT] = VALUE` for every key, then the derived constants.
+// extra items, `# input: KEY[UNIT] = VALUE` for every key (null: absent, or set by a literature
+// key), `# derived: KEY[UNIT] = VALUE (HOW)` for what those set, then the derived constants.
 void write_provenance(std::ostream& out, const Provenance& p, const Material& mat);
 
 // Impact table (sweep and run), header line with units, one row per report; the header and

@@ -11,6 +11,12 @@ enum class AdhesionLaw { tomas, plastic_core };  // docs/model.md section 3.1
 
 std::string_view to_string(AdhesionLaw law);
 
+// How a surface energy gives the pull-off force F_H0 (docs/model.md section 1.5); none: no
+// surface energy, adhesion_force is the input.
+enum class PullOff { none, dmt, jkr, tomas };
+
+std::string_view to_string(PullOff rule);
+
 // The particle's mass when neither `mass` nor `density` is given [kg].
 inline constexpr double default_mass = 1.8e-15;
 
@@ -35,7 +41,39 @@ struct MaterialParameters {
     double damping = 0.0;               // alpha_d
     AdhesionLaw adhesion_law = AdhesionLaw::tomas;
     double tail_eps = 0.01;             // fraction of the pull-off force left at the tail cut-off
+    // The literature's alternatives (docs/model.md section 1.5), each excluding the keys it sets.
+    std::optional<double> effective_modulus;  // Johnson's E*_J [Pa]: E_star = 2 E*_J; not with young, ...
+    std::optional<double> surface_energy;     // gamma [J/m^2], with pull_off; not with adhesion_force
+    std::optional<double> work_of_adhesion;   // w = 2 gamma [J/m^2]; not with surface_energy
+    PullOff pull_off = PullOff::none;
+    std::optional<double> restitution;        // e in (0, 1]: sets alpha_d; not with damping
+    bool hamaker_given = true;  // false (a case file without hamaker): a surface energy sets it
 };
+
+// The key among the literature's alternatives that replaces `key` in p, or "" (a key the
+// alternatives leave alone, or none of them given): effective_modulus replaces young, poisson,
+// substrate_young and substrate_poisson; a surface energy replaces adhesion_force; restitution
+// replaces damping.
+std::string_view replacing_key(const MaterialParameters& p, std::string_view key);
+
+// Whether a literature key sets `key` instead (a replaced key, or hamaker derived from a surface
+// energy): the outputs write such an input as null.
+bool set_by_literature_key(const MaterialParameters& p, std::string_view key);
+
+// Throws ParameterError (the replacing key, Rule::both_given) when `key`, given, is replaced.
+void refuse_if_replaced(const MaterialParameters& p, std::string_view key);
+
+// E_star (Tomas's, twice Johnson's) of the parameters: from effective_modulus or the moduli.
+double tomas_modulus(const MaterialParameters& p);
+
+// The surface energy gamma of a case giving surface_energy or work_of_adhesion (w / 2).
+double surface_energy_of(const MaterialParameters& p);
+
+// F_H0 of a surface energy by the rule p.pull_off for the effective radius R.
+double pull_off_force(const MaterialParameters& p, double R);
+
+// The Hamaker constant 24 pi a0^2 gamma that a surface energy implies.
+double hamaker_of_surface_energy(double gamma, double a0);
 
 // The rules of docs/model.md section 1.4 for the material keys, in their order. Throws
 // ParameterError for the first one broken.
