@@ -181,6 +181,8 @@ Draws draw_samples(const Case& nominal, const std::vector<Variation>& vary, std:
         validate_variation(vary[i]);
         for (std::size_t j = 0; j < i; ++j)
             if (vary[j].key == vary[i].key) throw ScatterError(vary[i].key + " is varied twice");
+        if (const std::string_view by = replacing_key(nominal.material, vary[i].key); !by.empty())
+            throw ScatterError(vary[i].key + " cannot vary: the case gives " + std::string(by) + ", which replaces it");
     }
     const std::unique_ptr<gsl_rng, RngDeleter> rng(gsl_rng_alloc(gsl_rng_mt19937));
     if (!rng) throw std::bad_alloc();

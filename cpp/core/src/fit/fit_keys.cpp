@@ -28,7 +28,7 @@ FitInputError data_error(std::size_t i, const char* column, const std::string& w
 
 // Material keys and their scale. Not here: the grid and v0 (the data give the velocities),
 // the integer options of the scheme and the adhesion law (not numbers of a material).
-constexpr std::array<std::pair<std::string_view, KeyScale>, 16> fit_scales{{
+constexpr std::array<std::pair<std::string_view, KeyScale>, 20> fit_scales{{
     {"radius", KeyScale::log},          {"mass", KeyScale::log},
     {"density", KeyScale::log},         {"radius2", KeyScale::log},
     {"mass2", KeyScale::log},           {"density2", KeyScale::log},
@@ -37,11 +37,14 @@ constexpr std::array<std::pair<std::string_view, KeyScale>, 16> fit_scales{{
     {"a0", KeyScale::log},              {"adhesion_force", KeyScale::log},
     {"hamaker", KeyScale::log},         {"yield_strength", KeyScale::log},
     {"damping", KeyScale::linear},      {"tail_eps", KeyScale::log},
+    {"effective_modulus", KeyScale::log}, {"surface_energy", KeyScale::log},
+    {"work_of_adhesion", KeyScale::log},  {"restitution", KeyScale::linear},
 }};
 
 // Default bounds of the linear keys: the range of real materials within the valid range.
 std::pair<double, double> linear_default(std::string_view key) {
     if (key == "damping") return {0.0, 2.0};
+    if (key == "restitution") return {0.0, 1.0};  // 0 is invalid: the valid limit is found
     return {0.0, 0.49};  // poisson, substrate_poisson
 }
 
@@ -144,6 +147,8 @@ void validate_free_keys(const Case& c, const std::vector<FreeKey>& keys) {
     for (std::size_t j = 0; j < keys.size(); ++j) {
         const FreeKey& k = keys[j];
         const CaseKey* key = fittable(k.key).first;
+        if (const std::string_view by = replacing_key(c.material, k.key); !by.empty())
+            throw free_error(k.key, "the case gives " + std::string(by) + ", which replaces it");
         for (std::size_t l = 0; l < j; ++l)
             if (keys[l].key == k.key) throw free_error(k.key, "given twice");
         const std::string range = "LO = " + shortest(k.lo) + ", HI = " + shortest(k.hi);
