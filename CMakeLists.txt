@@ -63,6 +63,9 @@ list(SORT MICROIMPACT_SPHERE_TRAJ_CASES)
 # Linear and list velocity grids (not paper curves): cross-validated, not reproduced.
 file(GLOB MICROIMPACT_GRID_COR_CASES CONFIGURE_DEPENDS ${MICROIMPACT_CASES_DIR}/grids/cor_*.toml)
 list(SORT MICROIMPACT_GRID_COR_CASES)
+# Cases in the literature's keys (docs/model.md section 1.5): cross-validated, not reproduced.
+file(GLOB MICROIMPACT_LITERATURE_COR_CASES CONFIGURE_DEPENDS ${MICROIMPACT_CASES_DIR}/literature/cor_*.toml)
+list(SORT MICROIMPACT_LITERATURE_COR_CASES)
 
 if(MICROIMPACT_WITH_FORTRAN)
   add_subdirectory(legacy_fortran)

@@ -210,7 +210,23 @@ set(invalid_cases
   "velocities_with_n_points|velocities: cannot be given together with n_points: a list is the whole grid$"
   "velocities_with_grid|velocities: cannot be given together with grid: a list is the whole grid$"
   "grid_unknown|grid: unknown value \"geometric\" \\(expected \"log\" or \"linear\"\\)$"
-  "grid_linear_empty_range|v_max: must be greater than v_min \\(got 1\\.0000000000000000E\\+000 <= 1\\.0000000000000000E\\+000\\)$")
+  "grid_linear_empty_range|v_max: must be greater than v_min \\(got 1\\.0000000000000000E\\+000 <= 1\\.0000000000000000E\\+000\\)$"
+  # The literature's keys (docs/model.md section 1.5): refused with the keys they replace.
+  "effective_modulus_with_young|effective_modulus: cannot be given together with young: E_star = 2 effective_modulus replaces young, poisson, substrate_young and substrate_poisson$"
+  "effective_modulus_with_substrate_poisson|effective_modulus: cannot be given together with substrate_poisson: E_star = 2 effective_modulus replaces"
+  "effective_modulus_small|effective_modulus: must be >= 1e3 Pa: softer than any solid \\(got 1\\.0000000000000000E\\+001\\)$"
+  "surface_energy_with_adhesion_force|surface_energy: cannot be given together with adhesion_force: the pull_off rule sets adhesion_force from it$"
+  "work_of_adhesion_with_adhesion_force|work_of_adhesion: cannot be given together with adhesion_force: the pull_off rule sets adhesion_force from it$"
+  "work_of_adhesion_with_surface_energy|work_of_adhesion: cannot be given together with surface_energy: w = 2 gamma$"
+  "pull_off_without_energy|pull_off: needs surface_energy or work_of_adhesion$"
+  "surface_energy_without_pull_off|surface_energy: needs pull_off \\(\"dmt\", \"jkr\" or \"tomas\"\\)$"
+  "pull_off_unknown|pull_off: unknown value \"JKR\" \\(expected \"dmt\", \"jkr\" or \"tomas\"\\)$"
+  "surface_energy_negative|surface_energy: must be a finite number >= 0 \\(got -4\\.0000000000000001E-003\\)$"
+  "work_of_adhesion_large|work_of_adhesion: must be <= 20 J/m\\^2: twice the surface energy of a solid \\(0\\.01 to 5 J/m\\^2\\) \\(got 3\\.0000000000000000E\\+001\\)$"
+  "restitution_with_damping|restitution: cannot be given together with damping: it sets damping to the alpha_d of that COR$"
+  "restitution_small|restitution: must be >= 0\\.0018674427, the COR of damping = 2: a smaller one needs a damping beyond its valid range \\(docs/model\\.md section 3\\.4\\) \\(got 1\\.0000000000000000E-003\\)$"
+  "restitution_zero|restitution: must be in \\(0, 1. \\(got 0\\.0000000000000000E\\+000\\)$"
+  "surface_energy_implied_hamaker|surface_energy: implies hamaker = 24 pi a0\\^2 gamma > 1e-17 J, beyond the Hamaker constants of solids \\(give hamaker\\) \\(got 5\\.0000000000000000E\\+000\\)$")
 foreach(entry IN LISTS invalid_cases)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
@@ -235,6 +251,10 @@ endif()
 
 # ---- check and deck: a verdict without simulating; the Fortran's deck of a case file ------
 cli_output(NAME check_valid REGEX "^valid\n$" COMMAND check ${MICROIMPACT_CASES_DIR}/traj_pf500_d000_v1.toml)
+# What the literature's keys set (docs/model.md section 1.5): E_star = 2 * 38.6e9; F_H0 = 2 pi R w.
+cli_output(NAME check_literature_derived
+           REGEX "^valid\n  E_star = 7\\.72000000000000000e\\+10 Pa \\(2 effective_modulus\\)\n  adhesion_force = 3\\.0159289474462[0-9]+e-08 N \\(pull_off \"dmt\": 2 pi R w\\)\n  hamaker = [0-9.e+-]+ J \\(24 pi a0\\^2 gamma\\)\n  gamma = (4\\.0000000000000|3\\.9999999999999)[0-9]+e-03 J/m\\^2 [^\n]+\n  kappa_p = [0-9.e+-]+ - \\(p_vdW / p_f\\)\n$"
+           COMMAND check ${MICROIMPACT_CASES_DIR}/literature/cor_dmt_pf500_d015.toml)
 cli_failure(NAME check_v0_guard REGEX ".*v0_absurd.toml: v0: an impact at 1\\.0000000000000000E\\+006 m/s would overlap"
             COMMAND check ${DATA}/v0_absurd.toml)
 cli_failure(NAME check_v_max_guard REGEX ".*v_max_absurd.toml: v_max: an impact at 1\\.0000000000000000E\\+006 m/s"
@@ -388,3 +408,16 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/fit_tests.cmake)
 
 get_property(_tests DIRECTORY PROPERTY TESTS)
 set_tests_properties(${_tests} PROPERTIES LABELS cli)
+
+# The literature's keys (docs/model.md section 1.5) as free keys of fit and varied keys of
+# scatter; a key they replace is refused, not silently left without effect.
+set(literature_dmt ${MICROIMPACT_CASES_DIR}/literature/cor_dmt_pf500_d015.toml)
+cli_failure(NAME fit_free_replaced_key
+            REGEX "--free: young: the case gives effective_modulus, which replaces it$"
+            COMMAND fit ${literature_dmt} --data ${DATA}/fit/good.csv --free young)
+cli_failure(NAME scatter_vary_replaced_key
+            REGEX ".*adhesion_force cannot vary: the case gives surface_energy, which replaces it$"
+            COMMAND scatter ${literature_dmt} --vary adhesion_force=uniform:1e-9:2e-9 --samples 4 --seed 1)
+cli_output(NAME scatter_vary_surface_energy REGEX "surface_energy"
+           COMMAND scatter ${literature_dmt} --vary surface_energy=uniform:0.003:0.005
+                   --vary effective_modulus=lognormal:38.6e9:0.1 --samples 4 --seed 1 --json)

@@ -230,3 +230,16 @@ def test_the_default_mass_note_is_a_warning():
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         microimpact.Case(radius=1e-6, density=2000.0)
+
+
+def test_literature_keys_set_the_model_inputs():
+    # docs/model.md section 1.5: E_star = 2 effective_modulus; DMT F_H0 = 2 pi R w; the keys
+    # they replace read as None and are refused together with them.
+    case = microimpact.Case(effective_modulus=38.6e9, surface_energy=0.004, pull_off="dmt")
+    assert case.derived["E_star"] == 2 * 38.6e9
+    assert case["young"] is None and case["adhesion_force"] is None and case["hamaker"] is None
+    assert case["pull_off"] == "dmt" and case["surface_energy"] == 0.004
+    with pytest.raises(ValueError, match=r"^effective_modulus: cannot be given together with young: "):
+        microimpact.Case(effective_modulus=38.6e9, young=75e9)
+    with pytest.raises(TypeError, match=r"^pull_off: expected a string \("):
+        microimpact.Case(surface_energy=0.004, pull_off=1)

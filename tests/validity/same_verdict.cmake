@@ -51,6 +51,8 @@ if(NOT reader_rc STREQUAL fortran_rc)
                       "  C++:     ${reader_out}${reader_err}\n  Fortran: ${fortran_out}${fortran_err}")
 endif()
 if(reader_rc STREQUAL "0")
+  # The C++'s first line is the verdict; the lines after it, what literature keys set.
+  string(REGEX REPLACE "\n.*" "" reader_out "${reader_out}")
   if(NOT reader_out STREQUAL "valid" OR NOT fortran_out STREQUAL "valid")
     message(FATAL_ERROR "valid, but the outputs are '${reader_out}' and '${fortran_out}'")
   endif()

@@ -111,14 +111,15 @@ endfunction()
 set(REFERENCED ON)
 xval_curves(${MICROIMPACT_COR_CASES})
 xval_trajectories(${MICROIMPACT_TRAJ_CASES})
-# The two-sphere cases (docs/model.md section 7) and the linear and list grids of cases/grids/
-# (section 6.1) are compared with a Fortran run only; for the grids the header's input lines
-# (the grid's keys among them) are compared too.
+# The two-sphere cases (docs/model.md section 7), the linear and list grids of cases/grids/
+# (section 6.1) and the literature's keys of cases/literature/ (section 1.5) are compared with a
+# Fortran run only; for the grids and the literature's keys the header's input lines (the
+# grid's keys, the keys given and those set by literature keys, as null) are compared too.
 set(REFERENCED OFF)
 if(MICROIMPACT_WITH_FORTRAN)
-  xval_curves(${MICROIMPACT_SPHERE_COR_CASES} ${MICROIMPACT_GRID_COR_CASES})
+  xval_curves(${MICROIMPACT_SPHERE_COR_CASES} ${MICROIMPACT_GRID_COR_CASES} ${MICROIMPACT_LITERATURE_COR_CASES})
   xval_trajectories(${MICROIMPACT_SPHERE_TRAJ_CASES})
-  foreach(case_file IN LISTS MICROIMPACT_GRID_COR_CASES)
+  foreach(case_file IN LISTS MICROIMPACT_GRID_COR_CASES MICROIMPACT_LITERATURE_COR_CASES)
     get_filename_component(name ${case_file} NAME_WE)
     add_test(NAME xval.inputs.${name}
              COMMAND ${CMAKE_COMMAND} -DFORTRAN=${XV}/fortran/${name}.txt -DCPP=${XV}/cpp/${name}.csv
