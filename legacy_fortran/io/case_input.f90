@@ -51,6 +51,10 @@ module case_input
   type grid_given_t
     logical :: v_min = .false., v_max = .false., n_points = .false., grid = .false.
     integer :: velocities = 0      ! how many values (0: the key is absent)
+    ! The keys the literature's keys replace (docs/model.md section 1.5), told the same way:
+    ! any double is a value a deck may give, so no marker value can stand for "absent".
+    logical :: young = .false., poisson = .false., adhesion_force = .false., hamaker = .false., &
+               damping = .false.
   end type grid_given_t
 
 contains
@@ -68,7 +72,7 @@ contains
     call read_twice(path, given, ok, msg)
     if (.not. ok) return
     ok = .false.
-    call to_case(c)
+    call to_case(c, given)
     select case (trim(adhesion_law))
     case ('tomas')
       c%material%adhesion_law = ADH_TOMAS
@@ -95,7 +99,7 @@ contains
     end select
     call to_grid(c, given, path, err, msg)
     if (len_trim(msg) > 0) return
-    call refuse_replaced_keys(c, err)
+    call refuse_replaced_keys(c, given, err)
     if (.not. err%failed) call validate_case(c, err)
     if (err%failed) then
       msg = error_text(path, err)
@@ -113,14 +117,21 @@ contains
     logical, intent(out) :: ok
     character(len=*), intent(out) :: msg
     type(grid_keys_t) :: first
+    real(dp) :: replaced(5)
     integer :: i
     call set_defaults(0.0_dp, 0_i8, '')
     call read_deck(path, ok, msg)
     if (.not. ok) return
     first = grid_keys_t(v_min, v_max, n_points, grid, velocities)
+    replaced = [young, poisson, adhesion_force, hamaker, damping]
     call set_defaults(1.0_dp, 1_i8, 'x')
     call read_deck(path, ok, msg)
     if (.not. ok) return
+    given%young = same_bits(replaced(1), young)
+    given%poisson = same_bits(replaced(2), poisson)
+    given%adhesion_force = same_bits(replaced(3), adhesion_force)
+    given%hamaker = same_bits(replaced(4), hamaker)
+    given%damping = same_bits(replaced(5), damping)
     given%v_min = same_bits(first%v_min, v_min)
     given%v_max = same_bits(first%v_max, v_max)
     given%n_points = (first%n_points == n_points)
@@ -144,7 +155,8 @@ contains
     same_bits = (transfer(a, 1_i8) == transfer(b, 1_i8))
   end function same_bits
 
-  ! The defaults of every key but the grid's, which are preset to X, N and WORD (read_twice).
+  ! The defaults of every key but the grid's and those the literature's keys replace, which are
+  ! preset to X, N and WORD (read_twice); their defaults are set by to_case and to_grid.
   subroutine set_defaults(x, n, word)
     real(dp), intent(in) :: x
     integer(i8), intent(in) :: n
@@ -155,15 +167,15 @@ contains
     radius2 = ABSENT
     mass2 = ABSENT
     density2 = ABSENT
-    young = ABSENT
-    poisson = ABSENT
+    young = x
+    poisson = x
     substrate_young = ABSENT
     substrate_poisson = ABSENT
     a0 = 0.336e-9_dp
-    adhesion_force = ABSENT
-    hamaker = ABSENT
+    adhesion_force = x
+    hamaker = x
     yield_strength = ABSENT
-    damping = ABSENT
+    damping = x
     adhesion_law = 'tomas'
     tail_eps = 0.01_dp
     effective_modulus = ABSENT
@@ -208,25 +220,26 @@ contains
 
   ! The namelist's values into C. The substrate defaults to the particle, also when the
   ! particle's values are overridden.
-  subroutine to_case(c)
+  subroutine to_case(c, given)
     type(case_t), intent(out) :: c
+    type(grid_given_t), intent(in) :: given
     c%material%radius = radius
     call optional_value(mass, c%material%has_mass, c%material%mass)
     call optional_value(density, c%material%has_density, c%material%density)
     call optional_value(radius2, c%material%has_radius2, c%material%radius2)
     call optional_value(mass2, c%material%has_mass2, c%material%mass2)
     call optional_value(density2, c%material%has_density2, c%material%density2)
-    c%material%young = merge(75.0e9_dp, young, young == ABSENT)
-    c%material%poisson = merge(0.17_dp, poisson, poisson == ABSENT)
+    c%material%young = merge(young, 75.0e9_dp, given%young)
+    c%material%poisson = merge(poisson, 0.17_dp, given%poisson)
     c%material%substrate_young = merge(c%material%young, substrate_young, substrate_young == ABSENT)
     c%material%substrate_poisson = merge(c%material%poisson, substrate_poisson, substrate_poisson == ABSENT)
     c%material%a0 = a0
-    c%material%adhesion_force = merge(5.0e-9_dp, adhesion_force, adhesion_force == ABSENT)
-    c%material%hamaker_given = (hamaker /= ABSENT)
-    c%material%hamaker = merge(3.216e-20_dp, hamaker, hamaker == ABSENT)
+    c%material%adhesion_force = merge(adhesion_force, 5.0e-9_dp, given%adhesion_force)
+    c%material%hamaker_given = given%hamaker
+    c%material%hamaker = merge(hamaker, 3.216e-20_dp, given%hamaker)
     c%material%elastic = (yield_strength == ABSENT)
     c%material%yield_strength = yield_strength
-    c%material%damping = merge(0.0_dp, damping, damping == ABSENT)
+    c%material%damping = merge(damping, 0.0_dp, given%damping)
     c%material%adhesion_law = ADH_TOMAS
     c%material%tail_eps = tail_eps
     call optional_value(effective_modulus, c%material%has_effective_modulus, c%material%effective_modulus)
@@ -288,15 +301,16 @@ contains
 
   ! A key given together with the literature's alternative that replaces it (docs/model.md
   ! section 1.5), in the order of the keys, as refuse_replaced_keys in cpp/io/src/case_file.cpp.
-  subroutine refuse_replaced_keys(c, err)
+  subroutine refuse_replaced_keys(c, given, err)
     type(case_t), intent(in) :: c
+    type(grid_given_t), intent(in) :: given
     type(param_error_t), intent(inout) :: err
-    if (young /= ABSENT) call refuse_if_replaced(c%material, 'young', err)
-    if (poisson /= ABSENT) call refuse_if_replaced(c%material, 'poisson', err)
+    if (given%young) call refuse_if_replaced(c%material, 'young', err)
+    if (given%poisson) call refuse_if_replaced(c%material, 'poisson', err)
     if (substrate_young /= ABSENT) call refuse_if_replaced(c%material, 'substrate_young', err)
     if (substrate_poisson /= ABSENT) call refuse_if_replaced(c%material, 'substrate_poisson', err)
-    if (adhesion_force /= ABSENT) call refuse_if_replaced(c%material, 'adhesion_force', err)
-    if (damping /= ABSENT) call refuse_if_replaced(c%material, 'damping', err)
+    if (given%adhesion_force) call refuse_if_replaced(c%material, 'adhesion_force', err)
+    if (given%damping) call refuse_if_replaced(c%material, 'damping', err)
   end subroutine refuse_replaced_keys
 
   ! A key without a default: given or not, and its value.
