@@ -7,6 +7,7 @@ add_executable(microimpact_f90
   kernels/mi_kinds.f90
   kernels/parameter_error.f90
   kernels/restitution.f90
+  kernels/material_params.f90
   kernels/material.f90
   kernels/contact_law.f90
   core/impact.f90

@@ -18,8 +18,7 @@ module case_input
 
   ! Marks a name the deck did not set (for the defaults that depend on other names).
   real(dp), parameter :: ABSENT = -huge(1.0_dp)
-  ! Marks an absent word key (no text of the case-file language holds a control character).
-  character(len=*), parameter :: ABSENT_WORD = achar(1)
+  character(len=*), parameter :: ABSENT_WORD = achar(1)   ! no case-file text holds a control character
   ! The longest number text of the case-file language (docs/model.md section 1.3).
   integer, parameter :: MAX_NUMBER_LENGTH = 64
   ! The longest list of velocities a deck may give (the limit of the list, docs/model.md
@@ -51,8 +50,7 @@ module case_input
   type grid_given_t
     logical :: v_min = .false., v_max = .false., n_points = .false., grid = .false.
     integer :: velocities = 0      ! how many values (0: the key is absent)
-    ! The keys the literature's keys replace (docs/model.md section 1.5), told the same way:
-    ! any double is a value a deck may give, so no marker value can stand for "absent".
+    ! The keys the literature's keys replace (any double is a value: no marker for absent).
     logical :: young = .false., poisson = .false., adhesion_force = .false., hamaker = .false., &
                damping = .false.
   end type grid_given_t
