@@ -35,8 +35,8 @@ def test_every_key_and_constant_as_the_command_line_reads_it(path, scratch):
     case = microimpact.Case.from_file(path)
     assert list(case) == list(inputs) == list(microimpact.KEYS)
     for key, text in inputs.items():
-        if microimpact._KEY_KINDS[key] == "word":
-            assert case[key] == text
+        if microimpact._KEY_KINDS[key] == "word":  # pull_off may be absent: null, None
+            assert case[key] == (None if text == "null" else text)
         elif microimpact._KEY_KINDS[key] == "integer":
             assert case[key] == int(text) and type(case[key]) is int
         elif microimpact._KEY_KINDS[key] == "velocity list":
