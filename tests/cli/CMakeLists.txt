@@ -421,3 +421,8 @@ cli_failure(NAME scatter_vary_replaced_key
 cli_output(NAME scatter_vary_surface_energy REGEX "surface_energy"
            COMMAND scatter ${literature_dmt} --vary surface_energy=uniform:0.003:0.005
                    --vary effective_modulus=lognormal:38.6e9:0.1 --samples 4 --seed 1 --json)
+# The experimentalist's --free surface_energy,restitution: both fitted and determined.
+cli_output(NAME fit_free_literature_keys
+           REGEX "\n  surface_energy +0\\.0021[0-9]+ .*\n  restitution +0\\.55[0-9]+ .*degenerate: no"
+           COMMAND fit ${literature_dmt} --data ${DATA}/fit/good.csv --free surface_energy,restitution
+                   --bounds restitution=0.5:1 --starts 1 --integrator reference)
