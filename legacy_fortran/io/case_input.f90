@@ -6,7 +6,8 @@
 ! list is as long as the values given.
 module case_input
   use mi_kinds, only: dp, i8
-  use material, only: ADH_TOMAS, ADH_PLASTIC_CORE
+  use material, only: ADH_TOMAS, ADH_PLASTIC_CORE, PULL_NONE, PULL_DMT, PULL_JKR, PULL_TOMAS, &
+                      refuse_if_replaced
   use case_data, only: case_t, validate_case
   use sweep, only: GRID_LOG, GRID_LINEAR, GRID_LIST, MAX_GRID_POINTS
   use parameter_error, only: param_error_t, fail_detail, RULE_BOTH_GIVEN
@@ -17,6 +18,7 @@ module case_input
 
   ! Marks a name the deck did not set (for the defaults that depend on other names).
   real(dp), parameter :: ABSENT = -huge(1.0_dp)
+  character(len=*), parameter :: ABSENT_WORD = achar(1)   ! no case-file text holds a control character
   ! The longest number text of the case-file language (docs/model.md section 1.3).
   integer, parameter :: MAX_NUMBER_LENGTH = 64
   ! The longest list of velocities a deck may give (the limit of the list, docs/model.md
@@ -27,12 +29,15 @@ module case_input
   real(dp) :: young, poisson, substrate_young, substrate_poisson
   real(dp) :: a0, adhesion_force, hamaker, yield_strength, damping, tail_eps
   real(dp) :: v_min, v_max, v0
+  real(dp) :: effective_modulus, surface_energy, work_of_adhesion, restitution
+  character(len=64) :: pull_off
   integer(i8) :: n_hertz, n_gap, max_steps, n_points
   character(len=64) :: adhesion_law, grid
   real(dp), allocatable :: velocities(:)
   namelist /case/ radius, mass, density, radius2, mass2, density2, young, poisson, &
                   substrate_young, substrate_poisson, a0, adhesion_force, hamaker, &
-                  yield_strength, damping, adhesion_law, tail_eps, n_hertz, n_gap, max_steps, &
+                  yield_strength, damping, adhesion_law, tail_eps, effective_modulus, &
+                  surface_energy, work_of_adhesion, pull_off, restitution, n_hertz, n_gap, max_steps, &
                   v_min, v_max, n_points, grid, velocities, v0
 
   ! The grid's keys as the first read left them, and which of them the deck gives.
@@ -45,6 +50,9 @@ module case_input
   type grid_given_t
     logical :: v_min = .false., v_max = .false., n_points = .false., grid = .false.
     integer :: velocities = 0      ! how many values (0: the key is absent)
+    ! The keys the literature's keys replace (any double is a value: no marker for absent).
+    logical :: young = .false., poisson = .false., adhesion_force = .false., hamaker = .false., &
+               damping = .false.
   end type grid_given_t
 
 contains
@@ -62,7 +70,7 @@ contains
     call read_twice(path, given, ok, msg)
     if (.not. ok) return
     ok = .false.
-    call to_case(c)
+    call to_case(c, given)
     select case (trim(adhesion_law))
     case ('tomas')
       c%material%adhesion_law = ADH_TOMAS
@@ -73,8 +81,23 @@ contains
             '" (expected "tomas" or "plastic-core")'
       return
     end select
+    select case (trim(pull_off))
+    case (ABSENT_WORD)
+      c%material%pull_off = PULL_NONE
+    case ('dmt')
+      c%material%pull_off = PULL_DMT
+    case ('jkr')
+      c%material%pull_off = PULL_JKR
+    case ('tomas')
+      c%material%pull_off = PULL_TOMAS
+    case default
+      msg = trim(path)//': pull_off: unknown value "'//trim(pull_off)// &
+            '" (expected "dmt", "jkr" or "tomas")'
+      return
+    end select
     call to_grid(c, given, path, err, msg)
     if (len_trim(msg) > 0) return
+    call refuse_replaced_keys(c, given, err)
     if (.not. err%failed) call validate_case(c, err)
     if (err%failed) then
       msg = error_text(path, err)
@@ -92,14 +115,21 @@ contains
     logical, intent(out) :: ok
     character(len=*), intent(out) :: msg
     type(grid_keys_t) :: first
+    real(dp) :: replaced(5)
     integer :: i
     call set_defaults(0.0_dp, 0_i8, '')
     call read_deck(path, ok, msg)
     if (.not. ok) return
     first = grid_keys_t(v_min, v_max, n_points, grid, velocities)
+    replaced = [young, poisson, adhesion_force, hamaker, damping]
     call set_defaults(1.0_dp, 1_i8, 'x')
     call read_deck(path, ok, msg)
     if (.not. ok) return
+    given%young = same_bits(replaced(1), young)
+    given%poisson = same_bits(replaced(2), poisson)
+    given%adhesion_force = same_bits(replaced(3), adhesion_force)
+    given%hamaker = same_bits(replaced(4), hamaker)
+    given%damping = same_bits(replaced(5), damping)
     given%v_min = same_bits(first%v_min, v_min)
     given%v_max = same_bits(first%v_max, v_max)
     given%n_points = (first%n_points == n_points)
@@ -123,7 +153,8 @@ contains
     same_bits = (transfer(a, 1_i8) == transfer(b, 1_i8))
   end function same_bits
 
-  ! The defaults of every key but the grid's, which are preset to X, N and WORD (read_twice).
+  ! The defaults of every key but the grid's and those the literature's keys replace, which are
+  ! preset to X, N and WORD (read_twice); their defaults are set by to_case and to_grid.
   subroutine set_defaults(x, n, word)
     real(dp), intent(in) :: x
     integer(i8), intent(in) :: n
@@ -134,17 +165,22 @@ contains
     radius2 = ABSENT
     mass2 = ABSENT
     density2 = ABSENT
-    young = 75.0e9_dp
-    poisson = 0.17_dp
+    young = x
+    poisson = x
     substrate_young = ABSENT
     substrate_poisson = ABSENT
     a0 = 0.336e-9_dp
-    adhesion_force = 5.0e-9_dp
-    hamaker = 3.216e-20_dp
+    adhesion_force = x
+    hamaker = x
     yield_strength = ABSENT
-    damping = 0.0_dp
+    damping = x
     adhesion_law = 'tomas'
     tail_eps = 0.01_dp
+    effective_modulus = ABSENT
+    surface_energy = ABSENT
+    work_of_adhesion = ABSENT
+    pull_off = ABSENT_WORD
+    restitution = ABSENT
     n_hertz = 2000_i8
     n_gap = 20_i8
     max_steps = 100000000_i8
@@ -182,26 +218,33 @@ contains
 
   ! The namelist's values into C. The substrate defaults to the particle, also when the
   ! particle's values are overridden.
-  subroutine to_case(c)
+  subroutine to_case(c, given)
     type(case_t), intent(out) :: c
+    type(grid_given_t), intent(in) :: given
     c%material%radius = radius
     call optional_value(mass, c%material%has_mass, c%material%mass)
     call optional_value(density, c%material%has_density, c%material%density)
     call optional_value(radius2, c%material%has_radius2, c%material%radius2)
     call optional_value(mass2, c%material%has_mass2, c%material%mass2)
     call optional_value(density2, c%material%has_density2, c%material%density2)
-    c%material%young = young
-    c%material%poisson = poisson
-    c%material%substrate_young = merge(young, substrate_young, substrate_young == ABSENT)
-    c%material%substrate_poisson = merge(poisson, substrate_poisson, substrate_poisson == ABSENT)
+    c%material%young = merge(young, 75.0e9_dp, given%young)
+    c%material%poisson = merge(poisson, 0.17_dp, given%poisson)
+    c%material%substrate_young = merge(c%material%young, substrate_young, substrate_young == ABSENT)
+    c%material%substrate_poisson = merge(c%material%poisson, substrate_poisson, substrate_poisson == ABSENT)
     c%material%a0 = a0
-    c%material%adhesion_force = adhesion_force
-    c%material%hamaker = hamaker
+    c%material%adhesion_force = merge(adhesion_force, 5.0e-9_dp, given%adhesion_force)
+    c%material%hamaker_given = given%hamaker
+    c%material%hamaker = merge(hamaker, 3.216e-20_dp, given%hamaker)
     c%material%elastic = (yield_strength == ABSENT)
     c%material%yield_strength = yield_strength
-    c%material%damping = damping
+    c%material%damping = merge(damping, 0.0_dp, given%damping)
     c%material%adhesion_law = ADH_TOMAS
     c%material%tail_eps = tail_eps
+    call optional_value(effective_modulus, c%material%has_effective_modulus, c%material%effective_modulus)
+    call optional_value(surface_energy, c%material%has_surface_energy, c%material%surface_energy)
+    call optional_value(work_of_adhesion, c%material%has_work_of_adhesion, c%material%work_of_adhesion)
+    c%material%pull_off = PULL_NONE
+    call optional_value(restitution, c%material%has_restitution, c%material%restitution)
     c%reference%n_hertz = n_hertz
     c%reference%n_gap = n_gap
     c%reference%max_steps = max_steps
@@ -253,6 +296,20 @@ contains
                                              other//': a list is the whole grid', 0.0_dp)
     end subroutine both_given
   end subroutine to_grid
+
+  ! A key given together with the literature's alternative that replaces it (docs/model.md
+  ! section 1.5), in the order of the keys, as refuse_replaced_keys in cpp/io/src/case_file.cpp.
+  subroutine refuse_replaced_keys(c, given, err)
+    type(case_t), intent(in) :: c
+    type(grid_given_t), intent(in) :: given
+    type(param_error_t), intent(inout) :: err
+    if (given%young) call refuse_if_replaced(c%material, 'young', err)
+    if (given%poisson) call refuse_if_replaced(c%material, 'poisson', err)
+    if (substrate_young /= ABSENT) call refuse_if_replaced(c%material, 'substrate_young', err)
+    if (substrate_poisson /= ABSENT) call refuse_if_replaced(c%material, 'substrate_poisson', err)
+    if (given%adhesion_force) call refuse_if_replaced(c%material, 'adhesion_force', err)
+    if (given%damping) call refuse_if_replaced(c%material, 'damping', err)
+  end subroutine refuse_replaced_keys
 
   ! A key without a default: given or not, and its value.
   subroutine optional_value(x, given, value)
