@@ -12,22 +12,10 @@
 #include "microimpact/io/case_deck.hpp"
 #include "microimpact/io/case_file.hpp"
 #include "microimpact/io/case_syntax.hpp"
+#include "microimpact_test/support.hpp"
 
 using namespace microimpact;
-
-namespace {
-
-// The message of the InputError that parse_case throws for `text`, or "" if it reads it.
-std::string refusal(const std::string& text) {
-    try {
-        (void)parse_case(text, "x.toml");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
-
-}  // namespace
+using microimpact::test::case_refusal;
 
 BOOST_AUTO_TEST_CASE(an_array_on_several_lines) {
     const std::vector<CaseEntry> entries =
@@ -78,7 +66,7 @@ BOOST_AUTO_TEST_CASE(malformed_arrays_are_refused_each_with_its_message) {
     };
     for (const auto& [text, message] : cases) {
         BOOST_TEST_INFO(text);
-        BOOST_TEST(refusal(text).starts_with(message), refusal(text));
+        BOOST_TEST(case_refusal(text).starts_with(message), case_refusal(text));
     }
 }
 
@@ -91,12 +79,12 @@ BOOST_AUTO_TEST_CASE(a_list_is_the_whole_grid) {
     BOOST_TEST((c.grid.v_min == 0.1 && c.grid.v_max == 2.0 && c.grid.n_points == 3));
     for (const std::string key : {"v_min = 0.1", "v_max = 3", "n_points = 3", "grid = \"log\""}) {
         const std::string other = key.substr(0, key.find(' '));
-        BOOST_TEST(refusal("velocities = [0.1, 0.5, 2]\n" + key) ==
+        BOOST_TEST(case_refusal("velocities = [0.1, 0.5, 2]\n" + key) ==
                    "x.toml: velocities: cannot be given together with " + other + ": a list is the whole grid");
     }
     BOOST_TEST((parse_case("grid = \"linear\"", "x.toml").grid.spacing == GridSpacing::linear));
-    BOOST_TEST(refusal("grid = \"list\"") == "x.toml: grid: unknown value \"list\" (expected \"log\" or \"linear\")");
-    BOOST_TEST(refusal("velocities = [0.1, 0.1]") ==
+    BOOST_TEST(case_refusal("grid = \"list\"") == "x.toml: grid: unknown value \"list\" (expected \"log\" or \"linear\")");
+    BOOST_TEST(case_refusal("velocities = [0.1, 0.1]") ==
                "x.toml: velocities[2]: must be greater than the velocity before it (got 1.0000000000000001E-001 <= "
                "1.0000000000000001E-001)");
 }

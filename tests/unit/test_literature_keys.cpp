@@ -17,8 +17,10 @@
 #include "microimpact/io/case_file.hpp"
 #include "microimpact/kernels/material.hpp"
 #include "microimpact/kernels/restitution.hpp"
+#include "microimpact_test/support.hpp"
 
 using namespace microimpact;
+using microimpact::test::case_refusal;
 
 namespace {
 
@@ -30,15 +32,6 @@ double rel_eps(long double got, long double want) {
 }
 
 Material derived(const std::string& text) { return derive_material(parse_case(text, "x.toml").material); }
-
-std::string refusal(const std::string& text) {
-    try {
-        (void)parse_case(text, "x.toml");
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    return "";
-}
 
 }  // namespace
 
@@ -99,17 +92,17 @@ BOOST_AUTO_TEST_CASE(alternatives_exclude_the_keys_they_set) {
     const std::string modulus = "x.toml: effective_modulus: cannot be given together with ";
     const std::string replaces = ": E_star = 2 effective_modulus replaces young, poisson, substrate_young and substrate_poisson";
     for (const std::string key : {"young", "poisson", "substrate_young", "substrate_poisson"})
-        BOOST_TEST(refusal("effective_modulus = 40e9\n" + key + " = 0.3") == modulus + key + replaces);
-    BOOST_TEST(refusal("surface_energy = 0.004\npull_off = \"dmt\"\nadhesion_force = 1e-9") ==
+        BOOST_TEST(case_refusal("effective_modulus = 40e9\n" + key + " = 0.3") == modulus + key + replaces);
+    BOOST_TEST(case_refusal("surface_energy = 0.004\npull_off = \"dmt\"\nadhesion_force = 1e-9") ==
                "x.toml: surface_energy: cannot be given together with adhesion_force: the pull_off rule sets "
                "adhesion_force from it");
-    BOOST_TEST(refusal("surface_energy = 0.004\nwork_of_adhesion = 0.008\npull_off = \"dmt\"") ==
+    BOOST_TEST(case_refusal("surface_energy = 0.004\nwork_of_adhesion = 0.008\npull_off = \"dmt\"") ==
                "x.toml: work_of_adhesion: cannot be given together with surface_energy: w = 2 gamma");
-    BOOST_TEST(refusal("pull_off = \"tomas\"") == "x.toml: pull_off: needs surface_energy or work_of_adhesion");
-    BOOST_TEST(refusal("work_of_adhesion = 0.008") ==
+    BOOST_TEST(case_refusal("pull_off = \"tomas\"") == "x.toml: pull_off: needs surface_energy or work_of_adhesion");
+    BOOST_TEST(case_refusal("work_of_adhesion = 0.008") ==
                "x.toml: work_of_adhesion: needs pull_off (\"dmt\", \"jkr\" or \"tomas\")");
     // What the alternatives leave alone stays free: hamaker with a surface energy, a0, mass.
-    BOOST_TEST(refusal("surface_energy = 0.004\npull_off = \"dmt\"\nhamaker = 1e-20\neffective_modulus = 1e9") == "");
+    BOOST_TEST(case_refusal("surface_energy = 0.004\npull_off = \"dmt\"\nhamaker = 1e-20\neffective_modulus = 1e9") == "");
 }
 
 BOOST_AUTO_TEST_CASE(replaced_keys_are_named) {
@@ -166,12 +159,12 @@ BOOST_AUTO_TEST_CASE(restitution_is_the_cor_at_every_velocity) {
 }
 
 BOOST_AUTO_TEST_CASE(restitution_refusals) {
-    BOOST_TEST(refusal("restitution = 0.5\ndamping = 0.2") ==
+    BOOST_TEST(case_refusal("restitution = 0.5\ndamping = 0.2") ==
                "x.toml: restitution: cannot be given together with damping: it sets damping to the alpha_d of that COR");
-    BOOST_TEST(refusal("restitution = 0").find("x.toml: restitution: must be in (0, 1] (got") == 0);
-    BOOST_TEST(refusal("restitution = 1.5").find("x.toml: restitution: must be in (0, 1] (got") == 0);
-    BOOST_TEST(refusal("restitution = 0.001").find("x.toml: restitution: must be >= 0.0018674427, the COR of damping = 2") == 0);
-    BOOST_TEST(refusal("restitution = 0.0018675") == "");
-    BOOST_TEST(refusal("restitution = 1") == "");
+    BOOST_TEST(case_refusal("restitution = 0").find("x.toml: restitution: must be in (0, 1] (got") == 0);
+    BOOST_TEST(case_refusal("restitution = 1.5").find("x.toml: restitution: must be in (0, 1] (got") == 0);
+    BOOST_TEST(case_refusal("restitution = 0.001").find("x.toml: restitution: must be >= 0.0018674427, the COR of damping = 2") == 0);
+    BOOST_TEST(case_refusal("restitution = 0.0018675") == "");
+    BOOST_TEST(case_refusal("restitution = 1") == "");
     BOOST_TEST(derived("restitution = 1").alpha_d == 0.0);
 }

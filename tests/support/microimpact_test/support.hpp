@@ -47,6 +47,17 @@ inline Case paper_case(const std::string& name) { return read_case_file((cases_d
 
 inline Material material_of(const Case& c) { return derive_material(c.material); }
 
+// The message of the InputError that parse_case throws for the case text `text`, or "" if it
+// reads it.
+inline std::string case_refusal(const std::string& text) {
+    try {
+        (void)parse_case(text, "x.toml");
+    } catch (const InputError& e) {
+        return e.what();
+    }
+    return "";
+}
+
 // The silica sphere of the paper without adhesion and damping: pure Hertz (elastic).
 inline Case hertz_case() {
     Case c;
