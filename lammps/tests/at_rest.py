@@ -15,6 +15,8 @@ import shutil
 import subprocess
 import sys
 
+from lammps_errors import how_it_ended
+
 HERE = os.path.dirname(os.path.abspath(__file__))
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe", "--mca", "btl", "self,vader"]
 FRICTION = ["tangential mindlin 0.35 0.3", "tangential mindlin 0.35 0.3 adhesion off",
@@ -30,7 +32,7 @@ def run(lmp, work, fric, np=1):
     r = subprocess.run(cmd, capture_output=True, text=True, cwd=work)
     m = re.search(r"^RESULT (.*)$", r.stdout, re.M)
     if r.returncode != 0 or not m:
-        print(f"FAIL '{fric}' on {np} rank(s): lmp did not finish\n{r.stdout[-1500:]}{r.stderr[-800:]}")
+        print(f"FAIL '{fric}' on {np} rank(s): lmp did not finish\n{how_it_ended(r)}")
         return None
     return {k: float(v) for k, v in (w.split("=") for w in m.group(1).split())}
 

@@ -28,6 +28,7 @@ import subprocess
 import sys
 
 import pour
+from lammps_errors import how_it_ended
 
 S_C = 3.024e-9                                  # the tail range of the default a0, tail_eps
 F_MAX = 2.0 * math.pi * 0.6e-6 * 2.0 * 0.009    # DMT 2 pi R w, R = 1.2 um x 1.2 um / 2.4 um
@@ -47,7 +48,7 @@ def run(args):
     r = subprocess.run(cmd, capture_output=True, text=True, cwd=args.work)
     m = re.search(r"RESULT (.*)", r.stdout)
     if r.returncode != 0 or not m:
-        print(f"FAIL lmp did not finish:\n{r.stdout[-2000:]}{r.stderr[-1000:]}")
+        print(f"FAIL lmp did not finish:\n{how_it_ended(r, 2000)}")
         return None
     return {k: float(v) for k, v in (w.split("=") for w in m.group(1).split())}
 

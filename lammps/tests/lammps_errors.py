@@ -8,6 +8,7 @@ fix wall/gran beside the pair style runs with one WARNING that it is LAMMPS's ow
 """
 import os
 import re
+import signal
 import subprocess
 import sys
 
@@ -110,14 +111,27 @@ def check_warning(lmp, script, work, name, overrides, regex):
     ran = r.returncode == 0 and "RESULT ran" in r.stdout
     ok = ran and (not warnings if regex is None else len(warnings) == 1 and re.search(regex, warnings[0]))
     print(f"{'ok  ' if ok else 'FAIL'} {name}: {warnings if warnings else '(no warning)'}{'' if ran else ' (did not run)'}")
+    if not ok:
+        print(how_it_ended(r))
     return bool(ok)
 
 
-def run(lmp, script, work, overrides):
+def run(lmp, script, work, overrides, env=None):
     cmd = [lmp, "-in", script, "-log", "none", "-echo", "none", "-nocite"]
     for k, v in overrides.items():
         cmd += ["-var", k, v]
-    return subprocess.run(cmd, capture_output=True, text=True, cwd=work)
+    return subprocess.run(cmd, capture_output=True, text=True, cwd=work, env=env)
+
+
+def how_it_ended(r, tail=1500):
+    """A failed run's exit status (a signal by name) and the tails of its stdout and stderr:
+    an empty stdout alone does not tell a refused input from a process killed before it flushed."""
+    status = f"exit status {r.returncode}"
+    if r.returncode < 0:
+        status += f" (killed by signal {-r.returncode}: {signal.strsignal(-r.returncode)})"
+    streams = [f"  -- {name}: {len(text)} characters{f', the last {tail}' if len(text) > tail else ''} --\n"
+               f"{text[-tail:]}" for name, text in (("stdout", r.stdout), ("stderr", r.stderr))]
+    return "\n".join([f"  {status}"] + streams)
 
 
 def check_inputs(lmp, script, work, cases, warnings=()):
@@ -127,14 +141,16 @@ def check_inputs(lmp, script, work, cases, warnings=()):
     failures = 0
     good = run(lmp, script, work, {})
     if good.returncode != 0 or "RESULT ran" not in good.stdout:
-        print(f"FAIL the good input does not run:\n{good.stdout[-2000:]}")
+        print(f"FAIL the good input does not run:\n{how_it_ended(good, 3000)}")
         failures += 1
     for name, overrides, regex in cases:
         r = run(lmp, script, work, overrides)
         errors = [line for line in (r.stdout + r.stderr).splitlines() if line.startswith("ERROR")]
         ok = r.returncode != 0 and len(errors) >= 1 and re.search(regex, errors[0]) is not None
         failures += not ok
-        print(f"{'ok  ' if ok else 'FAIL'} {name}: {errors[0] if errors else '(no ERROR line) ' + r.stdout[-500:]}")
+        print(f"{'ok  ' if ok else 'FAIL'} {name}: {errors[0] if errors else '(no ERROR line)'}")
+        if not ok:
+            print(how_it_ended(r))
     for name, overrides, regex in warnings:
         failures += not check_warning(lmp, script, work, name, overrides, regex)
     print(f"{len(cases) + len(warnings) + 1 - failures} passed, {failures} failed")

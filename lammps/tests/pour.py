@@ -13,6 +13,8 @@ import re
 import subprocess
 import sys
 
+from lammps_errors import how_it_ended
+
 
 def read_dump(path):
     """(radius, x, y, z) of every atom of a write_dump `id type radius x y z`."""
@@ -43,7 +45,7 @@ def main():
                        capture_output=True, text=True, cwd=work)
     m = re.search(r"RESULT atoms=(\d+) L=(\S+)", r.stdout)
     if r.returncode != 0 or not m:
-        print(f"FAIL lmp did not finish:\n{r.stdout[-2000:]}{r.stderr[-1000:]}")
+        print(f"FAIL lmp did not finish:\n{how_it_ended(r, 2000)}")
         return 1
     atoms = read_dump(os.path.join(work, "pour.dump"))
     worst, pair = worst_overlap(atoms, float(m.group(2)))

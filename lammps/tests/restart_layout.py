@@ -9,7 +9,7 @@ build), whose contact histories lack the per-contact material slots, stops with 
 import os
 import sys
 
-from lammps_errors import check_inputs, run
+from lammps_errors import check_inputs, how_it_ended, run
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 CASES = [
@@ -24,7 +24,7 @@ def main():
     os.makedirs(work, exist_ok=True)
     written = run(lmp, script, work, {"write": "1"})
     if written.returncode != 0:
-        print(f"FAIL writing the restart file:\n{written.stdout[-2000:]}")
+        print(f"FAIL writing the restart file:\n{how_it_ended(written, 2000)}")
         return 1
     return check_inputs(lmp, script, work, CASES)
 

@@ -25,6 +25,7 @@ import tomllib
 
 import headon
 import wall
+from lammps_errors import how_it_ended
 
 # The friction of the tests: illustrative values, from no paper (as in oblique.py). The spins:
 # about y, the rolling axis (run's `spin`, t x n), and about z, the normal (run's `normal_spin`
@@ -193,7 +194,9 @@ def refused_without_friction(args, case, dt, steps):
     expected = ("ERROR on proc 0: fix wall wall/microimpact: the restart file has 64 wall history values per atom, "
                 "this fix 18: give the fix the friction keywords it had when the file was written")
     ok = run.returncode != 0 and expected in run.stdout + run.stderr
-    print(f"read without the friction keywords: {'refused' if ok else 'FAIL: ' + (run.stdout + run.stderr)[-2000:]}")
+    print(f"read without the friction keywords: {'refused' if ok else 'FAIL'}")
+    if not ok:
+        print(how_it_ended(run, 2000))
     return 0 if ok else 1
 
 
