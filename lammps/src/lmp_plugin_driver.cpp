@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <climits>
+#include <cstdio>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -31,6 +32,10 @@ std::string plugin_beside_executable() {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // stdout line by line, as on a terminal: in a pipe it waits in a buffer until exit(), and
+    // LAMMPS's error->all calls MPI_Finalize first, which in Open MPI 4.1 crashes now and then
+    // (open-mpi/ompi#10117): that lost the banner and the ERROR line (lammps.errors_crash_in_finalize).
+    std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
     MPI_Init(&argc, &argv);
     std::vector<char*> args{argv[0]};
     std::vector<std::string> plugins;

@@ -184,6 +184,14 @@ add_test(NAME lammps.pull_off_radius
 add_test(NAME lammps.errors
          COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/lammps_errors.py $<TARGET_FILE:lmp_microimpact> ${HERE}/in.errors
                  ${WORK}/errors)
+# An MPI_Finalize that crashes (error->all calls it before exit(); Open MPI 4.1's does now and
+# then) keeps the banner and the ERROR line on stdout: lmp_microimpact writes it line by line.
+add_library(crash_in_finalize MODULE crash_in_finalize.c)
+set_target_properties(crash_in_finalize PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${WORK})
+add_dependencies(lmp_microimpact crash_in_finalize)
+add_test(NAME lammps.errors_crash_in_finalize
+         COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/crash_in_finalize.py $<TARGET_FILE:lmp_microimpact>
+                 $<TARGET_FILE:crash_in_finalize> ${HERE}/in.errors ${WORK}/crash_in_finalize)
 # The plugin exports the standard entry point of LAMMPS's `plugin load` (always run; the real
 # load by LAMMPS's PLUGIN package is lammps.plugin_load above, docs/lammps.md "Validation").
 add_test(NAME lammps.plugin_entry_point
@@ -209,7 +217,7 @@ add_test(NAME lammps.adapt
          WORKING_DIRECTORY ${WORK}/adapt)
 set_tests_properties(lammps.adapt PROPERTIES PASS_REGULAR_EXPRESSION
                      "RESULT attached=1 vrel=0.119995536057542 h=1.3812124073238799e-10")
-set_tests_properties(lammps.errors lammps.plugin_entry_point lammps.pour_cutoff lammps.pull_off_radius
+set_tests_properties(lammps.errors lammps.errors_crash_in_finalize lammps.plugin_entry_point lammps.pour_cutoff lammps.pull_off_radius
                      lammps.restart_layout lammps.coeff_change lammps.adapt PROPERTIES LABELS "lammps" TIMEOUT 300)
 
 # The deposition example (lammps/examples/deposit, docs/lammps.md "Example: deposition and an
