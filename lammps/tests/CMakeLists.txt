@@ -188,7 +188,7 @@ add_test(NAME lammps.errors
 # then) keeps the banner and the ERROR line on stdout: lmp_microimpact writes it line by line.
 add_library(crash_in_finalize MODULE crash_in_finalize.c)
 set_target_properties(crash_in_finalize PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${WORK})
-add_dependencies(lmp_microimpact crash_in_finalize)
+add_dependencies(lmp_microimpact crash_in_finalize)  # built with the program it tests (--target lmp_microimpact)
 add_test(NAME lammps.errors_crash_in_finalize
          COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/crash_in_finalize.py $<TARGET_FILE:lmp_microimpact>
                  $<TARGET_FILE:crash_in_finalize> ${HERE}/in.errors ${WORK}/crash_in_finalize)
@@ -217,8 +217,9 @@ add_test(NAME lammps.adapt
          WORKING_DIRECTORY ${WORK}/adapt)
 set_tests_properties(lammps.adapt PROPERTIES PASS_REGULAR_EXPRESSION
                      "RESULT attached=1 vrel=0.119995536057542 h=1.3812124073238799e-10")
-set_tests_properties(lammps.errors lammps.errors_crash_in_finalize lammps.plugin_entry_point lammps.pour_cutoff lammps.pull_off_radius
-                     lammps.restart_layout lammps.coeff_change lammps.adapt PROPERTIES LABELS "lammps" TIMEOUT 300)
+set_tests_properties(lammps.errors lammps.errors_crash_in_finalize lammps.plugin_entry_point lammps.pour_cutoff
+                     lammps.pull_off_radius lammps.restart_layout lammps.coeff_change lammps.adapt
+                     PROPERTIES LABELS "lammps" TIMEOUT 300)
 
 # The deposition example (lammps/examples/deposit, docs/lammps.md "Example: deposition and an
 # agglomerate") at its test size, 200 + 20 spheres, 900 000 steps, 1 rank: the energy budget
