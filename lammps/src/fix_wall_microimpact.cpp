@@ -9,6 +9,7 @@
 #include <mpi.h>
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
@@ -34,6 +35,7 @@ constexpr char axis_name[3] = {'x', 'y', 'z'};
 
 FixWallMicroimpact::FixWallMicroimpact(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
     restart_peratom = 1;   // the histories go into restart files
+    restart_global = 1;    // with the layout number of their slots
     create_attribute = 1;  // a new atom starts without contacts (set_arrays)
     vector_flag = 1;
     size_vector = n_stats;
@@ -41,7 +43,7 @@ FixWallMicroimpact::FixWallMicroimpact(LAMMPS* lmp, int narg, char** arg) : Fix(
     extvector = 1;
     parse_walls(narg, arg);
     parse_keys(narg, arg);
-    stride = 1 + (with_friction ? int(PairMicroimpact::n_friction_slots) : int(PairMicroimpact::n_slots));
+    stride = 1 + PairMicroimpact::n_slots + (with_friction ? FrictionSlots::size : 0);
     n_values = 2 * stride;
     maxexchange = n_values;
     grow_arrays(atom->nmax);
@@ -181,7 +183,7 @@ void FixWallMicroimpact::wall_contact(int i, int side, double* slots) {
     if (with_friction) {
         Vec3 n{};  // from the atom (body 1) to the wall (body 2)
         n[axis] = side == 0 ? -1.0 : 1.0;
-        wall_friction(i, contact_state(mat, h, f, hist, n), touched, hist_slots);
+        wall_friction(i, contact_state(mat, h, f, hist, n), touched, hist_slots + PairMicroimpact::n_slots);
     }
     stats[PairMicroimpact::attached] += 1.0;
     if (h > 0.0) stats[PairMicroimpact::compressed] += 1.0;
@@ -192,16 +194,15 @@ void FixWallMicroimpact::wall_contact(int i, int side, double* slots) {
 // The friction of atom i on a wall, a body at rest that does not turn: the slip velocity is
 // v_i + R_i w_i x n, the relative spin w_i. Force F_t and torques R_i n x F_t + R_i n x F_roll +
 // M n on the atom, as on body 1 of a pair (the effective radius is R_i).
-void FixWallMicroimpact::wall_friction(int i, const ContactState& c, bool touched, double* slots) {
-    using P = PairMicroimpact;
+void FixWallMicroimpact::wall_friction(int i, const ContactState& c, bool touched, double* fs) {
+    using S = FrictionSlots;
     const Vec3 w = load_vec(atom->omega[i]);
     if (!(touched && update->setupflag)) {
         const Vec3 v_slip = load_vec(atom->v[i]) + cross(atom->radius[i] * w, c.n);
-        step_friction(friction, c, {v_slip, w}, update->dt, update->setupflag != 0, 1.0, slots, stats);
+        step_friction(friction, c, {v_slip, w}, update->dt, update->setupflag != 0, 1.0, fs, stats);
     }
-    const Vec3 F = load_vec(slots + P::F_t);
-    const Vec3 T = atom->radius[i] * cross(c.n, F) + c.R * cross(c.n, load_vec(slots + P::F_roll)) +
-                   slots[P::M_twist] * c.n;
+    const Vec3 F = load_vec(fs + S::F_t);
+    const Vec3 T = atom->radius[i] * cross(c.n, F) + c.R * cross(c.n, load_vec(fs + S::F_roll)) + fs[S::M_twist] * c.n;
     for (int k = 0; k < 3; k++) {
         atom->f[i][k] += F[k];
         atom->torque[i][k] += T[k];
@@ -263,10 +264,26 @@ int FixWallMicroimpact::pack_restart(int i, double* buf) {
     return n_values + 1;
 }
 
+// The global restart data: the layout number of the histories (LAMMPS reads it before them).
+void FixWallMicroimpact::write_restart(FILE* fp) {
+    if (comm->me != 0) return;
+    const double layout = layout_now;
+    const int size = sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&layout, sizeof(double), 1, fp);
+}
+
+void FixWallMicroimpact::restart(char* buf) { file_layout = static_cast<int>(reinterpret_cast<double*>(buf)[0]); }
+
 void FixWallMicroimpact::unpack_restart(int nlocal, int nth) {
     const double* extra = atom->extra[nlocal];
     int m = 0;
     for (int k = 0; k < nth; k++) m += static_cast<int>(extra[m]);  // skip the fixes stored before
+    // Layout 1 without friction is layout 2's 2 x (1 + n_slots); with friction its slots are elsewhere.
+    if (file_layout != layout_now && static_cast<int>(extra[m]) != 2 * (1 + PairMicroimpact::n_slots) + 1)
+        error->one(FLERR, "fix {} wall/microimpact: the restart file's wall histories are of layout {}, written by a "
+                   "build before layout {}: their friction slots are elsewhere; continue it with the build that "
+                   "wrote it", id, file_layout, layout_now);
     if (static_cast<int>(extra[m]) != n_values + 1)  // written with friction keywords and read without, or back
         error->one(FLERR, "fix {} wall/microimpact: the restart file has {} wall history values per atom, this fix "
                    "{}: give the fix the friction keywords it had when the file was written", id,

@@ -13,6 +13,7 @@
 // Written for the LAMMPS 29 Sep 2021 C++ API (Debian 12's lammps 20220106).
 #pragma once
 
+#include <cstdio>
 #include <vector>
 
 #include "fix.h"
@@ -44,6 +45,8 @@ public:
     void unpack_restart(int nlocal, int nth) override;
     int size_restart(int nlocal) override;
     int maxsize_restart() override;
+    void write_restart(FILE* fp) override;
+    void restart(char* buf) override;
 
     static LAMMPS_NS::Fix* creator(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
 
@@ -61,9 +64,11 @@ private:
     MaterialParameters params;
     FrictionLaw friction;               // the friction keywords' constants
     bool with_friction = false;         // any tangential, rolling or twisting term
-    // Per atom and wall (lo, then hi): a touch flag, then the slots of the pair style's history
-    // (the kernels' ContactHistory, the damping velocity and the force of the last step; with
-    // friction, the pair style's friction slots after them).
+    // Per atom and wall (lo, then hi): a touch flag, the pair style's n_slots (the kernels'
+    // ContactHistory, the damping velocity and the force of the last step), with friction the
+    // FrictionSlots right after them (layout 2; layout 1 had them at the pair style's slot numbers).
+    static constexpr int layout_now = 2;
+    int file_layout = 1;                // of the restart file read (restart()): 1 if it gives none
     int stride = 1 + PairMicroimpact::n_slots;
     int n_values = 2 * stride;
     std::vector<BodyCache> cache;       // per atom type

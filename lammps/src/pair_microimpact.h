@@ -39,6 +39,13 @@ namespace microimpact::lammps {
 //              scheme for two bodies, an approximation where an atom has several contacts.
 enum class DampingVelocity { half_step, predictor };
 
+// A contact's friction history, from the base its owner gives it (the pair style: after the
+// per-contact material; the wall fix: after the normal slots): the kernels' FrictionHistory, then
+// the tangential force, rolling pseudo-force and twisting torque of the last step.
+struct FrictionSlots {
+    static constexpr int xi_t = 0, xi_roll = 3, xi_twist = 6, a_last = 7, F_t = 8, F_roll = 11, M_twist = 14, size = 15;
+};
+
 class PairMicroimpact : public LAMMPS_NS::Pair {
 public:
     explicit PairMicroimpact(LAMMPS_NS::LAMMPS* lmp);
@@ -73,11 +80,12 @@ public:
     // masses (contact_law_material), derived when the contact is created and at the setup of
     // each run (contact_material), so that a step costs only the law.
     enum BodySlot { mat_R = n_slots, mat_m, mat_F_H0, mat_k_H, mat_damp_coef, mat_h_Y, mat_F_Y, mat_k_P, n_body_slots };
-    // Then, where a pair_coeff has friction keywords: the kernels' FrictionHistory, and the
-    // tangential force, rolling pseudo-force and twisting torque of the last step (the setup
-    // force of a run reuses them: the history is not advanced there, as in pair granular).
-    enum FrictionSlot { xi_t = n_body_slots, xi_roll = xi_t + 3, xi_twist = xi_roll + 3, a_last, F_t,
-                        F_roll = F_t + 3, M_twist = F_roll + 3, n_friction_slots };
+    // Then, where a pair_coeff has friction keywords, the FrictionSlots (the setup force of a
+    // run reuses their forces: the history is not advanced there, as in pair granular).
+    enum FrictionSlot { xi_t = n_body_slots + FrictionSlots::xi_t, xi_roll = n_body_slots + FrictionSlots::xi_roll,
+                        xi_twist = n_body_slots + FrictionSlots::xi_twist, a_last = n_body_slots + FrictionSlots::a_last,
+                        F_t = n_body_slots + FrictionSlots::F_t, F_roll = n_body_slots + FrictionSlots::F_roll,
+                        M_twist = n_body_slots + FrictionSlots::M_twist, n_friction_slots = n_body_slots + FrictionSlots::size };
     // The settings word of restart files (write_restart_settings): since layout 2 the history
     // has the BodySlots; LAMMPS's history fix cannot read the contacts of older files.
     static constexpr int restart_layout_now = 2;
@@ -175,24 +183,25 @@ inline double velocity_for_damping(DampingVelocity mode, bool touched, bool setu
 inline Vec3 load_vec(const double* s) { return {s[0], s[1], s[2]}; }
 inline void store_vec(const Vec3& v, double* s) { std::copy(v.begin(), v.end(), s); }
 
-inline FrictionHistory load_friction(const double* slots) {
-    using P = PairMicroimpact;
-    return FrictionHistory{load_vec(slots + P::xi_t), load_vec(slots + P::xi_roll), slots[P::xi_twist], slots[P::a_last]};
+// The FrictionHistory in the FrictionSlots from `fs` and back.
+inline FrictionHistory load_friction(const double* fs) {
+    using S = FrictionSlots;
+    return FrictionHistory{load_vec(fs + S::xi_t), load_vec(fs + S::xi_roll), fs[S::xi_twist], fs[S::a_last]};
 }
 
-inline void store_friction(const FrictionHistory& h, double* slots) {
-    using P = PairMicroimpact;
-    store_vec(h.xi_t, slots + P::xi_t);
-    store_vec(h.xi_roll, slots + P::xi_roll);
-    slots[P::xi_twist] = h.xi_twist;
-    slots[P::a_last] = h.a;
+inline void store_friction(const FrictionHistory& h, double* fs) {
+    using S = FrictionSlots;
+    store_vec(h.xi_t, fs + S::xi_t);
+    store_vec(h.xi_roll, fs + S::xi_roll);
+    fs[S::xi_twist] = h.xi_twist;
+    fs[S::a_last] = h.a;
 }
 
-// One step of a contact's friction in its slots (the pair style's and the wall fix's): the
-// kernels' friction_step on the stored history, its forces stored (the setup force of a run
-// repeats them); outside setup the history advanced and the works added to stats by Extra, times
-// `weight` (a pair seen by two ranks counts half on each). pair_microimpact_friction.cpp.
+// One step of a contact's friction in its FrictionSlots from `fs` (the pair style's and the wall
+// fix's): the kernels' friction_step on the stored history, its forces stored (the setup force of
+// a run repeats them); outside setup the history advanced and the works added to stats by Extra,
+// times `weight` (a pair seen by two ranks counts half on each). pair_microimpact_friction.cpp.
 void step_friction(const FrictionLaw& law, const ContactState& c, const RelativeMotion& motion, double dt, bool setup,
-                   double weight, double* slots, double* stats);
+                   double weight, double* fs, double* stats);
 
 }  // namespace microimpact::lammps

@@ -18,15 +18,15 @@ using namespace LAMMPS_NS;
 namespace microimpact::lammps {
 
 void step_friction(const FrictionLaw& law, const ContactState& c, const RelativeMotion& motion, double dt, bool setup,
-                   double weight, double* slots, double* stats) {
+                   double weight, double* fs, double* stats) {
     using P = PairMicroimpact;
-    FrictionHistory hist = load_friction(slots);
+    FrictionHistory hist = load_friction(fs);
     const FrictionForce ff = friction_step(law, c, motion, dt, hist);
-    store_vec(ff.F_t, slots + P::F_t);
-    store_vec(ff.F_roll, slots + P::F_roll);
-    slots[P::M_twist] = ff.M_twist;
+    store_vec(ff.F_t, fs + FrictionSlots::F_t);
+    store_vec(ff.F_roll, fs + FrictionSlots::F_roll);
+    fs[FrictionSlots::M_twist] = ff.M_twist;
     if (setup) return;
-    store_friction(hist, slots);
+    store_friction(hist, fs);
     const FrictionWork& w = ff.work;
     stats[P::t_damping_work] += weight * w.t_damping;
     stats[P::sliding_work] += weight * w.sliding;
@@ -46,7 +46,7 @@ void PairMicroimpact::tangential(int i, int j, const Material& mat, const Contac
         const Vec3 v_slip = load_vec(atom->v[i]) - load_vec(atom->v[j]) + cross(Ri * wi + Rj * wj, c.n);
         const double once = (force->newton_pair || j < atom->nlocal) ? 1.0 : 0.5;
         step_friction(friction[pair_index(atom->type[i], atom->type[j])], c, {v_slip, wi - wj}, update->dt,
-                      update->setupflag != 0, once, slots, stats);
+                      update->setupflag != 0, once, slots + xi_t, stats);
     }
     f_i = f_i + load_vec(slots + F_t);
     apply_torques(i, j, mat, c.n, slots);

@@ -118,6 +118,12 @@ add_test(NAME lammps.wall.errors
          COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/wall_errors.py $<TARGET_FILE:lmp_microimpact> ${HERE}/in.wall_errors
                  ${WORK}/wall_errors)
 set_tests_properties(lammps.wall.errors PROPERTIES LABELS "lammps" TIMEOUT 300)
+# A wall restart file of layout 1 (cases/wall_layout*.restart, written by the build of layout 1:
+# wall_layout.py write): without friction read and run on as this build's, with friction refused.
+add_test(NAME lammps.wall.restart_layout
+         COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/wall_layout.py $<TARGET_FILE:lmp_microimpact> ${HERE}
+                 ${WORK}/wall_layout)
+set_tests_properties(lammps.wall.restart_layout PROPERTIES LABELS "lammps" TIMEOUT 300)
 
 # Oblique impacts with the friction keywords (docs/lammps.md, "Tangential, rolling and twisting
 # contact"): LAMMPS's own pair granular as the oracle in the non-adhesive, non-yielding,

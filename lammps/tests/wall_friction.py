@@ -190,7 +190,7 @@ def refused_without_friction(args, case, dt, steps):
                                   extra={"restart_file": "wall_friction.1.restart"}.items())
     run = subprocess.run([args.lmp, "-in", os.path.join(args.input, "in.wall_restart")] + options,
                          capture_output=True, text=True, cwd=args.work)
-    expected = ("ERROR on proc 0: fix wall wall/microimpact: the restart file has 64 wall history values per atom, "
+    expected = ("ERROR on proc 0: fix wall wall/microimpact: the restart file has 48 wall history values per atom, "
                 "this fix 18: give the fix the friction keywords it had when the file was written")
     ok = run.returncode != 0 and expected in run.stdout + run.stderr
     print(f"read without the friction keywords: {'refused' if ok else 'FAIL: ' + (run.stdout + run.stderr)[-2000:]}")
