@@ -161,10 +161,14 @@ void FixWallMicroimpact::wall_contact(int i, int side, double* slots) {
         error->one(FLERR, "fix {} wall/microimpact: atom {}: its centre is beyond the wall at {} = {}", id,
                    atom->tag[i], axis_name[axis], wall[side]);
     const Material& mat = body_material(i);
-    ContactHistory hist = advance_history(mat, h, touch != 0.0 ? load_history(hist_slots) : initial_history(mat));
+    const ContactHistory before = touch != 0.0 ? load_history(hist_slots) : initial_history(mat);
+    ContactHistory hist = advance_history(mat, h, before);
+    stats[PairMicroimpact::plastic_work] += plastic_work_change(mat, before, hist);
     if (is_free(mat, h, hist)) {
-        if (h < 0.0) std::fill(slots, slots + stride, 0.0);
-        else {
+        if (h < 0.0) {  // the contact ends: its adhesive work is that of its last history
+            if (touch != 0.0) stats[PairMicroimpact::adhesive_work] += closed_form_work(mat, hist).W_adhesion;
+            std::fill(slots, slots + stride, 0.0);
+        } else {
             store_history(hist, hist_slots);
             std::fill(hist_slots + PairMicroimpact::F_last, slots + stride, 0.0);  // no area: no friction history
         }

@@ -183,6 +183,11 @@ inline double velocity_for_damping(DampingVelocity mode, bool touched, bool setu
 inline Vec3 load_vec(const double* s) { return {s[0], s[1], s[2]}; }
 inline void store_vec(const Vec3& v, double* s) { std::copy(v.begin(), v.end(), s); }
 
+// The change of a contact's plastic work (closed_form_work's W_plastic, docs/model.md section
+// 4.2) over a step from `before` to `after` (the pair style's and the wall fix's c_ID[10], f_ID[10]).
+// pair_microimpact_compute.cpp.
+double plastic_work_change(const Material& mat, const ContactHistory& before, const ContactHistory& after);
+
 // The FrictionHistory in the FrictionSlots from `fs` and back.
 inline FrictionHistory load_friction(const double* fs) {
     using S = FrictionSlots;

@@ -38,18 +38,13 @@ void PairMicroimpact::compute(int eflag, int vflag) {
     for (int k = t_damping_work; k < n_extra; k++) pvector[k] = W_sums[k] += stats[k];
 }
 
-namespace {
-
-// The change of a contact's plastic work (closed_form_work's W_plastic, docs/model.md section
-// 4.2) over a step: a load's is known once its unloading starts (the kernels then settle its
-// h_A); a new load beyond h_U takes back the value of the load it extends.
+// A load's plastic work is known once its unloading starts (the kernels then settle its h_A);
+// a new load beyond h_U takes back the value of the load it extends.
 double plastic_work_change(const Material& mat, const ContactHistory& before, const ContactHistory& after) {
     if (!before.pull_off_pending && after.pull_off_pending) return -closed_form_work(mat, before).W_plastic;
     if (before.pull_off_pending && !after.pull_off_pending) return closed_form_work(mat, after).W_plastic;
     return 0.0;
 }
-
-}  // namespace
 
 // One pair (i, j) of the neighbour list with its touch flag and history slots. A pair that
 // never touched is skipped until r <= Ri + Rj; from then on it keeps its history, and the

@@ -85,6 +85,10 @@ set(WALL_VELOCITIES 0.05,0.1,0.2,1,5)
 wall(wall.agree agree --v0 ${WALL_VELOCITIES} --bound 1e-4 --work-bound 1e-3)
 wall(wall.agree_predictor agree --v0 ${WALL_VELOCITIES} --bound 1e-9 --work-bound 1e-5
      --fstyle "damping_velocity predictor")
+# The fix's plastic and adhesive work (f_ID[10], f_ID[11]) against microimpact run's W_plastic,
+# W_adhesion (rebounds with yield; 20 m/s detaches flattened), with the predictor: 1e-9 E_in; the
+# budget closes within 2e-5 E_in, as for two spheres (budget.silica_pair_d035).
+wall(wall.budget budget --v0 0.3,1,5,20 --bound 1e-9 --closure 2e-5 --fstyle "damping_velocity predictor")
 # The hi wall, xplane and yplane: the mirrored impact, the same bits.
 wall(wall.mirror mirror --v0 1)
 if(MICROIMPACT_MPIRUN)

@@ -7,6 +7,7 @@
     wall.py restart CASE --v0 V --at F,F restart files written at F x (the reference's steps), read back
     wall.py mirror  CASE --v0 V          the wall hi instead of lo, xplane and yplane: the same COR
     wall.py row     CASE --v0 V,V,V,V    four atoms at once, sorted every step, passing each other
+    wall.py budget  CASE --v0 V,... --bound B --closure C  the plastic and adhesive work, the budget
 
 Common options: --microimpact BIN --lmp BIN (lmp_microimpact) --work DIR. The case's radius and
 mass (or density) become the atom's, its other keys the fix's (and pair_coeff's); the wall is
@@ -24,12 +25,17 @@ import tomllib
 import headon
 
 
+def body(case):
+    """The atom's radius and mass: the case's (or its density's), else the paper's sphere."""
+    R = float(case.get("radius", 0.6e-6))
+    return R, float(case["mass"]) if "mass" in case else (
+        headon.sphere_mass(float(case["density"]), R) if "density" in case else 1.8e-15)
+
+
 def wall_variables(args, case, v0, dt, nsteps, np=1, extra=(), plane="z", sign=1):
     """The -var options of in.wall for this case: the atom touches the wall (lo for sign 1, hi
     for -1) of the given plane at step 0, moving onto it at v0 (and in x at the drift)."""
-    R = float(case.get("radius", 0.6e-6))
-    m = float(case["mass"]) if "mass" in case else (
-        headon.sphere_mass(float(case["density"]), R) if "density" in case else 1.8e-15)
+    R, m = body(case)
     s_c = float(case.get("a0", 0.336e-9)) * (1.0 / math.sqrt(float(case.get("tail_eps", 0.01))) - 1.0)
     variables = {"R": repr(R), "m": repr(m), "v0": repr(v0), "dt": repr(dt), "nsteps": str(nsteps),
                  "coeffs": headon.coeff_words(case), "fstyle": args.fstyle, "skin": repr(2.0 * s_c),
@@ -87,6 +93,33 @@ def agree(args, case_path, case):
               f"{outcome}/{outcome_l} {dW:>17.3e} {'ok' if ok else 'FAIL'}")
     print(f"bounds |COR_LAMMPS - COR_microimpact| <= {args.bound:g}, |dW_damping| <= {args.work_bound:g} E_in: "
           f"{'PASS' if not failures else 'FAIL'}")
+    return failures
+
+
+def budget(args, case_path, case):
+    """Rebounds with yield and adhesion: the fix's plastic and adhesive work (f_ID[10], f_ID[11])
+    against W_plastic and W_adhesion of `microimpact run` (within --bound E_in), and the kinetic
+    energy lost less the damping, plastic and adhesive works (within --closure E_in): nothing else
+    takes energy in a head-on impact on the wall."""
+    m = body(case)[1]
+    failures = 0
+    for v0 in args.v0:
+        _, outcome, dt, steps = headon.reference(args, case_path, v0)
+        run = json.loads(subprocess.run([args.microimpact, "run", case_path, "--v0", repr(v0), "--json"],
+                                        check=True, capture_output=True, text=True).stdout)
+        _, attached, _ = lammps(args, case, v0, dt, 2 * headon.lammps_steps(steps))
+        w = headon.works_line(headon.run_lammps.stdout)
+        W_damping = float(re.search(r"RESULT .* damping=(\S+) ", headon.run_lammps.stdout).group(1))
+        E_in = run["E_in"]
+        closure = (0.5 * m * (v0 * v0 - lammps.v_end ** 2) - W_damping - w["plastic"] - w["adhesive"]) / E_in
+        d_p, d_a = (w["plastic"] - run["W_plastic"]) / E_in, (w["adhesive"] - run["W_adhesion"]) / E_in
+        ok = (outcome == "rebound" and run["yielded"] and not attached and w["adhesive"] > 0.0 and
+              max(abs(d_p), abs(d_a)) <= args.bound and abs(closure) <= args.closure)
+        failures += not ok
+        print(f"v0 {v0:g} m/s: W_plastic {run['W_plastic']:.6e} J, wall {w['plastic']:.6e} J ({d_p:+.2e} E_in); "
+              f"W_adhesion {run['W_adhesion']:.6e} J, wall {w['adhesive']:.6e} J ({d_a:+.2e} E_in); "
+              f"lost - works {closure:+.2e} E_in {'ok' if ok else 'FAIL'}")
+    print(f"bounds {args.bound:g} E_in (works), {args.closure:g} E_in (closure): {'PASS' if not failures else 'FAIL'}")
     return failures
 
 
@@ -207,15 +240,16 @@ def parse_common(p):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("check", choices=["agree", "ranks", "restart", "mirror", "row"])
+    p.add_argument("check", choices=["agree", "ranks", "restart", "mirror", "row", "budget"])
     p.add_argument("case")
     p.add_argument("--v0", type=lambda s: [float(x) for x in s.split(",")], required=True)
     p.add_argument("--bound", type=float, default=1e-9)
     p.add_argument("--work-bound", type=float, default=1e-5, help="agree: on |W_damping difference| / E_in")
     p.add_argument("--at", type=lambda s: [float(x) for x in s.split(",")], default=[0.5])
+    p.add_argument("--closure", type=float, default=2e-5, help="budget: on |lost - works| / E_in")
     args, case = parse_common(p)
-    return 1 if {"agree": agree, "ranks": ranks, "restart": restart,
-                 "mirror": mirror, "row": row}[args.check](args, args.case, case) else 0
+    return 1 if {"agree": agree, "ranks": ranks, "restart": restart, "mirror": mirror, "row": row,
+                 "budget": budget}[args.check](args, args.case, case) else 0
 
 
 if __name__ == "__main__":
