@@ -62,6 +62,9 @@ CASES = [
      r"pair_coeff \* \*: rolling_stiffness: must be a finite number >= 1e-300"),
     ("rolling without its values", {"coeffs": "pair_coeff * * rolling sds 1 0"},
      r"pair_coeff \* \*: rolling: expected `rolling sds K GAMMA MU`"),
+    # effective_modulus is no pair_coeff key: E* alone gives no G* for the tangential spring (docs/lammps.md).
+    ("friction with effective_modulus", {"coeffs": "pair_coeff * * effective_modulus 38.6e9 tangential mindlin 0 0.3"},
+     r"pair_coeff \* \*: effective_modulus: unknown key \(expected one of: young, poisson, "),
     ("twisting without tangential", {"coeffs": "pair_coeff * * twisting marshall"},
      r"pair_coeff \* \*: twisting: needs `tangential mindlin \.\.\.`"),
     ("unlike types with different friction keywords", {"coeffs": "pair_coeff 1 1 tangential mindlin 0 0.3",

@@ -35,6 +35,9 @@ CASES = [
     ("a wrong tangential model", {"wall": "zplane 0 NULL tangential linear 0 0.3"},
      FIX + r"tangential: expected `tangential mindlin DAMPING MU \[adhesion on\|off\]`"),
     ("rolling without its friction", {"wall": "zplane 0 NULL rolling sds 1 0"}, FIX + r"rolling: expected `rolling sds K GAMMA MU`"),
+    # effective_modulus is no key of the fix: E* alone gives no G* for the tangential spring (docs/lammps.md).
+    ("friction with effective_modulus", {"wall": "zplane 0 NULL effective_modulus 38.6e9 tangential mindlin 0 0.3"},
+     FIX + r"effective_modulus: unknown key \(expected one of: young, poisson, "),
     ("twisting without tangential", {"wall": "zplane 0 NULL twisting marshall"},
      FIX + r"twisting: needs `tangential mindlin ...`: Marshall's twisting constants are the tangential ones"),
 ]
