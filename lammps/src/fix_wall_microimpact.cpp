@@ -3,6 +3,7 @@
 #include "fix_wall_microimpact.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string_view>
 
@@ -26,9 +27,12 @@ using namespace FixConst;
 namespace microimpact::lammps {
 namespace {
 
-constexpr const char* usage = "expected `fix ID group wall/microimpact xplane|yplane|zplane lo hi "
+constexpr const char* usage = "expected `fix ID group wall/microimpact xplane|yplane|zplane lo hi|zcylinder RADIUS "
                               "[damping_velocity half-step|predictor] [key value ...] [tangential mindlin ...] "
                               "[rolling sds ...] [twisting marshall]` (lo, hi: a position or NULL)";
+
+// The distance of a centre x from the z axis.
+double axis_distance(const double* x) { return std::sqrt(x[0] * x[0] + x[1] * x[1]); }
 constexpr char axis_name[3] = {'x', 'y', 'z'};
 
 }  // namespace
@@ -60,8 +64,17 @@ FixWallMicroimpact::~FixWallMicroimpact() {
 
 Fix* FixWallMicroimpact::creator(LAMMPS* lmp, int narg, char** arg) { return new FixWallMicroimpact(lmp, narg, arg); }
 
-// xplane|yplane|zplane lo hi: each a position in box units or NULL (no wall there).
+// xplane|yplane|zplane lo hi: each a position in box units or NULL (no wall there); zcylinder
+// RADIUS: the wall at RADIUS from the z axis, the atoms inside (as the hi wall of a plane).
 void FixWallMicroimpact::parse_walls(int narg, char** arg) {
+    if (narg >= 5 && std::strcmp(arg[3], "zcylinder") == 0) {
+        if (!utils::is_double(arg[4]) || !(utils::numeric(FLERR, arg[4], false, lmp) > 0.0))
+            error->all(FLERR, "fix {} wall/microimpact: zcylinder: expected a radius > 0, got '{}'", id, arg[4]);
+        cylinder = wall[1] = utils::numeric(FLERR, arg[4], false, lmp);
+        has_wall[1] = true;
+        first_key = 5;
+        return;
+    }
     if (narg < 6) error->all(FLERR, "fix {} wall/microimpact: {}", id, usage);
     const std::string_view style = arg[3];
     if (style == "xplane") axis = 0;
@@ -91,7 +104,7 @@ void FixWallMicroimpact::parse_walls(int narg, char** arg) {
 void FixWallMicroimpact::parse_keys(int narg, char** arg) {
     std::vector<std::string_view> words;
     bool mode_given = false;
-    for (int k = 6; k < narg; k++) {
+    for (int k = first_key; k < narg; k++) {
         if (std::strcmp(arg[k], "damping_velocity") != 0) {
             words.push_back(arg[k]);
             continue;
@@ -145,8 +158,25 @@ void FixWallMicroimpact::post_force(int) {
 
 // How far atom i's sphere reaches through wall `side` (0 lo, 1 hi): h > 0 compresses.
 double FixWallMicroimpact::wall_overlap(int i, int side) const {
+    if (cylinder > 0.0) return atom->radius[i] - (cylinder - axis_distance(atom->x[i]));
     const double x = atom->x[i][axis];
     return atom->radius[i] - (side == 0 ? x - wall[0] : wall[1] - x);
+}
+
+// The wall's normal at atom i, from the atom to the wall: -+1 along a plane's axis (lo, hi); away
+// from the axis for the cylinder (its curvature is not counted: docs/lammps.md "Walls").
+Vec3 FixWallMicroimpact::wall_normal(int i, int side) const {
+    Vec3 n{};
+    if (cylinder > 0.0) {
+        const double* x = atom->x[i];
+        const double rho = axis_distance(x);
+        if (rho == 0.0)
+            error->one(FLERR, "fix {} wall/microimpact: atom {}: on the axis and touching the cylinder: its radius is "
+                       "not below the cylinder's {}", id, atom->tag[i], cylinder);
+        return {x[0] / rho, x[1] / rho, 0.0};
+    }
+    n[axis] = side == 0 ? -1.0 : 1.0;
+    return n;
 }
 
 // One atom on one wall, as the pair style treats a pair (pair_microimpact_compute.cpp): no force
@@ -159,7 +189,7 @@ void FixWallMicroimpact::wall_contact(int i, int side, double* slots) {
     if (touch == 0.0 && h < 0.0) return;
     if (h > atom->radius[i])
         error->one(FLERR, "fix {} wall/microimpact: atom {}: its centre is beyond the wall at {} = {}", id,
-                   atom->tag[i], axis_name[axis], wall[side]);
+                   atom->tag[i], cylinder > 0.0 ? "r" : std::string(1, axis_name[axis]), wall[side]);
     const Material& mat = body_material(i);
     const ContactHistory before = touch != 0.0 ? load_history(hist_slots) : initial_history(mat);
     ContactHistory hist = advance_history(mat, h, before);
@@ -174,7 +204,8 @@ void FixWallMicroimpact::wall_contact(int i, int side, double* slots) {
         }
         return;
     }
-    const double v = side == 0 ? -atom->v[i][axis] : atom->v[i][axis];  // dh/dt
+    const Vec3 n = wall_normal(i, side);  // from the atom (body 1) to the wall (body 2)
+    const double v = dot(load_vec(atom->v[i]), n);  // dh/dt (a plane's: -+v along its axis, exactly)
     const double v_star = velocity_for_damping(damping_velocity, touch != 0.0, update->setupflag != 0, hist_slots, v,
                                                mat.m, update->dt);
     const ContactForce f = contact_force(mat, h, v_star, hist);
@@ -183,10 +214,8 @@ void FixWallMicroimpact::wall_contact(int i, int side, double* slots) {
     hist_slots[PairMicroimpact::F_last] = f.F;
     const bool touched = touch != 0.0;
     touch = 1.0;
-    atom->f[i][axis] += side == 0 ? f.F : -f.F;
+    for (int k = 0; k < 3; k++) atom->f[i][k] -= f.F * n[k];
     if (with_friction) {
-        Vec3 n{};  // from the atom (body 1) to the wall (body 2)
-        n[axis] = side == 0 ? -1.0 : 1.0;
         wall_friction(i, contact_state(mat, h, f, hist, n), touched, hist_slots + PairMicroimpact::n_slots);
     }
     stats[PairMicroimpact::attached] += 1.0;

@@ -1,13 +1,14 @@
-// fix wall/microimpact: planar walls with the contact law of pair_style microimpact (docs/lammps.md,
-// "Walls"). A wall is the paper's substrate: a plane (no radius2) and a fixed body (no mass2),
-// so each atom-wall contact is exactly the one-particle problem of `microimpact run`. The force
-// is the kernels' (advance_history, contact_force, is_free); one contact history per atom and
-// wall, which travels with the atom between ranks and goes into restart files. With the
-// pair_coeff friction keywords, the kernels' tangential, rolling and twisting terms too (the wall
-// a body at rest that does not turn).
+// fix wall/microimpact: planar walls (and a zcylinder, its curvature not counted) with the contact
+// law of pair_style microimpact (docs/lammps.md, "Walls"). A wall is the paper's substrate: a
+// plane (no radius2) and a fixed body (no mass2), so each atom-wall contact is exactly the
+// one-particle problem of `microimpact run`. The force is the kernels' (advance_history,
+// contact_force, is_free); one contact history per atom and wall, which travels with the atom
+// between ranks and goes into restart files. With the pair_coeff friction keywords, the kernels'
+// tangential, rolling and twisting terms too (the wall a body at rest that does not turn).
 //
-//   fix ID group wall/microimpact xplane|yplane|zplane lo hi [damping_velocity half-step|predictor]
-//       [key value ...] [tangential mindlin ...] [rolling sds ...] [twisting marshall]
+//   fix ID group wall/microimpact xplane|yplane|zplane lo hi|zcylinder RADIUS
+//       [damping_velocity half-step|predictor] [key value ...] [tangential mindlin ...]
+//       [rolling sds ...] [twisting marshall]
 //       (lo, hi: a position or NULL; the keys and keywords are pair_coeff's)
 //
 // Written for the LAMMPS 29 Sep 2021 C++ API (Debian 12's lammps 20220106).
@@ -59,6 +60,8 @@ private:
 
     int axis = 2;                       // 0, 1, 2: xplane, yplane, zplane
     bool has_wall[2] = {false, false};  // lo, hi
+    double cylinder = 0.0;              // zcylinder: its radius (the wall is side 1, hi); 0: planes
+    int first_key = 6;                  // the argument after the walls
     double wall[2] = {0.0, 0.0};
     DampingVelocity damping_velocity = DampingVelocity::half_step;
     MaterialParameters params;
@@ -83,6 +86,7 @@ private:
     void wall_friction(int i, const ContactState& c, bool touched, double* slots);
     const Material& body_material(int i);
     double wall_overlap(int i, int side) const;
+    Vec3 wall_normal(int i, int side) const;
 };
 
 }  // namespace microimpact::lammps

@@ -91,6 +91,8 @@ wall(wall.agree_predictor agree --v0 ${WALL_VELOCITIES} --bound 1e-9 --work-boun
 wall(wall.budget budget --v0 0.3,1,5,20 --bound 1e-9 --closure 2e-5 --fstyle "damping_velocity predictor")
 # The hi wall, xplane and yplane: the mirrored impact, the same bits.
 wall(wall.mirror mirror --v0 1)
+# Inside a zcylinder of radius 2 R, out along x: the xplane wall's COR to the bit (curvature not counted).
+wall(wall.cylinder cylinder --v0 1)
 if(MICROIMPACT_MPIRUN)
   # The atom crosses the boundary of 2 ranks while unloading; restart files in mid-contact.
   wall(wall.ranks ranks --v0 1 --at 0.3)

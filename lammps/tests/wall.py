@@ -8,6 +8,7 @@
     wall.py mirror  CASE --v0 V          the wall hi instead of lo, xplane and yplane: the same COR
     wall.py row     CASE --v0 V,V,V,V    four atoms at once, sorted every step, passing each other
     wall.py budget  CASE --v0 V,... --bound B --closure C  the plastic and adhesive work, the budget
+    wall.py cylinder CASE --v0 V         inside a zcylinder: the xplane wall's COR
 
 Common options: --microimpact BIN --lmp BIN (lmp_microimpact) --work DIR. The case's radius and
 mass (or density) become the atom's, its other keys the fix's (and pair_coeff's); the wall is
@@ -32,9 +33,10 @@ def body(case):
         headon.sphere_mass(float(case["density"]), R) if "density" in case else 1.8e-15)
 
 
-def wall_variables(args, case, v0, dt, nsteps, np=1, extra=(), plane="z", sign=1):
+def wall_variables(args, case, v0, dt, nsteps, np=1, extra=(), plane="z", sign=1, shift=0.0, cylinder=None):
     """The -var options of in.wall for this case: the atom touches the wall (lo for sign 1, hi
-    for -1) of the given plane at step 0, moving onto it at v0 (and in x at the drift)."""
+    for -1) of the given plane at `shift` at step 0, moving onto it at v0 (and in x at the drift);
+    with a cylinder radius, that zcylinder wall in place of the plane."""
     R, m = body(case)
     s_c = float(case.get("a0", 0.336e-9)) * (1.0 / math.sqrt(float(case.get("tail_eps", 0.01))) - 1.0)
     variables = {"R": repr(R), "m": repr(m), "v0": repr(v0), "dt": repr(dt), "nsteps": str(nsteps),
@@ -43,21 +45,23 @@ def wall_variables(args, case, v0, dt, nsteps, np=1, extra=(), plane="z", sign=1
     variables.update(dict(extra))
     axis = "xyz".index(plane)
     position, velocity = ["0", "0", "0"], [variables.get("drift", "0"), "0", "0"]
-    position[axis], velocity[axis] = repr(sign * R), repr(-sign * v0)
+    position[axis], velocity[axis] = repr(shift + sign * R), repr(-sign * v0)
+    at = repr(shift) if shift else "0"
+    walls = f"zcylinder {cylinder!r}" if cylinder else f"{plane}plane " + (f"{at} NULL" if sign > 0 else f"NULL {at}")
     variables.update({"plane": plane, "sign": str(sign), "position": " ".join(position),
-                      "velocity": " ".join(velocity)})
+                      "velocity": " ".join(velocity), "walls": walls})
     options = ["-log", "none", "-echo", "none", "-nocite"]
     for k, v in variables.items():
         options += ["-var", k, v]
     return options
 
 
-def lammps(args, case, v0, dt, nsteps, np=1, extra=(), script="in.wall", plane="z", sign=1):
+def lammps(args, case, v0, dt, nsteps, np=1, extra=(), script="in.wall", plane="z", sign=1, **walls):
     """COR, attached wall contacts at the end and the atom's end rank (start rank in
     headon.run_lammps.start_ranks); None for a run that writes a restart file. The COR is
     sign v/v0 of the atom's end velocity v along the axis (lammps.v_end), printed to 17 digits:
     LAMMPS's `$(v_cor)` of an equal-style variable passes through 15 digits ("%.15g")."""
-    options = wall_variables(args, case, v0, dt, nsteps, np, extra, plane, sign)
+    options = wall_variables(args, case, v0, dt, nsteps, np, extra, plane, sign, **walls)
     result = headon.run_lammps(args, [args.lmp, "-in", os.path.join(args.input, script)] + options, np)
     if result is None:
         return None
@@ -185,6 +189,21 @@ def mirror(args, case_path, case):
     return failures
 
 
+def cylinder(args, case_path, case):
+    """The atom inside a zcylinder of radius 2 R, at R from the axis, moving out along x onto the
+    wall: the contact of the xplane wall at 2 R (the cylinder's curvature is not counted), so the
+    same COR to the bit (rho = sqrt(x^2) = x exactly, the normal (1, 0, 0))."""
+    v0 = args.v0[0]
+    cor, outcome, dt, steps = headon.reference(args, case_path, v0)
+    total, R = headon.lammps_steps(steps), body(case)[0]
+    plane = lammps(args, case, v0, dt, total, plane="x", sign=-1, shift=2 * R)[:2]
+    cyl = lammps(args, case, v0, dt, total, plane="x", sign=-1, shift=2 * R, cylinder=2 * R)[:2]
+    ok = cyl == plane and plane[1] == 0
+    print(f"xplane NULL 2R: COR={plane[0]:.17g} attached={plane[1]} (microimpact {cor:.17g} {outcome}); "
+          f"zcylinder 2R: COR={cyl[0]:.17g} attached={cyl[1]}: {'identical' if ok else 'FAIL'}")
+    return 0 if ok else 1
+
+
 def row(args, case_path, case):
     """Four atoms hit the wall at once at their own speeds (in.wall_row), drifting in x past each
     other and past x = 0 in mid-contact, sorted at every step, on 1 and 2 ranks: each atom's end
@@ -240,7 +259,7 @@ def parse_common(p):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("check", choices=["agree", "ranks", "restart", "mirror", "row", "budget"])
+    p.add_argument("check", choices=["agree", "ranks", "restart", "mirror", "row", "budget", "cylinder"])
     p.add_argument("case")
     p.add_argument("--v0", type=lambda s: [float(x) for x in s.split(",")], required=True)
     p.add_argument("--bound", type=float, default=1e-9)
@@ -249,7 +268,7 @@ def main():
     p.add_argument("--closure", type=float, default=2e-5, help="budget: on |lost - works| / E_in")
     args, case = parse_common(p)
     return 1 if {"agree": agree, "ranks": ranks, "restart": restart, "mirror": mirror, "row": row,
-                 "budget": budget}[args.check](args, args.case, case) else 0
+                 "budget": budget, "cylinder": cylinder}[args.check](args, args.case, case) else 0
 
 
 if __name__ == "__main__":

@@ -13,7 +13,8 @@ FIX = r"fix wall wall/microimpact: "
 CASES = [
     # name, -var overrides of in.wall_errors, regex of the ERROR line
     ("no walls given", {"wall": "zplane"}, FIX + r"expected `fix ID group wall/microimpact xplane\|yplane\|zplane lo hi"),
-    ("unknown wall style", {"wall": "zcylinder 1e-6 NULL"}, FIX + r"wall style zcylinder: expected `fix ID group"),
+    ("unknown wall style", {"wall": "ycylinder 1e-6 NULL"}, FIX + r"wall style ycylinder: expected `fix ID group"),
+    ("a cylinder radius not > 0", {"wall": "zcylinder -1e-6"}, FIX + r"zcylinder: expected a radius > 0, got '-1e-6'"),
     ("a position that is not a number", {"wall": "zplane 0nm NULL"}, FIX + r"lo: expected a position or NULL, got '0nm'"),
     ("both walls NULL", {"wall": "zplane NULL NULL"}, FIX + r"lo and hi are both NULL: no wall"),
     ("lo above hi", {"wall": "zplane 2e-6 1e-6"}, FIX + r"lo 2e-6 must be below hi 1e-6"),
