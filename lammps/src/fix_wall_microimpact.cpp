@@ -3,12 +3,14 @@
 #include "fix_wall_microimpact.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <string_view>
 
 #include <mpi.h>
 
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "memory.h"
@@ -25,15 +27,19 @@ using namespace FixConst;
 namespace microimpact::lammps {
 namespace {
 
-constexpr const char* usage = "expected `fix ID group wall/microimpact xplane|yplane|zplane lo hi "
+constexpr const char* usage = "expected `fix ID group wall/microimpact xplane|yplane|zplane lo hi|zcylinder RADIUS "
                               "[damping_velocity half-step|predictor] [key value ...] [tangential mindlin ...] "
                               "[rolling sds ...] [twisting marshall]` (lo, hi: a position or NULL)";
+
+// The distance of a centre x from the z axis.
+double axis_distance(const double* x) { return std::sqrt(x[0] * x[0] + x[1] * x[1]); }
 constexpr char axis_name[3] = {'x', 'y', 'z'};
 
 }  // namespace
 
 FixWallMicroimpact::FixWallMicroimpact(LAMMPS* lmp, int narg, char** arg) : Fix(lmp, narg, arg) {
     restart_peratom = 1;   // the histories go into restart files
+    restart_global = 1;    // with the layout number of their slots
     create_attribute = 1;  // a new atom starts without contacts (set_arrays)
     vector_flag = 1;
     size_vector = n_stats;
@@ -41,7 +47,7 @@ FixWallMicroimpact::FixWallMicroimpact(LAMMPS* lmp, int narg, char** arg) : Fix(
     extvector = 1;
     parse_walls(narg, arg);
     parse_keys(narg, arg);
-    stride = 1 + (with_friction ? int(PairMicroimpact::n_friction_slots) : int(PairMicroimpact::n_slots));
+    stride = 1 + PairMicroimpact::n_slots + (with_friction ? FrictionSlots::size : 0);
     n_values = 2 * stride;
     maxexchange = n_values;
     grow_arrays(atom->nmax);
@@ -58,8 +64,17 @@ FixWallMicroimpact::~FixWallMicroimpact() {
 
 Fix* FixWallMicroimpact::creator(LAMMPS* lmp, int narg, char** arg) { return new FixWallMicroimpact(lmp, narg, arg); }
 
-// xplane|yplane|zplane lo hi: each a position in box units or NULL (no wall there).
+// xplane|yplane|zplane lo hi: each a position in box units or NULL (no wall there); zcylinder
+// RADIUS: the wall at RADIUS from the z axis, the atoms inside (as the hi wall of a plane).
 void FixWallMicroimpact::parse_walls(int narg, char** arg) {
+    if (narg >= 5 && std::strcmp(arg[3], "zcylinder") == 0) {
+        if (!utils::is_double(arg[4]) || !(utils::numeric(FLERR, arg[4], false, lmp) > 0.0))
+            error->all(FLERR, "fix {} wall/microimpact: zcylinder: expected a radius > 0, got '{}'", id, arg[4]);
+        cylinder = wall[1] = utils::numeric(FLERR, arg[4], false, lmp);
+        has_wall[1] = true;
+        first_key = 5;
+        return;
+    }
     if (narg < 6) error->all(FLERR, "fix {} wall/microimpact: {}", id, usage);
     const std::string_view style = arg[3];
     if (style == "xplane") axis = 0;
@@ -89,7 +104,7 @@ void FixWallMicroimpact::parse_walls(int narg, char** arg) {
 void FixWallMicroimpact::parse_keys(int narg, char** arg) {
     std::vector<std::string_view> words;
     bool mode_given = false;
-    for (int k = 6; k < narg; k++) {
+    for (int k = first_key; k < narg; k++) {
         if (std::strcmp(arg[k], "damping_velocity") != 0) {
             words.push_back(arg[k]);
             continue;
@@ -143,8 +158,25 @@ void FixWallMicroimpact::post_force(int) {
 
 // How far atom i's sphere reaches through wall `side` (0 lo, 1 hi): h > 0 compresses.
 double FixWallMicroimpact::wall_overlap(int i, int side) const {
+    if (cylinder > 0.0) return atom->radius[i] - (cylinder - axis_distance(atom->x[i]));
     const double x = atom->x[i][axis];
     return atom->radius[i] - (side == 0 ? x - wall[0] : wall[1] - x);
+}
+
+// The wall's normal at atom i, from the atom to the wall: -+1 along a plane's axis (lo, hi); away
+// from the axis for the cylinder (its curvature is not counted: docs/lammps.md "Walls").
+Vec3 FixWallMicroimpact::wall_normal(int i, int side) const {
+    Vec3 n{};
+    if (cylinder > 0.0) {
+        const double* x = atom->x[i];
+        const double rho = axis_distance(x);
+        if (rho == 0.0)
+            error->one(FLERR, "fix {} wall/microimpact: atom {}: on the axis and touching the cylinder: its radius is "
+                       "not below the cylinder's {}", id, atom->tag[i], cylinder);
+        return {x[0] / rho, x[1] / rho, 0.0};
+    }
+    n[axis] = side == 0 ? -1.0 : 1.0;
+    return n;
 }
 
 // One atom on one wall, as the pair style treats a pair (pair_microimpact_compute.cpp): no force
@@ -157,18 +189,23 @@ void FixWallMicroimpact::wall_contact(int i, int side, double* slots) {
     if (touch == 0.0 && h < 0.0) return;
     if (h > atom->radius[i])
         error->one(FLERR, "fix {} wall/microimpact: atom {}: its centre is beyond the wall at {} = {}", id,
-                   atom->tag[i], axis_name[axis], wall[side]);
+                   atom->tag[i], cylinder > 0.0 ? "r" : std::string(1, axis_name[axis]), wall[side]);
     const Material& mat = body_material(i);
-    ContactHistory hist = advance_history(mat, h, touch != 0.0 ? load_history(hist_slots) : initial_history(mat));
+    const ContactHistory before = touch != 0.0 ? load_history(hist_slots) : initial_history(mat);
+    ContactHistory hist = advance_history(mat, h, before);
+    stats[PairMicroimpact::plastic_work] += plastic_work_change(mat, before, hist);
     if (is_free(mat, h, hist)) {
-        if (h < 0.0) std::fill(slots, slots + stride, 0.0);
-        else {
+        if (h < 0.0) {  // the contact ends: its adhesive work is that of its last history
+            if (touch != 0.0) stats[PairMicroimpact::adhesive_work] += closed_form_work(mat, hist).W_adhesion;
+            std::fill(slots, slots + stride, 0.0);
+        } else {
             store_history(hist, hist_slots);
             std::fill(hist_slots + PairMicroimpact::F_last, slots + stride, 0.0);  // no area: no friction history
         }
         return;
     }
-    const double v = side == 0 ? -atom->v[i][axis] : atom->v[i][axis];  // dh/dt
+    const Vec3 n = wall_normal(i, side);  // from the atom (body 1) to the wall (body 2)
+    const double v = dot(load_vec(atom->v[i]), n);  // dh/dt (a plane's: -+v along its axis, exactly)
     const double v_star = velocity_for_damping(damping_velocity, touch != 0.0, update->setupflag != 0, hist_slots, v,
                                                mat.m, update->dt);
     const ContactForce f = contact_force(mat, h, v_star, hist);
@@ -177,11 +214,9 @@ void FixWallMicroimpact::wall_contact(int i, int side, double* slots) {
     hist_slots[PairMicroimpact::F_last] = f.F;
     const bool touched = touch != 0.0;
     touch = 1.0;
-    atom->f[i][axis] += side == 0 ? f.F : -f.F;
+    for (int k = 0; k < 3; k++) atom->f[i][k] -= f.F * n[k];
     if (with_friction) {
-        Vec3 n{};  // from the atom (body 1) to the wall (body 2)
-        n[axis] = side == 0 ? -1.0 : 1.0;
-        wall_friction(i, contact_state(mat, h, f, hist, n), touched, hist_slots);
+        wall_friction(i, contact_state(mat, h, f, hist, n), touched, hist_slots + PairMicroimpact::n_slots);
     }
     stats[PairMicroimpact::attached] += 1.0;
     if (h > 0.0) stats[PairMicroimpact::compressed] += 1.0;
@@ -192,16 +227,15 @@ void FixWallMicroimpact::wall_contact(int i, int side, double* slots) {
 // The friction of atom i on a wall, a body at rest that does not turn: the slip velocity is
 // v_i + R_i w_i x n, the relative spin w_i. Force F_t and torques R_i n x F_t + R_i n x F_roll +
 // M n on the atom, as on body 1 of a pair (the effective radius is R_i).
-void FixWallMicroimpact::wall_friction(int i, const ContactState& c, bool touched, double* slots) {
-    using P = PairMicroimpact;
+void FixWallMicroimpact::wall_friction(int i, const ContactState& c, bool touched, double* fs) {
+    using S = FrictionSlots;
     const Vec3 w = load_vec(atom->omega[i]);
     if (!(touched && update->setupflag)) {
         const Vec3 v_slip = load_vec(atom->v[i]) + cross(atom->radius[i] * w, c.n);
-        step_friction(friction, c, {v_slip, w}, update->dt, update->setupflag != 0, 1.0, slots, stats);
+        step_friction(friction, c, {v_slip, w}, update->dt, update->setupflag != 0, 1.0, fs, stats);
     }
-    const Vec3 F = load_vec(slots + P::F_t);
-    const Vec3 T = atom->radius[i] * cross(c.n, F) + c.R * cross(c.n, load_vec(slots + P::F_roll)) +
-                   slots[P::M_twist] * c.n;
+    const Vec3 F = load_vec(fs + S::F_t);
+    const Vec3 T = atom->radius[i] * cross(c.n, F) + c.R * cross(c.n, load_vec(fs + S::F_roll)) + fs[S::M_twist] * c.n;
     for (int k = 0; k < 3; k++) {
         atom->f[i][k] += F[k];
         atom->torque[i][k] += T[k];
@@ -263,10 +297,26 @@ int FixWallMicroimpact::pack_restart(int i, double* buf) {
     return n_values + 1;
 }
 
+// The global restart data: the layout number of the histories (LAMMPS reads it before them).
+void FixWallMicroimpact::write_restart(FILE* fp) {
+    if (comm->me != 0) return;
+    const double layout = layout_now;
+    const int size = sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(&layout, sizeof(double), 1, fp);
+}
+
+void FixWallMicroimpact::restart(char* buf) { file_layout = static_cast<int>(reinterpret_cast<double*>(buf)[0]); }
+
 void FixWallMicroimpact::unpack_restart(int nlocal, int nth) {
     const double* extra = atom->extra[nlocal];
     int m = 0;
     for (int k = 0; k < nth; k++) m += static_cast<int>(extra[m]);  // skip the fixes stored before
+    // Layout 1 without friction is layout 2's 2 x (1 + n_slots); with friction its slots are elsewhere.
+    if (file_layout != layout_now && static_cast<int>(extra[m]) != 2 * (1 + PairMicroimpact::n_slots) + 1)
+        error->one(FLERR, "fix {} wall/microimpact: the restart file's wall histories are of layout {}, written by a "
+                   "build before layout {}: their friction slots are elsewhere; continue it with the build that "
+                   "wrote it", id, file_layout, layout_now);
     if (static_cast<int>(extra[m]) != n_values + 1)  // written with friction keywords and read without, or back
         error->one(FLERR, "fix {} wall/microimpact: the restart file has {} wall history values per atom, this fix "
                    "{}: give the fix the friction keywords it had when the file was written", id,

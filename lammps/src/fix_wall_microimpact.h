@@ -1,18 +1,20 @@
-// fix wall/microimpact: planar walls with the contact law of pair_style microimpact (docs/lammps.md,
-// "Walls"). A wall is the paper's substrate: a plane (no radius2) and a fixed body (no mass2),
-// so each atom-wall contact is exactly the one-particle problem of `microimpact run`. The force
-// is the kernels' (advance_history, contact_force, is_free); one contact history per atom and
-// wall, which travels with the atom between ranks and goes into restart files. With the
-// pair_coeff friction keywords, the kernels' tangential, rolling and twisting terms too (the wall
-// a body at rest that does not turn).
+// fix wall/microimpact: planar walls (and a zcylinder, its curvature not counted) with the contact
+// law of pair_style microimpact (docs/lammps.md, "Walls"). A wall is the paper's substrate: a
+// plane (no radius2) and a fixed body (no mass2), so each atom-wall contact is exactly the
+// one-particle problem of `microimpact run`. The force is the kernels' (advance_history,
+// contact_force, is_free); one contact history per atom and wall, which travels with the atom
+// between ranks and goes into restart files. With the pair_coeff friction keywords, the kernels'
+// tangential, rolling and twisting terms too (the wall a body at rest that does not turn).
 //
-//   fix ID group wall/microimpact xplane|yplane|zplane lo hi [damping_velocity half-step|predictor]
-//       [key value ...] [tangential mindlin ...] [rolling sds ...] [twisting marshall]
+//   fix ID group wall/microimpact xplane|yplane|zplane lo hi|zcylinder RADIUS
+//       [damping_velocity half-step|predictor] [key value ...] [tangential mindlin ...]
+//       [rolling sds ...] [twisting marshall]
 //       (lo, hi: a position or NULL; the keys and keywords are pair_coeff's)
 //
 // Written for the LAMMPS 29 Sep 2021 C++ API (Debian 12's lammps 20220106).
 #pragma once
 
+#include <cstdio>
 #include <vector>
 
 #include "fix.h"
@@ -44,6 +46,8 @@ public:
     void unpack_restart(int nlocal, int nth) override;
     int size_restart(int nlocal) override;
     int maxsize_restart() override;
+    void write_restart(FILE* fp) override;
+    void restart(char* buf) override;
 
     static LAMMPS_NS::Fix* creator(LAMMPS_NS::LAMMPS* lmp, int narg, char** arg);
 
@@ -56,14 +60,18 @@ private:
 
     int axis = 2;                       // 0, 1, 2: xplane, yplane, zplane
     bool has_wall[2] = {false, false};  // lo, hi
+    double cylinder = 0.0;              // zcylinder: its radius (the wall is side 1, hi); 0: planes
+    int first_key = 6;                  // the argument after the walls
     double wall[2] = {0.0, 0.0};
     DampingVelocity damping_velocity = DampingVelocity::half_step;
     MaterialParameters params;
     FrictionLaw friction;               // the friction keywords' constants
     bool with_friction = false;         // any tangential, rolling or twisting term
-    // Per atom and wall (lo, then hi): a touch flag, then the slots of the pair style's history
-    // (the kernels' ContactHistory, the damping velocity and the force of the last step; with
-    // friction, the pair style's friction slots after them).
+    // Per atom and wall (lo, then hi): a touch flag, the pair style's n_slots (the kernels'
+    // ContactHistory, the damping velocity and the force of the last step), with friction the
+    // FrictionSlots right after them (layout 2; layout 1 had them at the pair style's slot numbers).
+    static constexpr int layout_now = 2;
+    int file_layout = 1;                // of the restart file read (restart()): 1 if it gives none
     int stride = 1 + PairMicroimpact::n_slots;
     int n_values = 2 * stride;
     std::vector<BodyCache> cache;       // per atom type
@@ -78,6 +86,7 @@ private:
     void wall_friction(int i, const ContactState& c, bool touched, double* slots);
     const Material& body_material(int i);
     double wall_overlap(int i, int side) const;
+    Vec3 wall_normal(int i, int side) const;
 };
 
 }  // namespace microimpact::lammps

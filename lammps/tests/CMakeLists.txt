@@ -85,8 +85,14 @@ set(WALL_VELOCITIES 0.05,0.1,0.2,1,5)
 wall(wall.agree agree --v0 ${WALL_VELOCITIES} --bound 1e-4 --work-bound 1e-3)
 wall(wall.agree_predictor agree --v0 ${WALL_VELOCITIES} --bound 1e-9 --work-bound 1e-5
      --fstyle "damping_velocity predictor")
+# The fix's plastic and adhesive work (f_ID[10], f_ID[11]) against microimpact run's W_plastic,
+# W_adhesion (rebounds with yield; 20 m/s detaches flattened), with the predictor: 1e-9 E_in; the
+# budget closes within 2e-5 E_in, as for two spheres (budget.silica_pair_d035).
+wall(wall.budget budget --v0 0.3,1,5,20 --bound 1e-9 --closure 2e-5 --fstyle "damping_velocity predictor")
 # The hi wall, xplane and yplane: the mirrored impact, the same bits.
 wall(wall.mirror mirror --v0 1)
+# Inside a zcylinder of radius 2 R, out along x: the xplane wall's COR to the bit (curvature not counted).
+wall(wall.cylinder cylinder --v0 1)
 if(MICROIMPACT_MPIRUN)
   # The atom crosses the boundary of 2 ranks while unloading; restart files in mid-contact.
   wall(wall.ranks ranks --v0 1 --at 0.3)
@@ -118,6 +124,12 @@ add_test(NAME lammps.wall.errors
          COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/wall_errors.py $<TARGET_FILE:lmp_microimpact> ${HERE}/in.wall_errors
                  ${WORK}/wall_errors)
 set_tests_properties(lammps.wall.errors PROPERTIES LABELS "lammps" TIMEOUT 300)
+# A wall restart file of layout 1 (cases/wall_layout*.restart, written by the build of layout 1:
+# wall_layout.py write): without friction read and run on as this build's, with friction refused.
+add_test(NAME lammps.wall.restart_layout
+         COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/wall_layout.py $<TARGET_FILE:lmp_microimpact> ${HERE}
+                 ${WORK}/wall_layout)
+set_tests_properties(lammps.wall.restart_layout PROPERTIES LABELS "lammps" TIMEOUT 300)
 
 # Oblique impacts with the friction keywords (docs/lammps.md, "Tangential, rolling and twisting
 # contact"): LAMMPS's own pair granular as the oracle in the non-adhesive, non-yielding,

@@ -7,6 +7,8 @@
     wall.py restart CASE --v0 V --at F,F restart files written at F x (the reference's steps), read back
     wall.py mirror  CASE --v0 V          the wall hi instead of lo, xplane and yplane: the same COR
     wall.py row     CASE --v0 V,V,V,V    four atoms at once, sorted every step, passing each other
+    wall.py budget  CASE --v0 V,... --bound B --closure C  the plastic and adhesive work, the budget
+    wall.py cylinder CASE --v0 V         inside a zcylinder: the xplane wall's COR
 
 Common options: --microimpact BIN --lmp BIN (lmp_microimpact) --work DIR. The case's radius and
 mass (or density) become the atom's, its other keys the fix's (and pair_coeff's); the wall is
@@ -24,12 +26,18 @@ import tomllib
 import headon
 
 
-def wall_variables(args, case, v0, dt, nsteps, np=1, extra=(), plane="z", sign=1):
-    """The -var options of in.wall for this case: the atom touches the wall (lo for sign 1, hi
-    for -1) of the given plane at step 0, moving onto it at v0 (and in x at the drift)."""
+def body(case):
+    """The atom's radius and mass: the case's (or its density's), else the paper's sphere."""
     R = float(case.get("radius", 0.6e-6))
-    m = float(case["mass"]) if "mass" in case else (
+    return R, float(case["mass"]) if "mass" in case else (
         headon.sphere_mass(float(case["density"]), R) if "density" in case else 1.8e-15)
+
+
+def wall_variables(args, case, v0, dt, nsteps, np=1, extra=(), plane="z", sign=1, shift=0.0, cylinder=None):
+    """The -var options of in.wall for this case: the atom touches the wall (lo for sign 1, hi
+    for -1) of the given plane at `shift` at step 0, moving onto it at v0 (and in x at the drift);
+    with a cylinder radius, that zcylinder wall in place of the plane."""
+    R, m = body(case)
     s_c = float(case.get("a0", 0.336e-9)) * (1.0 / math.sqrt(float(case.get("tail_eps", 0.01))) - 1.0)
     variables = {"R": repr(R), "m": repr(m), "v0": repr(v0), "dt": repr(dt), "nsteps": str(nsteps),
                  "coeffs": headon.coeff_words(case), "fstyle": args.fstyle, "skin": repr(2.0 * s_c),
@@ -37,21 +45,23 @@ def wall_variables(args, case, v0, dt, nsteps, np=1, extra=(), plane="z", sign=1
     variables.update(dict(extra))
     axis = "xyz".index(plane)
     position, velocity = ["0", "0", "0"], [variables.get("drift", "0"), "0", "0"]
-    position[axis], velocity[axis] = repr(sign * R), repr(-sign * v0)
+    position[axis], velocity[axis] = repr(shift + sign * R), repr(-sign * v0)
+    at = repr(shift) if shift else "0"
+    walls = f"zcylinder {cylinder!r}" if cylinder else f"{plane}plane " + (f"{at} NULL" if sign > 0 else f"NULL {at}")
     variables.update({"plane": plane, "sign": str(sign), "position": " ".join(position),
-                      "velocity": " ".join(velocity)})
+                      "velocity": " ".join(velocity), "walls": walls})
     options = ["-log", "none", "-echo", "none", "-nocite"]
     for k, v in variables.items():
         options += ["-var", k, v]
     return options
 
 
-def lammps(args, case, v0, dt, nsteps, np=1, extra=(), script="in.wall", plane="z", sign=1):
+def lammps(args, case, v0, dt, nsteps, np=1, extra=(), script="in.wall", plane="z", sign=1, **walls):
     """COR, attached wall contacts at the end and the atom's end rank (start rank in
     headon.run_lammps.start_ranks); None for a run that writes a restart file. The COR is
     sign v/v0 of the atom's end velocity v along the axis (lammps.v_end), printed to 17 digits:
     LAMMPS's `$(v_cor)` of an equal-style variable passes through 15 digits ("%.15g")."""
-    options = wall_variables(args, case, v0, dt, nsteps, np, extra, plane, sign)
+    options = wall_variables(args, case, v0, dt, nsteps, np, extra, plane, sign, **walls)
     result = headon.run_lammps(args, [args.lmp, "-in", os.path.join(args.input, script)] + options, np)
     if result is None:
         return None
@@ -87,6 +97,33 @@ def agree(args, case_path, case):
               f"{outcome}/{outcome_l} {dW:>17.3e} {'ok' if ok else 'FAIL'}")
     print(f"bounds |COR_LAMMPS - COR_microimpact| <= {args.bound:g}, |dW_damping| <= {args.work_bound:g} E_in: "
           f"{'PASS' if not failures else 'FAIL'}")
+    return failures
+
+
+def budget(args, case_path, case):
+    """Rebounds with yield and adhesion: the fix's plastic and adhesive work (f_ID[10], f_ID[11])
+    against W_plastic and W_adhesion of `microimpact run` (within --bound E_in), and the kinetic
+    energy lost less the damping, plastic and adhesive works (within --closure E_in): nothing else
+    takes energy in a head-on impact on the wall."""
+    m = body(case)[1]
+    failures = 0
+    for v0 in args.v0:
+        _, outcome, dt, steps = headon.reference(args, case_path, v0)
+        run = json.loads(subprocess.run([args.microimpact, "run", case_path, "--v0", repr(v0), "--json"],
+                                        check=True, capture_output=True, text=True).stdout)
+        _, attached, _ = lammps(args, case, v0, dt, 2 * headon.lammps_steps(steps))
+        w = headon.works_line(headon.run_lammps.stdout)
+        W_damping = float(re.search(r"RESULT .* damping=(\S+) ", headon.run_lammps.stdout).group(1))
+        E_in = run["E_in"]
+        closure = (0.5 * m * (v0 * v0 - lammps.v_end ** 2) - W_damping - w["plastic"] - w["adhesive"]) / E_in
+        d_p, d_a = (w["plastic"] - run["W_plastic"]) / E_in, (w["adhesive"] - run["W_adhesion"]) / E_in
+        ok = (outcome == "rebound" and run["yielded"] and not attached and w["adhesive"] > 0.0 and
+              max(abs(d_p), abs(d_a)) <= args.bound and abs(closure) <= args.closure)
+        failures += not ok
+        print(f"v0 {v0:g} m/s: W_plastic {run['W_plastic']:.6e} J, wall {w['plastic']:.6e} J ({d_p:+.2e} E_in); "
+              f"W_adhesion {run['W_adhesion']:.6e} J, wall {w['adhesive']:.6e} J ({d_a:+.2e} E_in); "
+              f"lost - works {closure:+.2e} E_in {'ok' if ok else 'FAIL'}")
+    print(f"bounds {args.bound:g} E_in (works), {args.closure:g} E_in (closure): {'PASS' if not failures else 'FAIL'}")
     return failures
 
 
@@ -152,6 +189,21 @@ def mirror(args, case_path, case):
     return failures
 
 
+def cylinder(args, case_path, case):
+    """The atom inside a zcylinder of radius 2 R, at R from the axis, moving out along x onto the
+    wall: the contact of the xplane wall at 2 R (the cylinder's curvature is not counted), so the
+    same COR to the bit (rho = sqrt(x^2) = x exactly, the normal (1, 0, 0))."""
+    v0 = args.v0[0]
+    cor, outcome, dt, steps = headon.reference(args, case_path, v0)
+    total, R = headon.lammps_steps(steps), body(case)[0]
+    plane = lammps(args, case, v0, dt, total, plane="x", sign=-1, shift=2 * R)[:2]
+    cyl = lammps(args, case, v0, dt, total, plane="x", sign=-1, shift=2 * R, cylinder=2 * R)[:2]
+    ok = cyl == plane and plane[1] == 0
+    print(f"xplane NULL 2R: COR={plane[0]:.17g} attached={plane[1]} (microimpact {cor:.17g} {outcome}); "
+          f"zcylinder 2R: COR={cyl[0]:.17g} attached={cyl[1]}: {'identical' if ok else 'FAIL'}")
+    return 0 if ok else 1
+
+
 def row(args, case_path, case):
     """Four atoms hit the wall at once at their own speeds (in.wall_row), drifting in x past each
     other and past x = 0 in mid-contact, sorted at every step, on 1 and 2 ranks: each atom's end
@@ -207,15 +259,16 @@ def parse_common(p):
 
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("check", choices=["agree", "ranks", "restart", "mirror", "row"])
+    p.add_argument("check", choices=["agree", "ranks", "restart", "mirror", "row", "budget", "cylinder"])
     p.add_argument("case")
     p.add_argument("--v0", type=lambda s: [float(x) for x in s.split(",")], required=True)
     p.add_argument("--bound", type=float, default=1e-9)
     p.add_argument("--work-bound", type=float, default=1e-5, help="agree: on |W_damping difference| / E_in")
     p.add_argument("--at", type=lambda s: [float(x) for x in s.split(",")], default=[0.5])
+    p.add_argument("--closure", type=float, default=2e-5, help="budget: on |lost - works| / E_in")
     args, case = parse_common(p)
-    return 1 if {"agree": agree, "ranks": ranks, "restart": restart,
-                 "mirror": mirror, "row": row}[args.check](args, args.case, case) else 0
+    return 1 if {"agree": agree, "ranks": ranks, "restart": restart, "mirror": mirror, "row": row,
+                 "budget": budget, "cylinder": cylinder}[args.check](args, args.case, case) else 0
 
 
 if __name__ == "__main__":

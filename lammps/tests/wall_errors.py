@@ -13,7 +13,8 @@ FIX = r"fix wall wall/microimpact: "
 CASES = [
     # name, -var overrides of in.wall_errors, regex of the ERROR line
     ("no walls given", {"wall": "zplane"}, FIX + r"expected `fix ID group wall/microimpact xplane\|yplane\|zplane lo hi"),
-    ("unknown wall style", {"wall": "zcylinder 1e-6 NULL"}, FIX + r"wall style zcylinder: expected `fix ID group"),
+    ("unknown wall style", {"wall": "ycylinder 1e-6 NULL"}, FIX + r"wall style ycylinder: expected `fix ID group"),
+    ("a cylinder radius not > 0", {"wall": "zcylinder -1e-6"}, FIX + r"zcylinder: expected a radius > 0, got '-1e-6'"),
     ("a position that is not a number", {"wall": "zplane 0nm NULL"}, FIX + r"lo: expected a position or NULL, got '0nm'"),
     ("both walls NULL", {"wall": "zplane NULL NULL"}, FIX + r"lo and hi are both NULL: no wall"),
     ("lo above hi", {"wall": "zplane 2e-6 1e-6"}, FIX + r"lo 2e-6 must be below hi 1e-6"),
@@ -35,6 +36,9 @@ CASES = [
     ("a wrong tangential model", {"wall": "zplane 0 NULL tangential linear 0 0.3"},
      FIX + r"tangential: expected `tangential mindlin DAMPING MU \[adhesion on\|off\]`"),
     ("rolling without its friction", {"wall": "zplane 0 NULL rolling sds 1 0"}, FIX + r"rolling: expected `rolling sds K GAMMA MU`"),
+    # effective_modulus is no key of the fix: E* alone gives no G* for the tangential spring (docs/lammps.md).
+    ("friction with effective_modulus", {"wall": "zplane 0 NULL effective_modulus 38.6e9 tangential mindlin 0 0.3"},
+     FIX + r"effective_modulus: unknown key \(expected one of: young, poisson, "),
     ("twisting without tangential", {"wall": "zplane 0 NULL twisting marshall"},
      FIX + r"twisting: needs `tangential mindlin ...`: Marshall's twisting constants are the tangential ones"),
 ]
