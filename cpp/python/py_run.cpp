@@ -12,20 +12,13 @@
 #include "py_tables.hpp"
 #include "microimpact/core/integrator.hpp"
 #include "microimpact/core/sweep.hpp"
+#include "microimpact/io/impact_columns.hpp"
 #include "microimpact/io/messages.hpp"
 #include "microimpact/io/tables.hpp"
 #include "microimpact/study/run.hpp"
 
 namespace microimpact::python {
 namespace {
-
-template <typename T, typename Get>
-py::array_t<T> column_of(const std::vector<TraceRow>& rows, Get get) {
-    py::array_t<T> a(static_cast<py::ssize_t>(rows.size()));
-    T* out = a.mutable_data();
-    for (std::size_t i = 0; i < rows.size(); ++i) out[i] = static_cast<T>(get(rows[i]));
-    return a;
-}
 
 double impact_velocity(const PyCase& pc, const py::object& v0) {
     const std::optional<double> given = v0.is_none() ? std::nullopt : std::optional(real_argument("v0", v0));
@@ -63,21 +56,11 @@ py::list check(const PyCase& pc) { return notice_list(check_case(pc)); }
 
 }  // namespace
 
-py::dict trace_arrays(const std::vector<TraceRow>& rows) {
-    py::dict d;
-    d["step"] = column_of<std::int64_t>(rows, [](const TraceRow& r) { return r.step; });
-    d["t"] = column_of<double>(rows, [](const TraceRow& r) { return r.t; });
-    d["h"] = column_of<double>(rows, [](const TraceRow& r) { return r.h; });
-    d["v"] = column_of<double>(rows, [](const TraceRow& r) { return r.v; });
-    d["F"] = column_of<double>(rows, [](const TraceRow& r) { return r.F; });
-    d["F_d"] = column_of<double>(rows, [](const TraceRow& r) { return r.F_d; });
-    d["branch"] = column_of<std::int8_t>(rows, [](const TraceRow& r) { return static_cast<std::int8_t>(r.branch); });
-    return d;
-}
-
+py::dict trace_arrays(const std::vector<TraceRow>& rows) { return numpy_table(trace_columns(), rows); }
 void bind_run(py::module_& m) {
     m.def("run", &run, py::arg("case"), py::arg("v0"), py::arg("integrator"), py::arg("trace"));
     m.def("check", &check, py::arg("case"));
+    m.attr("TRACE_COLUMNS") = column_units(trace_columns());
     py::list branches;
     for (const Branch b : {Branch::free, Branch::A, Branch::B, Branch::C}) {
         if (static_cast<std::size_t>(b) != py::len(branches)) throw std::logic_error("Branch codes are not 0, 1, 2, 3");

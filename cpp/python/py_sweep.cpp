@@ -79,9 +79,8 @@ py::tuple thresholds(const PyCase& pc, const py::int_& jobs_argument, const py::
 void bind_sweep(py::module_& m) {
     m.def("sweep", &sweep, py::arg("case"), py::arg("v0"), py::arg("jobs"), py::arg("progress"));
     m.def("thresholds", &thresholds, py::arg("case"), py::arg("jobs"), py::arg("progress"));
-    py::list columns, outcomes;
-    for (const auto& c : impact_columns()) columns.append(py::make_tuple(std::string(c.name), std::string(c.unit)));
-    m.attr("COLUMNS") = py::tuple(columns);
+    m.attr("COLUMNS") = column_units(impact_columns());
+    py::list outcomes;
     for (const Outcome o : {Outcome::rebound, Outcome::stick, Outcome::unfinished, Outcome::failed}) {
         if (static_cast<std::size_t>(o) != py::len(outcomes)) throw std::logic_error("Outcome codes are not 0, 1, 2, 3");
         outcomes.append(std::string(to_string(o)));

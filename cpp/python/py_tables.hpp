@@ -91,6 +91,14 @@ py::dict numpy_table(const Columns<Row>& columns, const std::vector<Row>& rows) 
     return table.arrays();
 }
 
+// (name, unit) of each column: the module's COLUMNS and TRACE_COLUMNS.
+template <typename Row>
+py::tuple column_units(const Columns<Row>& columns) {
+    py::list names;
+    for (const Column<Row>& c : columns) names.append(py::make_tuple(std::string(c.name), std::string(c.unit)));
+    return py::tuple(names);
+}
+
 // The trace table of docs/formats.md as arrays (Case.run(trace=True), reproduce's
 // trajectories); branch as codes into BRANCHES.
 py::dict trace_arrays(const std::vector<TraceRow>& rows);

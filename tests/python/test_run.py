@@ -55,23 +55,29 @@ def test_the_adaptive_integrator_is_the_command_lines_too(path, v0):
     assert_same_report(microimpact.Case.from_file(path).run(v0, integrator="adaptive"), expected)
 
 
-def test_the_trace_is_the_command_lines_trace_as_numpy_arrays(scratch):
-    path = TRAJ_CASES[0]
-    cli("run", path, "--trace", scratch / "trace.csv")
+@pytest.mark.parametrize("path, v0", [(TRAJ_CASES[0], None), (COR_CASES[-1], 5.0)],
+                         ids=lambda x: getattr(x, "stem", str(x)))
+def test_the_trace_is_the_command_lines_trace_as_numpy_arrays(scratch, path, v0):
+    args = [] if v0 is None else ["--v0", v0]
+    cli("run", path, *args, "--trace", scratch / "trace.csv")
     _, header, columns = csv_table((scratch / "trace.csv").read_text())
-    report = microimpact.Case.from_file(path).run(trace=True)
+    report = microimpact.Case.from_file(path).run(v0, trace=True)
     trace = report.trace
-    assert list(trace) == [h.split("[", 1)[0] for h in header] == list(microimpact.TRACE_COLUMNS)
+    assert header == [f"{name}[{unit}]" if unit else name for name, unit in microimpact.TRACE_COLUMNS.items()]
+    assert list(trace) == list(microimpact.TRACE_COLUMNS)
+    assert microimpact.TRACE_COLUMNS == dict(microimpact._core.TRACE_COLUMNS)  # io's trace_columns, the CSV's
     n = report.steps + 1
     for name, array in trace.items():
         assert array.shape == (n,), name
     assert trace["step"].dtype == np.int64 and trace["branch"].dtype.kind == "U"
     assert all(trace[k].dtype == np.float64 for k in ("t", "h", "v", "F", "F_d"))
-    assert trace["step"].tolist() == [int(s) for s in columns[0]]
-    for i, name in enumerate(("t", "h", "v", "F", "F_d"), start=1):
-        assert trace[name].tobytes() == np.array(csv_reals(columns[i])).tobytes(), name
-    assert trace["branch"].tolist() == columns[6]
-    assert_same_report(report, cli_json("run", path, "--json"))
+    for name, column in zip(trace, columns):  # every column, bit for bit
+        if trace[name].dtype == np.float64:
+            assert trace[name].tobytes() == np.array(csv_reals(column)).tobytes(), name
+        else:
+            assert [str(x) for x in trace[name].tolist()] == column, name
+    assert set(trace["branch"]) <= set(microimpact._core.BRANCHES)
+    assert_same_report(report, cli_json("run", path, *args, "--json"))
 
 
 def test_arguments_are_checked(scratch):

@@ -1,6 +1,6 @@
 // The impact table's one column list (io impact_columns.hpp): the CSV header, the CSV row and
 // the JSON members of a report are made from it, in its order, and every real field of a row
-// reads back to the report's value.
+// reads back to the report's value; the same for the trace table.
 #define BOOST_TEST_MODULE impact_columns
 #include <boost/test/unit_test.hpp>
 
@@ -66,4 +66,40 @@ BOOST_AUTO_TEST_CASE(the_json_members_are_the_columns_then_the_failure) {
     BOOST_REQUIRE(members.size() == columns.size() + 1);
     for (std::size_t i = 0; i < columns.size(); ++i) BOOST_TEST(members[i].first == columns[i].name);
     BOOST_TEST(members.back().first == "failure");
+}
+
+namespace {
+
+struct KeptRows : TraceSink {
+    void record(const TraceRow& row) override { rows.push_back(row); }
+    std::vector<TraceRow> rows;
+};
+
+}  // namespace
+
+// docs/formats.md, "Trajectory": the header of run --trace, and every row's fields read back
+// to the step's values (the CSV writer and Python's arrays are both made from trace_columns).
+BOOST_AUTO_TEST_CASE(the_trace_csv_is_the_trace_column_list) {
+    check_header(trace_columns(), {"step", "t[s]", "h[m]", "v[m/s]", "F[N]", "F_d[N]", "branch"});
+    const Case c = paper_case("traj_pf500_d000_v1");
+    KeptRows kept;
+    simulate_impact(material_of(c), *c.v0, c.reference, &kept);
+    std::ostringstream out;
+    CsvTraceWriter writer(out);
+    for (const TraceRow& r : kept.rows) writer.record(r);
+    const auto lines = table_lines(out.str());
+    BOOST_REQUIRE(lines.size() == kept.rows.size() + 1);
+    BOOST_TEST(lines[0] == fields(csv_header(trace_columns()).substr(0, csv_header(trace_columns()).size() - 1)));
+    for (std::size_t i = 0; i < kept.rows.size(); ++i) {
+        const TraceRow& r = kept.rows[i];
+        const std::vector<std::string>& row = lines[i + 1];
+        BOOST_REQUIRE(row.size() == 7u);
+        BOOST_TEST(row[0] == std::to_string(r.step));
+        BOOST_TEST(real_of(row[1]) == r.t);
+        BOOST_TEST(real_of(row[2]) == r.h);
+        BOOST_TEST(real_of(row[3]) == r.v);
+        BOOST_TEST(real_of(row[4]) == r.F);
+        BOOST_TEST(real_of(row[5]) == r.F_d);
+        BOOST_TEST(row[6] == std::string(to_string(r.branch)));
+    }
 }

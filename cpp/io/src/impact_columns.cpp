@@ -33,10 +33,30 @@ Columns<ImpactReport> make_columns() {
     };
 }
 
+using T = const TraceRow&;
+
+Columns<TraceRow> make_trace_columns() {
+    return {
+        {"step", "", "n", CellKind::count, [](T r) -> Cell { return std::optional<std::int64_t>(r.step); }},
+        {"t", "s", "n dt", real, [](T r) -> Cell { return Real(r.t); }},
+        {"h", "m", "overlap h_n", real, [](T r) -> Cell { return Real(r.h); }},
+        {"v", "m/s", "velocity v_n", real, [](T r) -> Cell { return Real(r.v); }},
+        {"F", "N", "total force F_c + F_d of the evaluation that produced a_n", real, [](T r) -> Cell { return Real(r.F); }},
+        {"F_d", "N", "its damping part", real, [](T r) -> Cell { return Real(r.F_d); }},
+        {"branch", "", "A, B, C or free (the branch of that evaluation)", CellKind::label,
+         [](T r) -> Cell { return Label{to_string(r.branch), static_cast<int>(r.branch)}; }},
+    };
+}
+
 }  // namespace
 
 const Columns<ImpactReport>& impact_columns() {
     static const Columns<ImpactReport> columns = make_columns();
+    return columns;
+}
+
+const Columns<TraceRow>& trace_columns() {
+    static const Columns<TraceRow> columns = make_trace_columns();
     return columns;
 }
 

@@ -172,14 +172,9 @@ void write_thresholds_csv(std::ostream& out, const Thresholds& th) {
                            to_string(s.below), to_string(s.above));
 }
 
-CsvTraceWriter::CsvTraceWriter(std::ostream& out) : out_(out) {
-    out_ << "step,t[s],h[m],v[m/s],F[N],F_d[N],branch\n";
-}
+CsvTraceWriter::CsvTraceWriter(std::ostream& out) : out_(out) { out_ << csv_header(trace_columns()); }
 
-void CsvTraceWriter::record(const TraceRow& row) {
-    out_ << fmt::format("{},{},{},{},{},{},{}\n", row.step, csv_real(row.t), csv_real(row.h), csv_real(row.v), csv_real(row.F),
-                        csv_real(row.F_d), to_string(row.branch));
-}
+void CsvTraceWriter::record(const TraceRow& row) { out_ << csv_row(trace_columns(), row); }
 
 std::vector<std::pair<std::string_view, std::string>> report_members(const ImpactReport& rep) {
     auto members = json_members(impact_columns(), rep);

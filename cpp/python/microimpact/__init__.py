@@ -36,7 +36,7 @@ __all__ = ["Case", "RunReport", "Sweep", "Thresholds", "Sticking", "Scatter", "B
 
 KEYS = _keys.KEYS
 #: The columns of Case.run(trace=True).trace (the trace table of docs/formats.md): name -> unit.
-TRACE_COLUMNS = {"step": "", "t": "s", "h": "m", "v": "m/s", "F": "N", "F_d": "N", "branch": ""}
+TRACE_COLUMNS = {name: unit for name, unit in _core.TRACE_COLUMNS}
 #: The classes of a sample's threshold in Case.scatter (docs/model.md section 11.3).
 THRESHOLD_CLASSES = tuple(_core.THRESHOLD_CLASSES)
 _OUTCOMES = np.array(_core.OUTCOMES)

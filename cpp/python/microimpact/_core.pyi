@@ -7,6 +7,7 @@ __version__: str
 MAX_JOBS: int
 KEYS: tuple[tuple[str, str, str, str, str], ...]  # name, unit, kind, meaning, range
 COLUMNS: tuple[tuple[str, str], ...]
+TRACE_COLUMNS: tuple[tuple[str, str], ...]
 OUTCOMES: tuple[str, ...]
 BRANCHES: tuple[str, ...]
 THRESHOLD_CLASSES: tuple[str, ...]
