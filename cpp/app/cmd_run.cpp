@@ -102,21 +102,6 @@ std::string oblique_report(const ObliqueReport& r) {
     return s;
 }
 
-std::string oblique_json(const ObliqueReport& r, const Provenance& provenance) {
-    auto members = report_members(r.normal);
-    const std::vector<std::pair<std::string_view, std::optional<double>>> more{
-        {"v_t_in", r.v_t_in}, {"v_t_out", r.v_t_out}, {"cor_t", r.cor_t}, {"rebound_angle", r.rebound_angle},
-        {"spin_in", r.spin_in}, {"spin_out", r.spin_out}, {"normal_spin_in", r.normal_spin_in},
-        {"normal_spin_out", r.normal_spin_out}, {"spin2_out", r.spin2_out}, {"E_in_t", r.E_in_t},
-        {"E_out_t", r.E_out_t}, {"W_t_damping", r.W.t_damping}, {"W_sliding", r.W.sliding},
-        {"W_t_spring", r.W.t_spring}, {"W_rolling", r.W.rolling}, {"W_twisting", r.W.twisting},
-        {"W_stored", r.W_stored}, {"W_residual", r.W_residual}};
-    std::string s = "{\n";
-    for (const auto& [name, value] : members) s += fmt::format("  \"{}\": {},\n", name, value);
-    for (const auto& [name, value] : more) s += fmt::format("  \"{}\": {},\n", name, json_number(value));
-    return s + "  \"provenance\": " + provenance_json(provenance) + "\n}";
-}
-
 // The impact velocity (--v0, else the case's v0) and the integrator, for study run.
 study::RunRequest run_request(const RunOptions& o, const LoadedCase& lc) {
     study::RunRequest req;

@@ -324,7 +324,7 @@ void bind_case(py::module_& m) {
     m.def("write_case_file", &write_case_file, py::arg("path"), py::arg("text"), py::arg("overwrite"));
     py::list keys;
     for (const CaseKey& k : case_keys()) {
-        if (is_oblique_key(k)) continue;  // the module simulates head-on impacts only (docs/python.md)
+        if (is_oblique_key(k)) continue;  // KEYS: the head-on keys (the oblique ones: docs/python.md)
         constexpr const char* names[] = {"real", "optional real", "integer", "word", "velocity list"};
         const char* kind = names[static_cast<int>(kind_of(k))];
         keys.append(py::make_tuple(std::string(k.name), std::string(k.unit), kind, std::string(k.meaning),

@@ -25,17 +25,13 @@ double impact_velocity(const PyCase& pc, const py::object& v0) {
     return study::impact_velocity(pc.c, given, pc.source, argument_names);
 }
 
-// (report JSON, trace arrays or None, notices): the arguments are checked first, as the
-// command line checks its flags before the case.
+// (report JSON, trace arrays or None, notices, oblique or not): the arguments are checked
+// first, as the command line checks its flags before the case; an oblique case's report is
+// `run --json`'s with the tangential members.
 py::tuple run(const PyCase& pc, const py::object& v0_argument, const std::string& integrator_name, bool trace) {
     const Integrator integrator = integrator_argument(integrator_name);
     study::trace_argument(trace, integrator, argument_names);
     const double v0 = impact_velocity(pc, v0_argument);
-    try {
-        refuse_oblique(pc.c.oblique);  // the module simulates head-on impacts only (docs/python.md)
-    } catch (const ParameterError& e) {
-        pc.refuse(e);
-    }
     study::TraceRows rows;  // every step, kept for numpy (56 bytes a step)
     study::RunResult result;
     try {
@@ -47,8 +43,10 @@ py::tuple run(const PyCase& pc, const py::object& v0_argument, const std::string
     Notices notices;
     add_notices(pc, result.diagnostics, notices);
     const Provenance provenance{"run", pc.source, pc.c, to_string(integrator)};
-    return py::make_tuple(report_json(result.report, &provenance),
-                          trace ? py::object(trace_arrays(rows.rows)) : py::object(py::none()), notice_list(notices));
+    const std::string text =
+        result.oblique ? oblique_json(*result.oblique, provenance) : report_json(result.report, &provenance);
+    return py::make_tuple(text, trace ? py::object(trace_arrays(rows.rows)) : py::object(py::none()),
+                          notice_list(notices), result.oblique.has_value());
 }
 
 // What `microimpact check` checks: a sweep over the grid and, with a v0 key, an impact at it.
@@ -57,6 +55,7 @@ py::list check(const PyCase& pc) { return notice_list(check_case(pc)); }
 }  // namespace
 
 py::dict trace_arrays(const std::vector<TraceRow>& rows) { return numpy_table(trace_columns(), rows); }
+
 void bind_run(py::module_& m) {
     m.def("run", &run, py::arg("case"), py::arg("v0"), py::arg("integrator"), py::arg("trace"));
     m.def("check", &check, py::arg("case"));

@@ -245,11 +245,13 @@ def test_literature_keys_set_the_model_inputs():
         microimpact.Case(surface_energy=0.004, pull_off=1)
 
 
-def test_oblique_cases_are_the_command_lines_run_only():
-    # docs/python.md: the module simulates head-on impacts; an oblique case is refused, not run head-on.
+def test_oblique_cases_are_run_but_not_swept():
+    # docs/python.md: run simulates an oblique case (test_run.py compares it with the command
+    # line's); a sweep or a threshold search refuses it, never computes it head-on.
     case = microimpact.Case(friction=0.3, impact_angle=30.0)
     case.check()  # valid, as `microimpact check` says
-    for simulate in (lambda: case.run(v0=1.0), lambda: case.sweep(), lambda: case.thresholds()):
+    assert isinstance(case.run(v0=1.0), microimpact.ObliqueReport)
+    for simulate in (lambda: case.sweep(), lambda: case.thresholds()):
         with pytest.raises(ValueError, match="impact_angle: an oblique impact key: only `microimpact run`"):
             simulate()
     assert "friction" not in microimpact.KEYS and case["friction"] == 0.3 and case.impact_angle == 30.0

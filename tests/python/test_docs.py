@@ -7,6 +7,7 @@ import re
 
 import pytest
 
+import microimpact
 from conftest import SOURCE
 
 
@@ -34,3 +35,4 @@ def test_the_examples_run(scratch, monkeypatch):
     assert (scratch / "glass.toml").is_file() and (scratch / "fitted.toml").is_file()
     assert namespace["fit"].success and namespace["found"].v0 is not None
     assert namespace["scatter"].provenance.samples == 4
+    assert isinstance(namespace["hit"], microimpact.ObliqueReport) and namespace["hit"].cor_t is not None

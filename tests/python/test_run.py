@@ -1,12 +1,13 @@
-"""Case.run: the report of `microimpact run --json`, key for key and bit for bit, the trace of
-`run --trace`, and the command line's refusals and warnings."""
+"""Case.run: the report of `microimpact run --json`, key for key and bit for bit (an oblique
+impact's too), the trace of `run --trace`, and the command line's refusals and warnings."""
+import dataclasses
 import json
 
 import numpy as np
 import pytest
 
 import microimpact
-from conftest import COR_CASES, GUARDS, TRAJ_CASES, cli, cli_json, cli_lines, csv_reals, csv_table, same_value
+from conftest import COR_CASES, GUARDS, SOURCE, TRAJ_CASES, cli, cli_json, cli_lines, csv_reals, csv_table, same_value
 
 IMPACTS = [(path, None) for path in TRAJ_CASES] + [(path, v0) for path in COR_CASES for v0 in (0.05, 0.3, 1.0, 10.0, 50.0)]
 
@@ -140,3 +141,37 @@ def test_a_keyword_case_has_no_file_in_its_provenance():
     report = microimpact.Case(damping=0.35, v0=1.0).run()
     assert report.provenance["case"] is None and report.provenance["inputs"]["damping"] == 0.35
     assert report.provenance["command"] == "run" and report.provenance["integrator"] == "reference"
+
+
+OBLIQUE = SOURCE / "tests" / "cli" / "data" / "oblique"
+
+
+def oblique_case(scratch, name, angle):
+    """tests/cli/data/oblique/NAME.toml at impact_angle = ANGLE, as a file of its own."""
+    lines = (OBLIQUE / f"{name}.toml").read_text().splitlines()
+    path = scratch / f"{name}_{angle}.toml"
+    path.write_text("\n".join(f"impact_angle = {angle}" if line.startswith("impact_angle") else line
+                              for line in lines) + "\n")
+    return path
+
+
+@pytest.mark.parametrize("name, angle", [("adhesive_all", 10), ("adhesive_all", 45), ("adhesive_all", 80),
+                                         ("elastic_sliding", 60)])
+def test_an_oblique_impact_is_the_command_lines_report(scratch, name, angle):
+    """docs/model.md section 13.4: every member of `run --json` of an oblique case, the normal
+    motion's and the tangential ones, bit for bit, as an ObliqueReport."""
+    path = oblique_case(scratch, name, angle)
+    expected = cli_json("run", path, "--json")
+    report = microimpact.Case.from_file(path).run()
+    assert isinstance(report, microimpact.ObliqueReport) and not isinstance(report, microimpact.RunReport)
+    assert_same_report(report, expected)
+    assert sorted(f.name for f in dataclasses.fields(report)) == sorted(expected)  # no member left out
+    assert report.cor_t == expected["cor_t"] and report.rebound_angle == expected["rebound_angle"]
+
+
+def test_an_oblique_impact_refuses_what_the_command_line_refuses(scratch):
+    case = microimpact.Case.from_file(oblique_case(scratch, "adhesive_all", 45))
+    with pytest.raises(ValueError, match=r"^integrator: an oblique impact has the reference scheme only$"):
+        case.run(integrator="adaptive")
+    with pytest.raises(ValueError, match=r"^trace: not available for an oblique impact$"):
+        case.run(trace=True)

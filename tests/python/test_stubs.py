@@ -88,7 +88,7 @@ def test_every_public_method_and_property_of_the_classes_is_in_the_stub_with_its
                 assert expected in [stub_parameters(f) for f in defs], f"{cls.__name__}.{name}"
 
 
-RECORDS = ["Provenance", "ImpactWarning", "RunReport", "Sticking", "Thresholds", "Percentiles", "Band",
+RECORDS = ["Provenance", "ImpactWarning", "RunReport", "ObliqueReport", "Sticking", "Thresholds", "Percentiles", "Band",
            "ThresholdSpread", "Scatter", "Param", "FitResult", "Correlation"]
 
 
@@ -96,8 +96,12 @@ RECORDS = ["Provenance", "ImpactWarning", "RunReport", "Sticking", "Thresholds",
 def test_every_field_of_a_result_is_in_the_stub(name):
     """The stub of a result names each of its fields (the members of its JSON and those beside)."""
     fields = [f.name for f in dataclasses.fields(getattr(microimpact, name))]
-    node = stub_classes()[name]
-    annotated = [n.target.id for n in node.body if isinstance(n, ast.AnnAssign)]
+    classes = stub_classes()
+    annotated, pending = [], [classes[name]]
+    while pending:  # the class and the stub's classes it derives from (RunReport from _Impact)
+        node = pending.pop()
+        annotated += [n.target.id for n in node.body if isinstance(n, ast.AnnAssign)]
+        pending += [classes[b.id] for b in node.bases if isinstance(b, ast.Name) and b.id in classes]
     assert sorted(fields) == sorted(annotated), name
 
 

@@ -1,6 +1,6 @@
 // The impact table's one column list (io impact_columns.hpp): the CSV header, the CSV row and
 // the JSON members of a report are made from it, in its order, and every real field of a row
-// reads back to the report's value; the same for the trace table.
+// reads back to the report's value; the same for the trace table and an oblique report's JSON.
 #define BOOST_TEST_MODULE impact_columns
 #include <boost/test/unit_test.hpp>
 
@@ -102,4 +102,30 @@ BOOST_AUTO_TEST_CASE(the_trace_csv_is_the_trace_column_list) {
         BOOST_TEST(real_of(row[5]) == r.F_d);
         BOOST_TEST(row[6] == std::string(to_string(r.branch)));
     }
+}
+
+// docs/model.md section 13.4: an oblique report's JSON is the impact's members, then the
+// oblique columns (null where undefined), then the provenance.
+BOOST_AUTO_TEST_CASE(the_oblique_json_is_the_impacts_members_then_the_oblique_columns) {
+    ObliqueReport r;
+    r.normal = paper_impact();
+    r.v_t_in = 0.5;
+    r.cor_t = 0.25;
+    const Case c = paper_case("traj_pf500_d000_v1");
+    const std::string text = oblique_json(r, {"run", "", c});
+    std::vector<std::string> names;
+    for (const auto& [name, value] : report_members(r.normal)) names.emplace_back(name);
+    for (const auto& column : oblique_columns()) names.emplace_back(column.name);
+    names.emplace_back("provenance");
+    std::size_t at = 0;
+    for (const std::string& name : names) {
+        const std::size_t found = text.find("\n  \"" + name + "\": ", at);
+        BOOST_TEST_REQUIRE(found != std::string::npos, name);
+        at = found + 1;
+    }
+    BOOST_TEST(text.find("\n  \"v_t_in\": 0.5,\n") != std::string::npos);
+    BOOST_TEST(text.find("\n  \"cor_t\": 0.25,\n") != std::string::npos);
+    BOOST_TEST(text.find("\n  \"spin2_out\": null,\n") != std::string::npos);
+    BOOST_TEST(text.starts_with("{\n"));
+    BOOST_TEST(text.ends_with("\n}"));
 }

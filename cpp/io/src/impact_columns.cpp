@@ -48,6 +48,31 @@ Columns<TraceRow> make_trace_columns() {
     };
 }
 
+using O = const ObliqueReport&;
+
+Columns<ObliqueReport> make_oblique_columns() {
+    return {
+        {"v_t_in", "m/s", "tangential velocity of the centres in", real, [](O r) -> Cell { return Real(r.v_t_in); }},
+        {"v_t_out", "m/s", "tangential velocity of the centres out", real, [](O r) -> Cell { return Real(r.v_t_out); }},
+        {"cor_t", "-", "tangential COR v_t_out / v_t_in", real, [](O r) -> Cell { return r.cor_t; }},
+        {"rebound_angle", "deg", "atan(v_t_out / v_n_out), from the normal", real, [](O r) -> Cell { return r.rebound_angle; }},
+        {"spin_in", "rad/s", "spin about t x n in, > 0 rolling forward", real, [](O r) -> Cell { return Real(r.spin_in); }},
+        {"spin_out", "rad/s", "spin about t x n out", real, [](O r) -> Cell { return Real(r.spin_out); }},
+        {"normal_spin_in", "rad/s", "spin about n in", real, [](O r) -> Cell { return Real(r.normal_spin_in); }},
+        {"normal_spin_out", "rad/s", "spin about n out", real, [](O r) -> Cell { return Real(r.normal_spin_out); }},
+        {"spin2_out", "rad/s", "body 2's spin about t x n out (a free sphere)", real, [](O r) -> Cell { return r.spin2_out; }},
+        {"E_in_t", "J", "m v_t^2 / 2 + I w^2 / 2 in", real, [](O r) -> Cell { return Real(r.E_in_t); }},
+        {"E_out_t", "J", "the same out", real, [](O r) -> Cell { return Real(r.E_out_t); }},
+        {"W_t_damping", "J", "tangential dashpot", real, [](O r) -> Cell { return Real(r.W.t_damping); }},
+        {"W_sliding", "J", "Coulomb slider", real, [](O r) -> Cell { return Real(r.W.sliding); }},
+        {"W_t_spring", "J", "spring energy released by rescaling", real, [](O r) -> Cell { return Real(r.W.t_spring); }},
+        {"W_rolling", "J", "rolling resistance", real, [](O r) -> Cell { return Real(r.W.rolling); }},
+        {"W_twisting", "J", "twisting resistance", real, [](O r) -> Cell { return Real(r.W.twisting); }},
+        {"W_stored", "J", "left in the springs at the stop", real, [](O r) -> Cell { return Real(r.W_stored); }},
+        {"W_residual", "J", "E_in_t - E_out_t - the above: the scheme's error", real, [](O r) -> Cell { return Real(r.W_residual); }},
+    };
+}
+
 }  // namespace
 
 const Columns<ImpactReport>& impact_columns() {
@@ -57,6 +82,11 @@ const Columns<ImpactReport>& impact_columns() {
 
 const Columns<TraceRow>& trace_columns() {
     static const Columns<TraceRow> columns = make_trace_columns();
+    return columns;
+}
+
+const Columns<ObliqueReport>& oblique_columns() {
+    static const Columns<ObliqueReport> columns = make_oblique_columns();
     return columns;
 }
 

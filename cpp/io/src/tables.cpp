@@ -182,14 +182,27 @@ std::vector<std::pair<std::string_view, std::string>> report_members(const Impac
     return members;
 }
 
-std::string report_json(const ImpactReport& rep, const Provenance* p) {
-    const auto members = report_members(rep);
+namespace {
+
+// {"NAME": VALUE, ...} a member a line, then the provenance object if given.
+std::string json_document(const std::vector<std::pair<std::string_view, std::string>>& members, const Provenance* p) {
     std::string s = "{\n";
     for (std::size_t i = 0; i < members.size(); ++i)
         s += fmt::format("  \"{}\": {}{}\n", members[i].first, members[i].second,
                          i + 1 < members.size() || p ? "," : "");
     if (p) s += "  \"provenance\": " + provenance_json(*p) + "\n";
     return s + "}";
+}
+
+}  // namespace
+
+std::string report_json(const ImpactReport& rep, const Provenance* p) { return json_document(report_members(rep), p); }
+
+std::string oblique_json(const ObliqueReport& r, const Provenance& p) {
+    auto members = report_members(r.normal);
+    const auto more = json_members(oblique_columns(), r);
+    members.insert(members.end(), more.begin(), more.end());
+    return json_document(members, &p);
 }
 
 namespace {

@@ -25,12 +25,12 @@ from ._fit import Correlation, FitResult, Param, fit_arguments as _fit_arguments
     max_iterations_argument as _max_iterations
 from ._progress import progress_callback as _progress, run_with_bar as _run_with_bar
 from ._records import ImpactWarning, Provenance, parse as _parse
-from ._results import COLUMNS, Band, Percentiles, Reproduction, RunReport, Scatter, Sticking, Sweep, Thresholds, \
-    ThresholdSpread, sweep_attrs as _sweep_attrs, sweep_keys as _sweep_keys
+from ._results import COLUMNS, Band, ObliqueReport, Percentiles, Reproduction, RunReport, Scatter, Sticking, Sweep, \
+    Thresholds, ThresholdSpread, sweep_attrs as _sweep_attrs, sweep_keys as _sweep_keys
 from ._scatter import vary_texts as _vary_texts
 
 __version__ = _core.__version__
-__all__ = ["Case", "RunReport", "Sweep", "Thresholds", "Sticking", "Scatter", "Band", "ThresholdSpread", "Percentiles",
+__all__ = ["Case", "RunReport", "ObliqueReport", "Sweep", "Thresholds", "Sticking", "Scatter", "Band", "ThresholdSpread", "Percentiles",
            "FitResult", "Param", "Correlation", "Reproduction", "reproduce", "Provenance", "ImpactWarning", "MicroimpactWarning",
            "NumericalFailureWarning", "NumericalFailure", "KEYS", "COLUMNS", "TRACE_COLUMNS", "THRESHOLD_CLASSES"]
 
@@ -216,13 +216,18 @@ class Case(collections.abc.Mapping):
         (None for null) and, with trace=True (reference only), ``report.trace``: a dict of numpy
         arrays, one entry per step from step 0 (TRACE_COLUMNS). An impact that fails a validity
         check (docs/model.md section 4.3) has outcome "failed", no COR, and a
-        NumericalFailureWarning."""
+        NumericalFailureWarning. An oblique case (docs/model.md section 13: impact_angle,
+        tangential_velocity, spin, ...; v0 the speed with impact_angle, else the normal speed)
+        gives an ObliqueReport, the reference scheme only and no trace."""
         _check_type("integrator", integrator, str)
         _check_type("trace", trace, bool)
-        text, trace_arrays, notices = _core.run(self._data, v0, integrator, trace)
-        if trace_arrays is not None:
-            trace_arrays["branch"] = _BRANCHES[trace_arrays["branch"]]
-        report = _parse(text, RunReport, trace=trace_arrays)
+        text, trace_arrays, notices, oblique = _core.run(self._data, v0, integrator, trace)
+        if oblique:
+            report = _parse(text, ObliqueReport)
+        else:
+            if trace_arrays is not None:
+                trace_arrays["branch"] = _BRANCHES[trace_arrays["branch"]]
+            report = _parse(text, RunReport, trace=trace_arrays)
         _warn(notices)
         return report
 

@@ -54,7 +54,7 @@ class ImpactWarning(_MappingRecord):
     value: float
     limit: float
 
-class RunReport(_MappingRecord):
+class _Impact(_MappingRecord):
     v0: float
     cor: float | None
     outcome: str
@@ -74,7 +74,29 @@ class RunReport(_MappingRecord):
     W_adhesion: float | None
     failure: str | None
     provenance: Provenance
+
+class RunReport(_Impact):
     trace: _Columns | None
+
+class ObliqueReport(_Impact):
+    v_t_in: float
+    v_t_out: float | None
+    cor_t: float | None
+    rebound_angle: float | None
+    spin_in: float
+    spin_out: float | None
+    normal_spin_in: float
+    normal_spin_out: float | None
+    spin2_out: float | None
+    E_in_t: float
+    E_out_t: float | None
+    W_t_damping: float | None
+    W_sliding: float | None
+    W_t_spring: float | None
+    W_rolling: float | None
+    W_twisting: float | None
+    W_stored: float | None
+    W_residual: float | None
 
 class Sweep(Mapping[str, npt.NDArray[Any]]):
     attrs: dict[str, Any]
@@ -285,7 +307,8 @@ class Case(Mapping[str, Any]):
     def to_toml(self) -> str: ...
     def to_file(self, path: str | os.PathLike[str], overwrite: bool = False) -> None: ...
     def check(self) -> None: ...
-    def run(self, v0: float | None = None, integrator: str = "reference", trace: bool = False) -> RunReport: ...
+    def run(self, v0: float | None = None, integrator: str = "reference",
+            trace: bool = False) -> RunReport | ObliqueReport: ...
     @overload
     def sweep(self, v0: Sequence[float] | npt.ArrayLike | None = None, jobs: int = 0, progress: _Progress = None,
               as_frame: Literal[False] = False) -> Sweep: ...

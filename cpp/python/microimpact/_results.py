@@ -21,9 +21,9 @@ def _quantity(x, unit, digits=6):
 
 
 @_record
-class RunReport(_Record):
-    """One impact (docs/model.md section 4.2): the members of ``microimpact run --json``, JSON
-    null as None; ``trace`` the trajectory with trace=True (TRACE_COLUMNS), else None."""
+class _Impact(_Record):
+    """The members of ``microimpact run --json`` that every impact has (docs/model.md section
+    4.2), JSON null as None: those of RunReport and ObliqueReport."""
     v0: float
     cor: Optional[float]
     outcome: str
@@ -43,7 +43,6 @@ class RunReport(_Record):
     W_adhesion: Optional[float]
     failure: Optional[str]
     provenance: Provenance
-    trace: Optional[Dict[str, np.ndarray]] = dataclasses.field(**_EXTRA)
 
     def __str__(self):
         head = f"impact at v0 = {self.v0:.6g} m/s ({self.provenance.integrator}): {self.outcome}"
@@ -58,7 +57,47 @@ class RunReport(_Record):
         return "\n".join(lines)
 
     def __repr__(self):
-        return f"<RunReport v0={self.v0!r} outcome={self.outcome!r} cor={self.cor!r}>"
+        return f"<{type(self).__name__} v0={self.v0!r} outcome={self.outcome!r} cor={self.cor!r}>"
+
+
+@_record
+class RunReport(_Impact):
+    """One head-on impact (docs/model.md section 4.2): the members of ``microimpact run --json``,
+    JSON null as None; ``trace`` the trajectory with trace=True (TRACE_COLUMNS), else None."""
+    trace: Optional[Dict[str, np.ndarray]] = dataclasses.field(**_EXTRA)
+
+
+@_record
+class ObliqueReport(_Impact):
+    """One oblique impact (docs/model.md section 13.4): the members of ``microimpact run --json``,
+    those of the normal motion as a RunReport's (``v0`` its normal speed, ``cor`` the normal
+    COR), then the tangential ones: velocities of the centres along t [m/s], the tangential COR,
+    the rebound angle from the normal [deg] (None unless it rebounds), the spins [rad/s] about
+    t x n (> 0 rolling forward) and about n, the tangential energy budget per mechanism [J]."""
+    v_t_in: float
+    v_t_out: Optional[float]
+    cor_t: Optional[float]
+    rebound_angle: Optional[float]
+    spin_in: float
+    spin_out: Optional[float]
+    normal_spin_in: float
+    normal_spin_out: Optional[float]
+    spin2_out: Optional[float]
+    E_in_t: float
+    E_out_t: Optional[float]
+    W_t_damping: Optional[float]
+    W_sliding: Optional[float]
+    W_t_spring: Optional[float]
+    W_rolling: Optional[float]
+    W_twisting: Optional[float]
+    W_stored: Optional[float]
+    W_residual: Optional[float]
+
+    def __str__(self):
+        angle = "-" if self.rebound_angle is None else f"{self.rebound_angle:.6g} deg"
+        cor_t = "-" if self.cor_t is None else f"{self.cor_t:.6g}"
+        return (super().__str__() + f"\n  tangential COR {cor_t}, rebound angle {angle}, spin out "
+                f"{_quantity(self.spin_out, 'rad/s')}")
 
 
 @_record

@@ -30,7 +30,8 @@ bool is_oblique(const ObliqueParameters& p);
 std::string_view first_oblique_key(const ObliqueParameters& p);
 
 // For the commands that simulate head-on impacts only (sweep, thresholds, scatter, fit,
-// reproduce, the Python module): throws ParameterError naming the first oblique key given.
+// reproduce, and those of the Python module): throws ParameterError naming the first oblique
+// key given.
 inline constexpr const char* head_on_only_text =
     "an oblique impact key: only `microimpact run` simulates oblique impacts (docs/model.md section 13)";
 void refuse_oblique(const ObliqueParameters& p);

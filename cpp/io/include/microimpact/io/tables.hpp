@@ -12,6 +12,7 @@
 #include "microimpact/core/case_keys.hpp"
 #include "microimpact/core/impact_checks.hpp"
 #include "microimpact/core/impact_report.hpp"
+#include "microimpact/core/oblique.hpp"
 #include "microimpact/core/reference_integrator.hpp"
 #include "microimpact/core/thresholds.hpp"
 #include "microimpact/kernels/material.hpp"
@@ -78,6 +79,9 @@ private:
 // provenance object {program, version, implementation, command, case, integrator, inputs}
 // when one is given.
 std::string report_json(const ImpactReport& rep, const Provenance* p = nullptr);
+// An oblique impact's (run --json): the members of report_json of its normal motion, then
+// those of oblique_columns, then the provenance.
+std::string oblique_json(const ObliqueReport& r, const Provenance& p);
 // The members of that object (name, JSON value), in the order of docs/model.md section 4.2.
 std::vector<std::pair<std::string_view, std::string>> report_members(const ImpactReport& rep);
 // thresholds_json has "warnings" too: every impact's of the sweep (as sweep --json's).
