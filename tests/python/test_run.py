@@ -1,12 +1,13 @@
-"""Case.run: the report of `microimpact run --json`, key for key and bit for bit, the trace of
-`run --trace`, and the command line's refusals and warnings."""
+"""Case.run: the report of `microimpact run --json`, key for key and bit for bit (an oblique
+impact's too), the trace of `run --trace`, and the command line's refusals and warnings."""
+import dataclasses
 import json
 
 import numpy as np
 import pytest
 
 import microimpact
-from conftest import COR_CASES, GUARDS, TRAJ_CASES, cli, cli_json, cli_lines, csv_reals, csv_table, same_value
+from conftest import COR_CASES, GUARDS, SOURCE, TRAJ_CASES, cli, cli_json, cli_lines, csv_reals, csv_table, same_value
 
 IMPACTS = [(path, None) for path in TRAJ_CASES] + [(path, v0) for path in COR_CASES for v0 in (0.05, 0.3, 1.0, 10.0, 50.0)]
 
@@ -55,23 +56,29 @@ def test_the_adaptive_integrator_is_the_command_lines_too(path, v0):
     assert_same_report(microimpact.Case.from_file(path).run(v0, integrator="adaptive"), expected)
 
 
-def test_the_trace_is_the_command_lines_trace_as_numpy_arrays(scratch):
-    path = TRAJ_CASES[0]
-    cli("run", path, "--trace", scratch / "trace.csv")
+@pytest.mark.parametrize("path, v0", [(TRAJ_CASES[0], None), (COR_CASES[-1], 5.0)],
+                         ids=lambda x: getattr(x, "stem", str(x)))
+def test_the_trace_is_the_command_lines_trace_as_numpy_arrays(scratch, path, v0):
+    args = [] if v0 is None else ["--v0", v0]
+    cli("run", path, *args, "--trace", scratch / "trace.csv")
     _, header, columns = csv_table((scratch / "trace.csv").read_text())
-    report = microimpact.Case.from_file(path).run(trace=True)
+    report = microimpact.Case.from_file(path).run(v0, trace=True)
     trace = report.trace
-    assert list(trace) == [h.split("[", 1)[0] for h in header] == list(microimpact.TRACE_COLUMNS)
+    assert header == [f"{name}[{unit}]" if unit else name for name, unit in microimpact.TRACE_COLUMNS.items()]
+    assert list(trace) == list(microimpact.TRACE_COLUMNS)
+    assert microimpact.TRACE_COLUMNS == dict(microimpact._core.TRACE_COLUMNS)  # io's trace_columns, the CSV's
     n = report.steps + 1
     for name, array in trace.items():
         assert array.shape == (n,), name
     assert trace["step"].dtype == np.int64 and trace["branch"].dtype.kind == "U"
     assert all(trace[k].dtype == np.float64 for k in ("t", "h", "v", "F", "F_d"))
-    assert trace["step"].tolist() == [int(s) for s in columns[0]]
-    for i, name in enumerate(("t", "h", "v", "F", "F_d"), start=1):
-        assert trace[name].tobytes() == np.array(csv_reals(columns[i])).tobytes(), name
-    assert trace["branch"].tolist() == columns[6]
-    assert_same_report(report, cli_json("run", path, "--json"))
+    for name, column in zip(trace, columns):  # every column, bit for bit
+        if trace[name].dtype == np.float64:
+            assert trace[name].tobytes() == np.array(csv_reals(column)).tobytes(), name
+        else:
+            assert [str(x) for x in trace[name].tolist()] == column, name
+    assert set(trace["branch"]) <= set(microimpact._core.BRANCHES)
+    assert_same_report(report, cli_json("run", path, *args, "--json"))
 
 
 def test_arguments_are_checked(scratch):
@@ -134,3 +141,37 @@ def test_a_keyword_case_has_no_file_in_its_provenance():
     report = microimpact.Case(damping=0.35, v0=1.0).run()
     assert report.provenance["case"] is None and report.provenance["inputs"]["damping"] == 0.35
     assert report.provenance["command"] == "run" and report.provenance["integrator"] == "reference"
+
+
+OBLIQUE = SOURCE / "tests" / "cli" / "data" / "oblique"
+
+
+def oblique_case(scratch, name, angle):
+    """tests/cli/data/oblique/NAME.toml at impact_angle = ANGLE, as a file of its own."""
+    lines = (OBLIQUE / f"{name}.toml").read_text().splitlines()
+    path = scratch / f"{name}_{angle}.toml"
+    path.write_text("\n".join(f"impact_angle = {angle}" if line.startswith("impact_angle") else line
+                              for line in lines) + "\n")
+    return path
+
+
+@pytest.mark.parametrize("name, angle", [("adhesive_all", 10), ("adhesive_all", 45), ("adhesive_all", 80),
+                                         ("elastic_sliding", 60)])
+def test_an_oblique_impact_is_the_command_lines_report(scratch, name, angle):
+    """docs/model.md section 13.4: every member of `run --json` of an oblique case, the normal
+    motion's and the tangential ones, bit for bit, as an ObliqueReport."""
+    path = oblique_case(scratch, name, angle)
+    expected = cli_json("run", path, "--json")
+    report = microimpact.Case.from_file(path).run()
+    assert isinstance(report, microimpact.ObliqueReport) and not isinstance(report, microimpact.RunReport)
+    assert_same_report(report, expected)
+    assert sorted(f.name for f in dataclasses.fields(report)) == sorted(expected)  # no member left out
+    assert report.cor_t == expected["cor_t"] and report.rebound_angle == expected["rebound_angle"]
+
+
+def test_an_oblique_impact_refuses_what_the_command_line_refuses(scratch):
+    case = microimpact.Case.from_file(oblique_case(scratch, "adhesive_all", 45))
+    with pytest.raises(ValueError, match=r"^integrator: an oblique impact has the reference scheme only$"):
+        case.run(integrator="adaptive")
+    with pytest.raises(ValueError, match=r"^trace: not available for an oblique impact$"):
+        case.run(trace=True)

@@ -172,14 +172,9 @@ void write_thresholds_csv(std::ostream& out, const Thresholds& th) {
                            to_string(s.below), to_string(s.above));
 }
 
-CsvTraceWriter::CsvTraceWriter(std::ostream& out) : out_(out) {
-    out_ << "step,t[s],h[m],v[m/s],F[N],F_d[N],branch\n";
-}
+CsvTraceWriter::CsvTraceWriter(std::ostream& out) : out_(out) { out_ << csv_header(trace_columns()); }
 
-void CsvTraceWriter::record(const TraceRow& row) {
-    out_ << fmt::format("{},{},{},{},{},{},{}\n", row.step, csv_real(row.t), csv_real(row.h), csv_real(row.v), csv_real(row.F),
-                        csv_real(row.F_d), to_string(row.branch));
-}
+void CsvTraceWriter::record(const TraceRow& row) { out_ << csv_row(trace_columns(), row); }
 
 std::vector<std::pair<std::string_view, std::string>> report_members(const ImpactReport& rep) {
     auto members = json_members(impact_columns(), rep);
@@ -187,14 +182,27 @@ std::vector<std::pair<std::string_view, std::string>> report_members(const Impac
     return members;
 }
 
-std::string report_json(const ImpactReport& rep, const Provenance* p) {
-    const auto members = report_members(rep);
+namespace {
+
+// {"NAME": VALUE, ...} a member a line, then the provenance object if given.
+std::string json_document(const std::vector<std::pair<std::string_view, std::string>>& members, const Provenance* p) {
     std::string s = "{\n";
     for (std::size_t i = 0; i < members.size(); ++i)
         s += fmt::format("  \"{}\": {}{}\n", members[i].first, members[i].second,
                          i + 1 < members.size() || p ? "," : "");
     if (p) s += "  \"provenance\": " + provenance_json(*p) + "\n";
     return s + "}";
+}
+
+}  // namespace
+
+std::string report_json(const ImpactReport& rep, const Provenance* p) { return json_document(report_members(rep), p); }
+
+std::string oblique_json(const ObliqueReport& r, const Provenance& p) {
+    auto members = report_members(r.normal);
+    const auto more = json_members(oblique_columns(), r);
+    members.insert(members.end(), more.begin(), more.end());
+    return json_document(members, &p);
 }
 
 namespace {
