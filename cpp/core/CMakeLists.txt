@@ -13,6 +13,7 @@ add_library(microimpact_core
   src/reference_integrator.cpp
   src/lanes.cpp
   src/adaptive/phase_integrator.cpp
+  src/adaptive/rk8pd_lanes.cpp
   src/adaptive_integrator.cpp
   src/parallel.cpp
   src/scatter.cpp

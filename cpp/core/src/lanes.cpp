@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "each_lane.hpp"
 #include "microimpact/core/reference_integrator.hpp"
 #include "reference_step.hpp"
 
@@ -14,14 +15,6 @@ namespace {
 
 using detail::ReferenceImpact;
 using Lanes = std::array<ReferenceImpact, max_lanes>;
-
-// f(k) for k = 0 .. L-1, unrolled: k is a constant in each call.
-template <unsigned L, typename F>
-void each_lane(F&& f) {
-    [&]<unsigned... K>(std::integer_sequence<unsigned, K...>) {
-        (f(K), ...);
-    }(std::make_integer_sequence<unsigned, L>{});
-}
 
 // Steps lanes 0 .. L-1 until at least one impact has ended; bit k of the result: lane k ended.
 template <unsigned L>

@@ -7,61 +7,8 @@
 #include <gsl/gsl_errno.h>
 
 #include "microimpact/core/reference_integrator.hpp"
-#include "microimpact/kernels/detachment_tail.hpp"
 
 namespace microimpact::adaptive {
-
-ContactForce phase_force(PhaseSystem& sys, double h, double v) {
-    ++sys.evaluations;
-    const Material& mat = sys.mat;
-    switch (sys.phase) {
-        case Phase::loading:
-            // Branch A: h_U = h, so the force is that of the loading curve at h.
-            return contact_force(mat, h, v, advance_history(mat, h, initial_history(mat)));
-        case Phase::unloading: break;
-        case Phase::tail:
-            if (sys.hist.h_A - h >= mat.s_c) {
-                // Past the cut-off: the tail formula continued (no damping, as in the tail).
-                const double F_c = tail_force(mat, sys.hist.F_HA, sys.hist.h_A - h);
-                return {F_c, F_c, 0.0, Branch::C};
-            }
-            break;
-    }
-    return contact_force(mat, h, v, sys.hist);
-}
-
-int rhs(double x, const double Y[], double dY[], void* params) {
-    PhaseSystem& sys = *static_cast<PhaseSystem*>(params);
-    const double x4 = (x * x) * (x * x);
-    const double h = sys.clock == Clock::quartic_gap ? sys.hist.h_A + x4 : Y[ih];
-    const double v = Y[iv];
-    const ContactForce f = phase_force(sys, h, v);
-    const double a = -f.F / sys.mat.m;
-    const double w = 4.0 * x * x * x;  // dt/dx (quartic_time) or dh/dx (quartic_gap)
-    switch (sys.clock) {
-        case Clock::time:
-            dY[it] = 1.0;
-            dY[ih] = v;
-            dY[iv] = a;
-            dY[iw] = f.F_d * v;
-            break;
-        case Clock::quartic_time:
-            dY[it] = w;
-            dY[ih] = w * v;
-            dY[iv] = w * a;
-            dY[iw] = w * (f.F_d * v);
-            break;
-        case Clock::quartic_gap:  // dt/dx = (dh/dx) / v
-            dY[it] = w / v;
-            dY[ih] = w;
-            dY[iv] = w * a / v;
-            dY[iw] = w * f.F_d;
-            break;
-    }
-    for (std::size_t i = 0; i < dim; ++i)
-        if (!std::isfinite(dY[i])) return GSL_EBADFUNC;
-    return GSL_SUCCESS;
-}
 
 const gsl_odeiv2_step_type* step_type(AdaptiveStepper stepper) {
     switch (stepper) {

@@ -14,36 +14,9 @@
 
 #include <gsl/gsl_odeiv2.h>
 
-#include "microimpact/core/adaptive_integrator.hpp"
+#include "phase_rhs.hpp"
 
 namespace microimpact::adaptive {
-
-constexpr std::size_t dim = 4;
-constexpr std::size_t it = 0, ih = 1, iv = 2, iw = 3;  // Y = (t, h, v, W_damping)
-using Vec = std::array<double, dim>;
-
-constexpr double eps = std::numeric_limits<double>::epsilon();
-constexpr int max_rejections = 100;          // in a row, before giving up (unfinished)
-constexpr int max_location_iterations = 60;  // Newton + bisection on one event
-// Loading leaves t = x^4 for t itself at this fraction of the Hertz contact time: past the
-// start the solution is smooth in t, where the step size need not shrink as x grows.
-constexpr double quartic_time_span = 0.03;
-
-enum class Phase { loading, unloading, tail };
-enum class Clock { time, quartic_time, quartic_gap };  // x = t, t = x^4, h - h_A = x^4
-
-// What the right-hand side needs: one phase's force law, the clock, the evaluation counter.
-struct PhaseSystem {
-    const Material& mat;
-    Phase phase;
-    Clock clock;
-    ContactHistory hist;  // frozen on unloading and tail; unused on loading
-    std::int64_t evaluations;
-};
-
-ContactForce phase_force(PhaseSystem& sys, double h, double v);
-
-int rhs(double x, const double Y[], double dY[], void* params);
 
 const gsl_odeiv2_step_type* step_type(AdaptiveStepper stepper);
 
