@@ -37,6 +37,31 @@ struct Sample {
     std::string what;
 };
 
+// Anywhere, in any phase, a third with steps of up to 1e300 t_H, where the force overflows
+// inside the step (it fails), a third in the gap clock at a speed near 0.
+void random_state(Sample& s, const ContactHistory& frozen, double t_H, double h, double v0, double W,
+                  std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    PhaseSystem& sys = *s.sys;
+    sys.phase = static_cast<Phase>(rng() % 3);
+    sys.hist = frozen;
+    s.Y = {t_H * u(rng), h, v0 * (4.0 * u(rng) - 2.0), W};
+    s.H = t_H * std::pow(10.0, -3.0 + 3.5 * u(rng));
+    s.x = s.Y[it];
+    if (const auto third = rng() % 3; third == 0) {
+        s.H = t_H * std::pow(10.0, 300.0 * u(rng));
+        return;
+    } else if (third == 1) {
+        return;
+    }
+    sys.phase = Phase::unloading;
+    sys.clock = Clock::quartic_gap;
+    s.Y[ih] = frozen.h_A + (frozen.h_U - frozen.h_A) * u(rng);
+    s.Y[iv] = -std::pow(10.0, -300.0 + 20.0 * u(rng));
+    s.x = std::sqrt(std::sqrt(s.Y[ih] - frozen.h_A));
+    s.H = -s.x * u(rng);
+}
+
 // A state of phase `kind` of an impact at v0 of mat: sizes from the Hertz contact.
 Sample make_sample(const Material& mat, double v0, Kind kind, std::mt19937_64& rng) {
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -74,29 +99,9 @@ Sample make_sample(const Material& mat, double v0, Kind kind, std::mt19937_64& r
             sys.hist = frozen;
             s.Y = {t_H * u(rng), frozen.h_A - 1.5 * mat.s_c * u(rng), -v0 * u(rng), W};
             break;
-        // Anywhere, in any phase, a third with steps of up to 1e300 t_H, where the force
-        // overflows inside the step (it fails), a third in the gap clock at a speed near 0.
-        case Kind::random:
-            sys.phase = static_cast<Phase>(rng() % 3);
-            sys.hist = frozen;
-            s.Y = {t_H * u(rng), h_max * (1.3 * u(rng) - 0.1), v0 * (4.0 * u(rng) - 2.0), W};
-            s.H = t_H * std::pow(10.0, -3.0 + 3.5 * u(rng));
-            s.x = s.Y[it];
-            if (const auto third = rng() % 3; third == 0) {
-                s.H = t_H * std::pow(10.0, 300.0 * u(rng));
-                break;
-            } else if (third == 1) {
-                break;
-            }
-            sys.phase = Phase::unloading;
-            sys.clock = Clock::quartic_gap;
-            s.Y[ih] = frozen.h_A + (frozen.h_U - frozen.h_A) * u(rng);
-            s.Y[iv] = -std::pow(10.0, -300.0 + 20.0 * u(rng));
-            s.x = std::sqrt(std::sqrt(s.Y[ih] - frozen.h_A));
-            s.H = -s.x * u(rng);
-            break;
+        case Kind::random: random_state(s, frozen, t_H, h_max * (1.3 * u(rng) - 0.1), v0, W, rng); return s;
     }
-    if (sys.clock == Clock::time && kind != Kind::random) {
+    if (sys.clock == Clock::time) {
         s.x = s.Y[it];
         s.H = H_t;
     }

@@ -21,6 +21,7 @@
 
 #include <array>
 #include <span>
+#include <utility>
 
 #include "../each_lane.hpp"
 #include "phase_rhs.hpp"
@@ -89,21 +90,44 @@ constexpr Terms nonzero(const Row& row) {
     return t;
 }
 
-constexpr std::array<Terms, stages> a_terms = [] {
-    std::array<Terms, stages> t{};
-    for (unsigned s = 0; s < stages; ++s) t[s] = nonzero(a[s]);
-    return t;
-}();
-constexpr Terms b_terms = nonzero(b), bhat_terms = nonzero(bhat);
+// Row r's terms: r < 13 the coupling coefficients of stage r, 13 the solution's, 14 the error's.
+constexpr unsigned solution = stages, embedded = stages + 1;
+template <unsigned R>
+constexpr Terms terms_of = nonzero(R < stages ? a[R] : R == solution ? b : bhat);
 
 using Stages = std::array<Vec, stages>;
 
-// sum_j w_j k_j[i] over the terms, left to right.
-inline double weighted_sum(const Terms& t, const Stages& k, std::size_t i) {
+template <unsigned R, unsigned... M>
+inline double sum_of(const Stages& k, std::size_t i, std::integer_sequence<unsigned, M...>) {
+    constexpr const Terms& t = terms_of<R>;
     double sum = t.w[0] * k[t.j[0]][i];
-    for (unsigned m = 1; m < t.n; ++m) sum += t.w[m] * k[t.j[m]][i];
+    ((sum += t.w[M + 1] * k[t.j[M + 1]][i]), ...);
     return sum;
 }
+
+// sum_j w_j k_j[i] over the terms of row R, left to right, unrolled (constant coefficients).
+template <unsigned R>
+inline double weighted_sum(const Stages& k, std::size_t i) {
+    return sum_of<R>(k, i, std::make_integer_sequence<unsigned, terms_of<R>.n - 1>{});
+}
+
+// The argument y of stage S (S >= 1) from the start Y, the step H and the stages before.
+template <unsigned S>
+void stage_argument(const Vec& Y, double H, const Stages& k, Vec& y) {
+    for (std::size_t i = 0; i < dim; ++i) {
+        if constexpr (S == 1)
+            y[i] = Y[i] + a[1][0] * H * k[0][i];
+        else
+            y[i] = Y[i] + H * weighted_sum<S>(k, i);
+    }
+}
+
+using StageArgument = void (*)(const Vec&, double, const Stages&, Vec&);
+constexpr std::array<StageArgument, stages> stage_arguments = [] {
+    return [&]<unsigned... S>(std::integer_sequence<unsigned, S...>) {
+        return std::array<StageArgument, stages>{nullptr, &stage_argument<S + 1>...};
+    }(std::make_integer_sequence<unsigned, stages - 1>{});
+}();
 
 }  // namespace rk8pd
 
@@ -129,9 +153,7 @@ void rk8pd_lanes(const std::array<StepLane*, L>& lane) {
     for (unsigned s = 1; s < stages; ++s) {
         each_lane<L>([&](unsigned l) {
             const StepLane& q = *lane[l];
-            if (!q.ok) return;
-            for (std::size_t i = 0; i < dim; ++i)
-                y[l][i] = s == 1 ? q.Y[i] + a[1][0] * q.H * k[l][0][i] : q.Y[i] + q.H * weighted_sum(a_terms[s], k[l], i);
+            if (q.ok) stage_arguments[s](q.Y, q.H, k[l], y[l]);
         });
         each_lane<L>([&](unsigned l) {
             StepLane& q = *lane[l];
@@ -142,9 +164,9 @@ void rk8pd_lanes(const std::array<StepLane*, L>& lane) {
         StepLane& q = *lane[l];
         if (!q.ok) return;
         for (std::size_t i = 0; i < dim; ++i) {
-            const double sum = weighted_sum(b_terms, k[l], i);
+            const double sum = weighted_sum<solution>(k[l], i);
             q.Y[i] += q.H * sum;
-            q.err[i] = q.H * (weighted_sum(bhat_terms, k[l], i) - sum);
+            q.err[i] = q.H * (weighted_sum<embedded>(k[l], i) - sum);
         }
         q.ok = rhs(q.x + q.H, q.Y.data(), q.G.data(), q.sys) == GSL_SUCCESS;
     });
