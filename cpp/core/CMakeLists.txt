@@ -15,6 +15,7 @@ add_library(microimpact_core
   src/adaptive/phase_integrator.cpp
   src/adaptive/rk8pd_lanes.cpp
   src/adaptive_integrator.cpp
+  src/adaptive_lanes.cpp
   src/parallel.cpp
   src/scatter.cpp
   src/scatter_sampling.cpp

@@ -85,24 +85,24 @@ void check_arguments(double v0, const AdaptiveOptions& options) {
 
 // Loading, in t = x^4 from x = 0, up to the turning point; the first trial step is a tenth of
 // the contact time's x. False if the integration failed (unfinished).
-bool integrate_loading(const Material& mat, double v0, PhaseIntegrator& in, ContactHistory& hist) {
+Task<bool> integrate_loading(const Material& mat, double v0, PhaseIntegrator& in, ContactHistory& hist) {
     const ContactHistory virgin = initial_history(mat);
-    constexpr std::array<Event, 2> loading_events{Event::yield, Event::turning_point};
-    constexpr std::array<Event, 1> yielded_loading_events{Event::turning_point};
+    static constexpr std::array<Event, 2> loading_events{Event::yield, Event::turning_point};
+    static constexpr std::array<Event, 1> yielded_loading_events{Event::turning_point};
     Event fired{};
     const double t_H = hertz_contact_time(mat, reference_speed(mat, v0));
     hist = advance_history(mat, 0.0, virgin);
-    if (!in.enter(Phase::loading, hist, Clock::quartic_time, 0.1 * std::sqrt(std::sqrt(t_H)))) return false;
+    if (!in.enter(Phase::loading, hist, Clock::quartic_time, 0.1 * std::sqrt(std::sqrt(t_H)))) co_return false;
     for (bool yielded = false;;) {
         // An elastic particle has no yield point to watch for.
-        const Result r = in.advance(yielded || mat.elastic ? std::span<const Event>(yielded_loading_events)
-                                                           : std::span<const Event>(loading_events),
-                                    std::nullopt, fired);
+        const Result r = co_await in.advance(yielded || mat.elastic ? std::span<const Event>(yielded_loading_events)
+                                                                    : std::span<const Event>(loading_events),
+                                             std::nullopt, fired);
         // h grows monotonically while loading: the history so far is that of the current h
         // (settled: the unloading phase needs its pull-off).
         hist = settled(mat, advance_history(mat, in.now().Y[ih], virgin));
-        if (r == Result::failed) return false;
-        if (r == Result::event && fired == Event::turning_point) return true;
+        if (r == Result::failed) co_return false;
+        if (r == Result::event && fired == Event::turning_point) co_return true;
         // The yield point: F_rep turns from Hertz to linear (continuous in value and slope
         // only); a fresh start there keeps every step on one side of it.
         if (r == Result::event) yielded = true;
@@ -112,15 +112,15 @@ bool integrate_loading(const Material& mat, double v0, PhaseIntegrator& in, Cont
             const bool ok = leave_quartic
                                 ? in.enter(Phase::loading, hist, Clock::time, in.next_step_in_time())
                                 : in.enter(Phase::loading, hist, in.clock(), in.next_step());
-            if (!ok) return false;
+            if (!ok) co_return false;
         }
     }
 }
 
 // The last part of unloading in x = (h - h_A)^(1/4), down to x = 0 (the tail entry). False,
 // with the integrator back at `saved`, where v came too close to 0 for that clock.
-bool land_on_tail_entry(PhaseIntegrator& in, const ContactHistory& hist) {
-    constexpr std::array<Event, 0> no_events{};
+Task<bool> land_on_tail_entry(PhaseIntegrator& in, const ContactHistory& hist) {
+    static constexpr std::array<Event, 0> no_events{};
     Event fired{};
     const Point saved = in.now();
     const double H_saved = in.next_step();
@@ -129,70 +129,87 @@ bool land_on_tail_entry(PhaseIntegrator& in, const ContactHistory& hist) {
     const double H_x = H_saved * saved.Y[iv] / (4.0 * (x0 * x0 * x0));
     bool landed = in.enter(Phase::unloading, hist, Clock::quartic_gap, std::max(H_x, -x0));
     while (landed && in.now().x != 0.0)
-        landed = in.advance(no_events, 0.0, fired) == Result::stepped && in.now().Y[iv] < 0.0;
+        landed = co_await in.advance(no_events, 0.0, fired) == Result::stepped && in.now().Y[iv] < 0.0;
     if (!landed) in.restore(saved, H_saved);  // go on in t
-    return landed;
+    co_return landed;
 }
 
 // Unloading, in t, the last part in x = (h - h_A)^(1/4) when that is safe: to the tail
 // entry (nothing: go on) or to a stick or a failure (that outcome).
-std::optional<Outcome> integrate_unloading(PhaseIntegrator& in, const ContactHistory& hist) {
-    constexpr std::array<Event, 2> unloading_events{Event::tail_entry, Event::stick};
+Task<std::optional<Outcome>> integrate_unloading(PhaseIntegrator& in, const ContactHistory& hist) {
+    static constexpr std::array<Event, 2> unloading_events{Event::tail_entry, Event::stick};
     Event fired{};
-    if (!in.enter(Phase::unloading, hist, Clock::time, in.next_step_in_time())) return Outcome::unfinished;
+    if (!in.enter(Phase::unloading, hist, Clock::time, in.next_step_in_time())) co_return Outcome::unfinished;
     bool gap_clock = true;
     for (;;) {
         if (gap_clock && in.about_to_enter_tail()) {
-            if (land_on_tail_entry(in, hist)) return std::nullopt;
+            if (co_await land_on_tail_entry(in, hist)) co_return std::nullopt;
             gap_clock = false;
             continue;
         }
-        const Result r = in.advance(unloading_events, std::nullopt, fired);
-        if (r == Result::failed) return Outcome::unfinished;
-        if (r == Result::event && fired == Event::stick) return Outcome::stick;
-        if (r == Result::event) return std::nullopt;
+        const Result r = co_await in.advance(unloading_events, std::nullopt, fired);
+        if (r == Result::failed) co_return Outcome::unfinished;
+        if (r == Result::event && fired == Event::stick) co_return Outcome::stick;
+        if (r == Result::event) co_return std::nullopt;
     }
 }
 
 // The tail, in t; first trial step: a tenth of the time to cross it or to stop in it.
-Outcome integrate_tail(const Material& mat, PhaseIntegrator& in, const ContactHistory& hist) {
-    constexpr std::array<Event, 2> tail_events{Event::free, Event::stick};
+Task<Outcome> integrate_tail(const Material& mat, PhaseIntegrator& in, const ContactHistory& hist) {
+    static constexpr std::array<Event, 2> tail_events{Event::free, Event::stick};
     Event fired{};
-    if (!(mat.s_c > 0.0)) return Outcome::rebound;  // tail_eps = 1: no tail, free at once
+    if (!(mat.s_c > 0.0)) co_return Outcome::rebound;  // tail_eps = 1: no tail, free at once
     const double v = -in.now().Y[iv];
     const double H_tail = 0.1 * std::min(mat.s_c / v, v * mat.m / hist.F_HA);
-    if (!in.enter(Phase::tail, hist, Clock::time, H_tail)) return Outcome::unfinished;
+    if (!in.enter(Phase::tail, hist, Clock::time, H_tail)) co_return Outcome::unfinished;
     for (;;) {
-        const Result r = in.advance(tail_events, std::nullopt, fired);
-        if (r == Result::failed) return Outcome::unfinished;
-        if (r == Result::event) return fired == Event::free ? Outcome::rebound : Outcome::stick;
+        const Result r = co_await in.advance(tail_events, std::nullopt, fired);
+        if (r == Result::failed) co_return Outcome::unfinished;
+        if (r == Result::event) co_return fired == Event::free ? Outcome::rebound : Outcome::stick;
     }
 }
 
 // The phases in order; returns the outcome, leaving the stop in `in` and the history in hist.
-Outcome integrate(const Material& mat, double v0, PhaseIntegrator& in, ContactHistory& hist,
-                  std::optional<double>& contact_time) {
-    if (!integrate_loading(mat, v0, in, hist)) return Outcome::unfinished;
-    if (const std::optional<Outcome> stop = integrate_unloading(in, hist)) return *stop;
+Task<Outcome> integrate(const Material& mat, double v0, PhaseIntegrator& in, ContactHistory& hist,
+                        std::optional<double>& contact_time) {
+    if (!co_await integrate_loading(mat, v0, in, hist)) co_return Outcome::unfinished;
+    if (const std::optional<Outcome> stop = co_await integrate_unloading(in, hist)) co_return *stop;
     contact_time = in.now().Y[it];
-    return integrate_tail(mat, in, hist);
+    co_return co_await integrate_tail(mat, in, hist);
 }
 
-}  // namespace
-
-ImpactReport simulate_impact_adaptive(const Material& mat, double v0, const AdaptiveOptions& options) {
+ImpactReport checked_start(double v0, const AdaptiveOptions& options) {
     check_arguments(v0, options);
     ImpactReport rep;
     rep.v0 = v0;
     rep.dt = 0.0;
-    PhaseIntegrator in(mat, v0, options);
-    rep.outcome = integrate(mat, v0, in, rep.hist, rep.contact_time);
+    return rep;
+}
+
+}  // namespace
+
+namespace adaptive {
+
+ImpactRun::ImpactRun(const Material& mat, double v0, const AdaptiveOptions& options, TrialSlot* slot)
+    : mat(mat), rep(checked_start(v0, options)), in(mat, v0, options, slot),
+      task(integrate(mat, v0, in, rep.hist, rep.contact_time)) {}
+
+ImpactReport ImpactRun::finish() {
+    rep.outcome = task.result();
     rep.steps = in.steps();
     rep.force_evaluations = in.evaluations();
     rep.W_damping = in.now().Y[iw];
     rep.h_stop = in.now().Y[ih];
     finish_report(mat, in.now().Y[iv], rep);
     return rep;
+}
+
+}  // namespace adaptive
+
+ImpactReport simulate_impact_adaptive(const Material& mat, double v0, const AdaptiveOptions& options) {
+    ImpactRun run(mat, v0, options, nullptr);
+    run.task.start();  // alone, no trial step waits: the whole impact
+    return run.finish();
 }
 
 }  // namespace microimpact

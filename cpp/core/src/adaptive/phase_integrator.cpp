@@ -45,9 +45,9 @@ double hermite_root(double g0, double D0, double g1, double D1) {
     return s;
 }
 
-PhaseIntegrator::PhaseIntegrator(const Material& mat, double v0, const AdaptiveOptions& options)
+PhaseIntegrator::PhaseIntegrator(const Material& mat, double v0, const AdaptiveOptions& options, TrialSlot* slot)
     : mat_(mat), sys_{mat, Phase::loading, Clock::quartic_time, initial_history(mat), 0},
-      max_steps_(options.max_steps) {
+      slot_(options.stepper == AdaptiveStepper::rk8pd ? slot : nullptr), max_steps_(options.max_steps) {
     // Scales of t, h, v, W; the tolerances are relative to them (see AdaptiveOptions). Below
     // the adhesion speed the motion is set by adhesion, not by v0 (docs/model.md section 5).
     const double v_ref = reference_speed(mat, v0);
@@ -93,34 +93,35 @@ void PhaseIntegrator::restore(const Point& p, double H) {
 
 // One accepted step, not beyond x_end if given (landing on it exactly), then the
 // earliest of `events` inside it: the current point is then the event.
-PhaseIntegrator::Result PhaseIntegrator::advance(std::span<const Event> events, std::optional<double> x_end, Event& fired) {
-    if (steps_ >= max_steps_) return Result::failed;
+Task<PhaseIntegrator::Result> PhaseIntegrator::advance(std::span<const Event> events, std::optional<double> x_end,
+                                                       Event& fired) {
+    if (steps_ >= max_steps_) co_return Result::failed;
     const Point start = now_;
     double H = 0.0;
-    if (!accepted_step(x_end, H)) return Result::failed;
+    if (!co_await accepted_step(x_end, H)) co_return Result::failed;
     std::optional<Event> first;
     Point first_point{};
     for (const Event e : events) {
         if (!(g(e, start.Y) < 0.0 && g(e, now_.Y) >= 0.0)) continue;
-        const Point p = locate(e, start, now_, H);
+        const Point p = co_await locate(e, start, now_, H);
         if (!first || p.Y[it] < first_point.Y[it]) {
             first = e;
             first_point = p;
         }
     }
-    if (!first) return Result::stepped;
+    if (!first) co_return Result::stepped;
     // An event can fire and unfire inside one step: a slow particle passes the tail's cut-off
     // and turns back before the step ends, so `free` is negative at both ends and only `stick`
     // is seen. Every other event is tested at the first one's point too; one that has fired
     // by then fired earlier (the particle moves one way up to the first event: one crossing).
     for (const Event e : events) {
         if (e == *first || !(g(e, start.Y) < 0.0 && g(e, first_point.Y) >= 0.0)) continue;
-        first_point = locate(e, start, first_point, first_point.x - start.x);
+        first_point = co_await locate(e, start, first_point, first_point.x - start.x);
         first = e;
     }
     now_ = first_point;
     fired = *first;
-    return Result::event;
+    co_return Result::event;
 }
 
 // In the unloading phase: is the particle about to reach h_A fast enough that the last
@@ -166,32 +167,57 @@ double PhaseIntegrator::g_tolerance(Event e, const Vec& Y) const {
     return std::max(rel_tol_ * scale_[i], 8.0 * eps * std::abs(Y[i]));
 }
 
-// One Runge-Kutta step of length H from `from`; false if the force law failed.
-bool PhaseIntegrator::trial(const Point& from, double H, Point& to, Vec& err) {
+namespace {
+
+bool finite(const Vec& Y, const Vec& err) {
+    for (std::size_t i = 0; i < dim; ++i)
+        if (!std::isfinite(Y[i]) || !std::isfinite(err[i])) return false;
+    return true;
+}
+
+}  // namespace
+
+// One GSL Runge-Kutta step of length H from `from`; false if the force law failed.
+bool PhaseIntegrator::gsl_trial(const Point& from, double H, Point& to, Vec& err) {
     to.x = from.x + H;
     to.Y = from.Y;
     const int status = gsl_odeiv2_step_apply(step_.get(), from.x, H, to.Y.data(), err.data(),
                                              from.G.data(), to.G.data(), &gsys_);
-    if (status != GSL_SUCCESS) return false;
-    for (std::size_t i = 0; i < dim; ++i)
-        if (!std::isfinite(to.Y[i]) || !std::isfinite(err[i])) return false;
-    return true;
+    return status == GSL_SUCCESS && finite(to.Y, err);
+}
+
+// Alone: GSL's step now, no wait. In lanes: the step goes to the slot and the coroutine waits.
+bool PhaseIntegrator::Trial::await_ready() {
+    if (!in.slot_) {
+        ok = in.gsl_trial(from, H, to, err);
+        return true;
+    }
+    in.slot_->step = {&in.sys_, from.x, H, from.Y, from.G, {}, false};
+    return false;
+}
+
+bool PhaseIntegrator::Trial::await_resume() {
+    if (!in.slot_) return ok;
+    const StepLane& step = in.slot_->step;
+    to = {from.x + H, step.Y, step.G};
+    err = step.err;
+    return step.ok && finite(to.Y, err);
 }
 
 // Advance now_ by one accepted step, whose length goes to H.
-bool PhaseIntegrator::accepted_step(std::optional<double> x_end, double& H) {
+Task<bool> PhaseIntegrator::accepted_step(std::optional<double> x_end, double& H) {
     for (int rejections = 0; rejections < max_rejections; ++rejections) {
         bool landing = false;
         if (x_end && std::abs(*x_end - now_.x) <= std::abs(H_)) {
             H_ = *x_end - now_.x;
             landing = true;
         }
-        if (!(now_.x + H_ != now_.x)) return false;  // step below the resolution of x
+        if (!(now_.x + H_ != now_.x)) co_return false;  // step below the resolution of x
         Point next;
         Vec err;
-        if (!trial(now_, H_, next, err)) {
+        if (!co_await trial(now_, H_, next, err)) {
             // The gap clock breaks down where v reaches 0: no point in shrinking.
-            if (sys_.clock == Clock::quartic_gap) return false;
+            if (sys_.clock == Clock::quartic_gap) co_return false;
             H_ *= 0.25;
             grow_ = false;
             continue;
@@ -214,16 +240,16 @@ bool PhaseIntegrator::accepted_step(std::optional<double> x_end, double& H) {
         grow_ = true;
         now_ = next;
         ++steps_;
-        return true;
+        co_return true;
     }
-    return false;
+    co_return false;
 }
 
 // The point of event e inside the step of length H from `start` to `end`, which is past the
 // event: Newton on the fraction s of the step, kept inside the bracket [lo, hi] by
 // bisection. Ends at the first iterate with |g| within tolerance, or at the closest one
 // when the step fraction cannot be resolved further.
-Point PhaseIntegrator::locate(Event e, const Point& start, const Point& end, double H) {
+Task<Point> PhaseIntegrator::locate(Event e, const Point& start, const Point& end, double H) {
     double lo = 0.0, hi = 1.0;
     Point closest = end;
     double g_closest = g(e, end.Y);
@@ -231,7 +257,7 @@ Point PhaseIntegrator::locate(Event e, const Point& start, const Point& end, dou
     for (int i = 0; i < max_location_iterations; ++i) {
         Point p;
         Vec err;
-        if (!trial(start, s * H, p, err)) {
+        if (!co_await trial(start, s * H, p, err)) {
             hi = s;  // cannot happen inside an accepted step; shrink and go on
             s = 0.5 * (lo + hi);
             continue;
@@ -248,7 +274,7 @@ Point PhaseIntegrator::locate(Event e, const Point& start, const Point& end, dou
         if (std::abs((next - s) * H) <= 4.0 * eps * std::abs(p.x)) break;
         s = next;
     }
-    return closest;
+    co_return closest;
 }
 
 }  // namespace microimpact::adaptive

@@ -1,10 +1,13 @@
 // The machinery of the adaptive mode (adaptive_integrator.cpp says how it works): the state
 // Y = (t, h, v, W_damping), the phases and clocks, the events, and PhaseIntegrator, which
-// takes accepted GSL Runge-Kutta steps in one phase and locates the events inside them.
+// takes accepted Runge-Kutta steps in one phase and locates the events inside them. Its steps
+// are coroutines (task.hpp) whose trial steps are GSL's, or, for an impact in lanes, wait
+// for the lanes' step (rk8pd_lanes.hpp, the same bits).
 // Internal to the core library.
 #pragma once
 
 #include <array>
+#include <coroutine>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -14,7 +17,10 @@
 
 #include <gsl/gsl_odeiv2.h>
 
+#include "microimpact/core/reference_integrator.hpp"
 #include "phase_rhs.hpp"
+#include "rk8pd_lanes.hpp"
+#include "task.hpp"
 
 namespace microimpact::adaptive {
 
@@ -41,9 +47,17 @@ struct Point {
 // slopes D0, D1 per unit s: the first guess of an event inside a step, no evaluations.
 double hermite_root(double g0, double D0, double g1, double D1);
 
+// Where the trial step of an impact in lanes waits: the step to take (then its result) and
+// the coroutine to go on with once the driver has taken it.
+struct TrialSlot {
+    StepLane step{};
+    std::coroutine_handle<> waiting;
+};
+
 class PhaseIntegrator {
 public:
-    PhaseIntegrator(const Material& mat, double v0, const AdaptiveOptions& options);
+    // With a slot (rk8pd only), the trial steps wait there for the lanes; without, GSL's.
+    PhaseIntegrator(const Material& mat, double v0, const AdaptiveOptions& options, TrialSlot* slot = nullptr);
 
     PhaseIntegrator(const PhaseIntegrator&) = delete;
     PhaseIntegrator& operator=(const PhaseIntegrator&) = delete;
@@ -59,7 +73,7 @@ public:
 
     // One accepted step, not beyond x_end if given (landing on it exactly), then the
     // earliest of `events` inside it: the current point is then the event.
-    Result advance(std::span<const Event> events, std::optional<double> x_end, Event& fired);
+    Task<Result> advance(std::span<const Event> events, std::optional<double> x_end, Event& fired);
 
     // In the unloading phase: is the particle about to reach h_A fast enough that the last
     // part is best integrated in x = (h - h_A)^(1/4)? It must arrive within about two trial
@@ -82,21 +96,35 @@ private:
     // level in the component that g measures, or its rounding level if that is larger.
     double g_tolerance(Event e, const Vec& Y) const;
 
-    // One Runge-Kutta step of length H from `from`; false if the force law failed.
-    bool trial(const Point& from, double H, Point& to, Vec& err);
+    // One Runge-Kutta step of length H from `from` (co_await: false if the force law failed):
+    // GSL's at once, or, in lanes, the lanes' step once the driver has taken it.
+    struct Trial {
+        PhaseIntegrator& in;
+        const Point& from;
+        double H;
+        Point& to;
+        Vec& err;
+        bool ok = false;
+        bool await_ready();
+        void await_suspend(std::coroutine_handle<> h) { in.slot_->waiting = h; }
+        bool await_resume();
+    };
+    Trial trial(const Point& from, double H, Point& to, Vec& err) { return {*this, from, H, to, err}; }
+    bool gsl_trial(const Point& from, double H, Point& to, Vec& err);
 
     // Advance now_ by one accepted step, whose length goes to H.
-    bool accepted_step(std::optional<double> x_end, double& H);
+    Task<bool> accepted_step(std::optional<double> x_end, double& H);
 
     // The point of event e inside the step of length H from `start` to `end`, which is past
     // the event: Newton on the fraction s of the step, kept inside the bracket [lo, hi] by
     // bisection. Ends at the first iterate with |g| within tolerance, or at the closest one
     // when the step fraction cannot be resolved further.
-    Point locate(Event e, const Point& start, const Point& end, double H);
+    Task<Point> locate(Event e, const Point& start, const Point& end, double H);
 
     const Material& mat_;
     PhaseSystem sys_;
     gsl_odeiv2_system gsys_{};
+    TrialSlot* slot_;
     std::unique_ptr<gsl_odeiv2_step, StepDeleter> step_;
     std::unique_ptr<gsl_odeiv2_control, ControlDeleter> control_;
     std::int64_t max_steps_;
@@ -108,4 +136,33 @@ private:
     std::int64_t steps_ = 0;
 };
 
+// One adaptive impact under way (adaptive_integrator.cpp): its integrator, its report so far
+// and the coroutine of its phases, not yet started. It stays in place: the coroutine refers to
+// its members. Throws std::invalid_argument for arguments out of range.
+struct ImpactRun {
+    ImpactRun(const Material& mat, double v0, const AdaptiveOptions& options, TrialSlot* slot);
+    ImpactRun(const ImpactRun&) = delete;
+    ImpactRun& operator=(const ImpactRun&) = delete;
+
+    // The report, once the task is done.
+    ImpactReport finish();
+
+    const Material& mat;
+    ImpactReport rep;
+    PhaseIntegrator in;
+    Task<Outcome> task;
+};
+
 }  // namespace microimpact::adaptive
+
+namespace microimpact {
+
+// The feed's impacts, `lanes` (1 to max_lanes) at a time on this thread, their trial steps
+// side by side (adaptive_lanes.cpp): each report is simulate_impact_adaptive's bit for bit.
+// Only rk8pd has a lane-wise step: with another stepper the impacts run one after another.
+// Throws std::invalid_argument for lanes out of range or arguments simulate_impact_adaptive
+// refuses.
+void simulate_adaptive_in_lanes(const Material& mat, const AdaptiveOptions& options, unsigned lanes,
+                                const ImpactFeed& feed);
+
+}  // namespace microimpact
