@@ -1,12 +1,14 @@
-// Would the adaptive integrator gain from lanes as the reference scheme does
-// (docs/performance.md, "Lanes")? Its steps are GSL's rk8pd (gsl_odeiv2_step_apply, 12 force
-// evaluations and the stage sums), so lanes can only take whole GSL steps in turn. Measured
-// on the loading phase of 4 impacts of cor_pf500_d035 (its right-hand side: dh/dt = v,
-// m dv/dt = -F, dW/dt = F_d v, the force law of contact_law.hpp), with a fixed step of
-// t_H/500, each impact restarted every 20 steps so that it stays in contact:
-//   adaptive_steps/L: whole GSL steps of L impacts in turn (L = 1: one after another);
+// The adaptive integrator's steps in lanes (docs/performance.md, "The adaptive integrator in
+// lanes"). Measured on the loading phase of 4 impacts of cor_pf500_d035 (the adaptive mode's
+// right-hand side, adaptive/phase_rhs.hpp: dh/dt = v, m dv/dt = -F, dW/dt = F_d v, the force law
+// of contact_law.hpp, in x = t), with a fixed step of t_H/500, each impact restarted every 20
+// steps so that it stays in contact:
+//   adaptive_steps/L: whole GSL rk8pd steps (gsl_odeiv2_step_apply) of L impacts in turn
+//                     (L = 1: one after another), the one-impact path's step;
+//   adaptive_lanes/L: the lane-wise rk8pd step (adaptive/rk8pd_lanes.hpp, the same bits) of L
+//                     impacts at once, the batched path's step;
 //   adaptive_rhs/L:   the force evaluations alone, each on the one before, L side by side:
-//                     the most a lane-wise Runge-Kutta step could gain from the force law.
+//                     the most a lane-wise step could gain from the force law.
 // Registered by bench_impact.cpp.
 #include <benchmark/benchmark.h>
 
@@ -17,23 +19,18 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 
+#include "../cpp/core/src/adaptive/rk8pd_lanes.hpp"  // internal to the core library
 #include "microimpact/core/reference_integrator.hpp"
 #include "microimpact/io/case_file.hpp"
-#include "microimpact/kernels/contact_law.hpp"
 
 namespace {
 
 using namespace microimpact;
 using State = std::array<double, 4>;  // t, h, v, W_damping
 
-int loading_rhs(double, const double Y[], double dY[], void* params) {
-    const Material& mat = *static_cast<const Material*>(params);
-    const ContactForce f = contact_force(mat, Y[1], Y[2], advance_history(mat, Y[1], initial_history(mat)));
-    dY[0] = 1.0;
-    dY[1] = Y[2];
-    dY[2] = -f.F / mat.m;
-    dY[3] = f.F_d * Y[2];
-    return GSL_SUCCESS;
+// The loading phase in x = t, as the adaptive mode integrates it past its start.
+adaptive::PhaseSystem loading(const Material& mat) {
+    return {mat, adaptive::Phase::loading, adaptive::Clock::time, initial_history(mat), 0};
 }
 
 struct Impact {
@@ -53,14 +50,15 @@ std::vector<Impact> impacts(const Material& mat, unsigned n) {
 
 void adaptive_steps(benchmark::State& state, const Material& mat, unsigned lanes) {
     std::vector<Impact> lane = impacts(mat, lanes);
-    gsl_odeiv2_system sys{&loading_rhs, nullptr, 4, const_cast<Material*>(&mat)};
+    adaptive::PhaseSystem phase = loading(mat);
+    gsl_odeiv2_system sys{&adaptive::rhs, nullptr, 4, &phase};
     std::vector<gsl_odeiv2_step*> step;
     for (unsigned k = 0; k < lanes; ++k) step.push_back(gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 4));
     std::int64_t steps = 0;
     for (auto _ : state) {
         for (Impact& l : lane) {
             l.Y = l.start;
-            loading_rhs(0.0, l.Y.data(), l.G.data(), const_cast<Material*>(&mat));
+            adaptive::rhs(l.Y[0], l.Y.data(), l.G.data(), &phase);
         }
         for (int n = 0; n < 20; ++n)
             for (unsigned k = 0; k < lanes; ++k) {
@@ -76,14 +74,38 @@ void adaptive_steps(benchmark::State& state, const Material& mat, unsigned lanes
     state.counters["steps/s"] = benchmark::Counter(static_cast<double>(steps), benchmark::Counter::kIsRate);
 }
 
+template <unsigned L>
+void adaptive_lanes(benchmark::State& state, const Material& mat) {
+    std::vector<Impact> lane = impacts(mat, L);
+    std::vector<adaptive::PhaseSystem> phase(L, loading(mat));
+    std::array<adaptive::StepLane, L> step;
+    std::array<adaptive::StepLane*, L> steps;
+    for (unsigned k = 0; k < L; ++k) steps[k] = &step[k];
+    std::int64_t n_steps = 0;
+    for (auto _ : state) {
+        for (unsigned k = 0; k < L; ++k) {
+            step[k] = {&phase[k], lane[k].start[0], lane[k].H, lane[k].start, {}, {}, false};
+            adaptive::rhs(step[k].x, step[k].Y.data(), step[k].G.data(), &phase[k]);
+        }
+        for (int n = 0; n < 20; ++n) {
+            adaptive::rk8pd_lanes<L>(steps);
+            for (adaptive::StepLane& q : step) q.x += q.H;
+        }
+        benchmark::DoNotOptimize(step.data());
+        n_steps += 20 * L;
+    }
+    state.counters["steps/s"] = benchmark::Counter(static_cast<double>(n_steps), benchmark::Counter::kIsRate);
+}
+
 void adaptive_rhs(benchmark::State& state, const Material& mat, unsigned lanes) {
     std::vector<Impact> lane = impacts(mat, lanes);
+    adaptive::PhaseSystem phase = loading(mat);
     std::int64_t evaluations = 0;
     for (auto _ : state) {
         for (Impact& l : lane) l.Y = l.start;
         for (int n = 0; n < 240; ++n)
             for (Impact& l : lane) {
-                loading_rhs(0.0, l.Y.data(), l.G.data(), const_cast<Material*>(&mat));
+                adaptive::rhs(l.Y[0], l.Y.data(), l.G.data(), &phase);
                 for (std::size_t i = 0; i < 4; ++i) l.Y[i] = l.start[i] + l.H * (1e-3 * l.G[i]);
             }
         benchmark::DoNotOptimize(lane.data());
@@ -103,4 +125,7 @@ void register_adaptive_step_benchmarks() {
         benchmark::RegisterBenchmark(("adaptive_rhs/" + std::to_string(lanes)).c_str(),
                                      [=](benchmark::State& s) { adaptive_rhs(s, mat, lanes); });
     }
+    benchmark::RegisterBenchmark("adaptive_lanes/1", [](benchmark::State& s) { adaptive_lanes<1>(s, mat); });
+    benchmark::RegisterBenchmark("adaptive_lanes/2", [](benchmark::State& s) { adaptive_lanes<2>(s, mat); });
+    benchmark::RegisterBenchmark("adaptive_lanes/4", [](benchmark::State& s) { adaptive_lanes<4>(s, mat); });
 }
