@@ -1,6 +1,7 @@
 // Impacts per second per core with each integrator on the paper's COR curves: one whole
-// sweep of every cases/cor_*.toml over its grid on one thread (`curve/<integrator>/<case>`),
-// and one sample of a scatter (the curve and its threshold search, `scatter_sample/...`),
+// sweep of every cases/cor_*.toml over its grid on one thread (`curve/<integrator>/<case>`,
+// one impact after another; `batch/<integrator>/cor_pf500_d035`, the same impacts through
+// simulate_all, the scatter's and fit's path: in lanes), and one sample of a scatter (the curve and its threshold search, `scatter_sample/...`),
 // the unit of work of `microimpact scatter`. Registered by bench_impact.cpp's main.
 #include <benchmark/benchmark.h>
 
@@ -42,6 +43,14 @@ void curve(benchmark::State& state, const Case& c, Integrator integrator) {
     state.counters["evals/impact"] = static_cast<double>(evaluations) / static_cast<double>(impacts);
 }
 
+void batch(benchmark::State& state, const Case& c, Integrator integrator) {
+    const Material mat = derive_material(c.material);
+    const std::vector<double> v0s = velocity_grid(c.grid);
+    for (auto _ : state) benchmark::DoNotOptimize(simulate_all(integrator, mat, v0s, c.reference, 1).data());
+    state.counters["impacts/s"] = benchmark::Counter(static_cast<double>(state.iterations() * v0s.size()),
+                                                     benchmark::Counter::kIsRate);
+}
+
 // The nominal case of the scatter of docs/scatter.md: 60 velocities, its curve and thresholds.
 void scatter_sample(benchmark::State& state, const Case& c, Integrator integrator) {
     const std::vector<double> v0s = velocity_grid(c.grid);
@@ -65,6 +74,9 @@ void register_curve_benchmarks() {
                 ->Unit(benchmark::kMillisecond);
         }
         Case c = read_case_file(std::string(MICROIMPACT_CASES_DIR) + "/cor_pf500_d035.toml");
+        benchmark::RegisterBenchmark(("batch/" + name + "/cor_pf500_d035").c_str(),
+                                     [=](benchmark::State& s) { batch(s, c, integrator); })
+            ->Unit(benchmark::kMillisecond);
         c.grid.n_points = 60;
         benchmark::RegisterBenchmark(("scatter_sample/" + name + "/cor_pf500_d035/60").c_str(),
                                      [=](benchmark::State& s) { scatter_sample(s, c, integrator); })

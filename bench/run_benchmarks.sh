@@ -12,6 +12,7 @@
 #  7. with --baseline REV: the same build of the commit REV (its sources from `git archive`, in
 #     BUILD_DIR/baseline), and sections 1 (the reference scheme), 2 and 3 before and after, as
 #     ratios, on the same machine in the same run; the two builds' sweeps compared bit for bit;
+#     the adaptive mode's impacts one at a time and in lanes (simulate_all) before and after;
 #     then a scatter and the fit of section 6 with each integrator, CPU time before and after,
 #     the scatter's samples compared byte for byte, the fitted keys line by line.
 #  (1. includes whole paper curves per integrator and scatter samples, bench_curves.cpp, and
@@ -136,6 +137,12 @@ b=$(rate "$old/microimpact-bench" curve/reference/cor_pf500_d035)
 s1=$(rate "$bin/microimpact-bench" curve/reference/cor_pf500_d035)
 l4=$(rate "$bin/microimpact-bench" lanes/4/cor_pf500_d035)
 echo "cor_pf500_d035 (120 impacts), one thread, impacts/s CPU: before $b; after: one at a time $s1 ($(ratio "$s1" "$b")x), 4 lanes $l4 ($(ratio "$l4" "$b")x)"
+# The adaptive mode: the baseline's one impact at a time (simulate_all before the lanes did
+# that too) against this build's one at a time and simulate_all (4 lanes).
+ab=$(rate "$old/microimpact-bench" curve/adaptive/cor_pf500_d035)
+a1=$(rate "$bin/microimpact-bench" curve/adaptive/cor_pf500_d035)
+a4=$(rate "$bin/microimpact-bench" batch/adaptive/cor_pf500_d035)
+echo "cor_pf500_d035 adaptive, one thread, impacts/s CPU: before $ab; after: one at a time $a1 ($(ratio "$a1" "$ab")x), simulate_all in 4 lanes $a4 ($(ratio "$a4" "$ab")x)"
 tb=$(best_of 5 "$old/microimpact" sweep "$work/long.toml" --jobs 1 --out "$work/long_old.csv")
 ta=$(best_of 5 "$bin/microimpact" sweep "$work/long.toml" --jobs 1 --out "$work/long.csv")
 echo "sweep of 1200 points, --jobs 1: before $tb s, after $ta s, speed-up $(ratio "$tb" "$ta")"
