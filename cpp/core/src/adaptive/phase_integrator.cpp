@@ -169,7 +169,8 @@ double PhaseIntegrator::g_tolerance(Event e, const Vec& Y) const {
 
 namespace {
 
-bool finite(const Vec& Y, const Vec& err) {
+// A trial step that ends with numbers only (the solution and its error estimate).
+bool finite_step(const Vec& Y, const Vec& err) {
     for (std::size_t i = 0; i < dim; ++i)
         if (!std::isfinite(Y[i]) || !std::isfinite(err[i])) return false;
     return true;
@@ -183,7 +184,7 @@ bool PhaseIntegrator::gsl_trial(const Point& from, double H, Point& to, Vec& err
     to.Y = from.Y;
     const int status = gsl_odeiv2_step_apply(step_.get(), from.x, H, to.Y.data(), err.data(),
                                              from.G.data(), to.G.data(), &gsys_);
-    return status == GSL_SUCCESS && finite(to.Y, err);
+    return status == GSL_SUCCESS && finite_step(to.Y, err);
 }
 
 // Alone: GSL's step now, no wait. In lanes: the step goes to the slot and the coroutine waits.
@@ -201,7 +202,7 @@ bool PhaseIntegrator::Trial::await_resume() {
     const StepLane& step = in.slot_->step;
     to = {from.x + H, step.Y, step.G};
     err = step.err;
-    return step.ok && finite(to.Y, err);
+    return step.ok && finite_step(to.Y, err);
 }
 
 // Advance now_ by one accepted step, whose length goes to H.
