@@ -45,6 +45,11 @@
 // less accurate than the accepted step), and dg/dx is known from the state. The earliest
 // event of the step wins; the state there starts the next phase, or ends the impact.
 //
+// Lanes: every function that takes trial steps is a coroutine (adaptive/task.hpp). Alone
+// (simulate_impact_adaptive) each trial step is GSL's at once; in lanes (adaptive_lanes.cpp,
+// the scatter's and fit's impacts) it waits until the driver has taken the lanes' trial steps
+// together in the lane-wise rk8pd step (adaptive/rk8pd_lanes.hpp), which gives GSL's bits.
+//
 // Counting: report.steps are the accepted steps (the step that holds an event counts once),
 // bounded by options.max_steps; report.force_evaluations are all evaluations of the force law
 // (contact_force, or the continued tail formula), including those of rejected steps, of
