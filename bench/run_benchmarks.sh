@@ -16,7 +16,7 @@
 #     then a scatter and the fit of section 6 with each integrator, CPU time before and after,
 #     the scatter's samples compared byte for byte, the fitted keys line by line.
 #  (1. includes whole paper curves per integrator and scatter samples, bench_curves.cpp, and
-#   the step's latency against 1 to 4 impacts at once, bench_lanes.cpp, and whether the
+#   the step's latency against 1 to 4 impacts at once, bench_lanes.cpp, and the
 #   adaptive integrator's GSL steps against its lane-wise step, bench_adaptive_steps.cpp.)
 #   bench/run_benchmarks.sh [--baseline REV] [BUILD_DIR]     (default: build/)
 set -euo pipefail
