@@ -8,7 +8,7 @@
 
 #include "fit_output.hpp"
 #include "gnuplot_text.hpp"
-#include "microimpact/io/number_text.hpp"
+#include "microimpact/io/fit_tables.hpp"
 
 namespace microimpact {
 namespace {
@@ -37,11 +37,7 @@ std::string points_table(const FitResult& fit) {
          : fit.sigma_given                       ? "# error: the sigma of the point as given.\n"
                          : "# error: no sigma given; the scatter estimated from the residuals, sqrt(chi2_reduced)\n"
                            "# (0: no degree of freedom, no estimate).\n";
-    s += "v0[m/s],cor[-],error[-],model[-]\n";
-    for (const PointFit& p : fit.points)
-        s += fmt::format("{},{},{},{}\n", format_real(p.v0), format_real(p.cor), format_real(study::drawn_error(fit, p).value_or(0.0)),
-                         format_real(p.model));
-    return s;
+    return s + fit_points_csv(fit);
 }
 
 std::string curve_table(const FitBand& band) {
@@ -50,11 +46,7 @@ std::string curve_table(const FitBand& band) {
                      "# multivariate normal of the covariance ({} drawn outside the bounds or invalid, dropped);\n"
                      "# without a covariance band_lo = band_hi = cor.\n",
                      band.samples, band.dropped);
-    s += "v0[m/s],cor[-],band_lo[-],band_hi[-]\n";
-    for (std::size_t i = 0; i < band.v0.size(); ++i)
-        s += fmt::format("{},{},{},{}\n", format_real(band.v0[i]), format_real(band.cor[i]), format_real(band.lo[i]),
-                         format_real(band.hi[i]));
-    return s;
+    return s + fit_curve_csv(band);
 }
 
 // The velocities on the axis: the curve's, widened to every v_c the legend marks (a v_c

@@ -2,7 +2,6 @@
 // fitted_thresholds (core fit.hpp): the arguments checked in the command line's order with its
 // words (the argument's name where the command line names its flag), the JSON of `fit --json`;
 // without the GIL, and stoppable by Ctrl-C after a solver iteration.
-#include <algorithm>
 #include <map>
 #include <optional>
 #include <string>
@@ -17,6 +16,7 @@
 #include "interruptible.hpp"
 #include "py_bindings.hpp"
 #include "py_checks.hpp"
+#include "py_tables.hpp"
 #include "microimpact/fit/fit.hpp"
 #include "microimpact/core/impact_checks.hpp"
 #include "microimpact/io/cor_data.hpp"
@@ -46,76 +46,55 @@ CorDataFile fit_data(const std::string& path, const std::optional<std::vector<st
     return file;
 }
 
-// The free keys with their bounds (the given ones, else the defaults), as cmd_fit.cpp's
-// free_keys does.
-std::vector<FreeKey> free_keys(const PyCase& pc, const std::vector<std::string>& free,
-                               const std::map<std::string, std::pair<double, double>>& bounds) {
-    for (const auto& [key, b] : bounds)
-        if (std::find(free.begin(), free.end(), key) == free.end())
-            throw FitInputError(FitInputError::Input::bounds, key, "not a free key (name it in free)");
-    std::vector<FreeKey> keys;
-    for (const std::string& name : free) {
-        if (name.empty()) value_error("free: an empty key name");
-        const auto b = bounds.find(name);
-        if (b == bounds.end()) keys.push_back(default_free_key(pc.c, name));
-        else keys.push_back({name, b->second.first, b->second.second, fit_scale(name).value_or(KeyScale::linear)});
-    }
-    validate_free_keys(pc.c, keys);
-    return keys;
-}
-
-FitOptions fit_options(const std::string& integrator, long long starts, long long seed, long long jobs,
-                       long long max_iterations,
-                       const std::string& sigma) {
+FitOptions fit_options(const std::string& integrator, const py::int_& starts, const py::int_& seed,
+                       const py::int_& jobs, const py::int_& max_iterations, const std::string& sigma) {
     FitOptions f;
     f.binned_sigma = study::binned_sigma_argument(sigma, argument_names);
-    f.max_iterations = study::max_iterations_argument(max_iterations, argument_names);
+    f.max_iterations = study::max_iterations_argument(given_integer(max_iterations), argument_names);
     f.integrator = integrator_argument(integrator);
-    f.starts = study::starts_argument(starts, argument_names);
-    if (seed < 0) value_error(fmt::format("seed: must be an integer from 0 to {} (got {})", max_fit_seed, seed));
-    f.seed = static_cast<std::uint64_t>(seed);
+    f.starts = study::starts_argument(given_integer(starts), argument_names);
+    f.seed = study::fit_seed_argument(given_integer(seed), argument_names);
     f.jobs = parse_jobs(jobs);
     return f;
 }
 
-// The checks before the search, in the command line's order, with its words.
+// The checks before the search, in the command line's order, with its words (study's).
 std::vector<FreeKey> checked_keys(const PyCase& pc, const CorData& data, const std::string& data_name,
                                   const std::vector<std::string>& free,
                                   const std::map<std::string, std::pair<double, double>>& bounds) {
-    try {
-        std::vector<FreeKey> keys = free_keys(pc, free, bounds);
-        study::check_fit_data(pc.mat, data, keys.size(), data_name);
-        return keys;
-    } catch (const FitInputError& e) {
-        const std::string key = e.key.empty() ? "" : e.key + ": ";
-        const char* name = e.input == FitInputError::Input::bounds ? "bounds" : "free";
-        value_error(fmt::format("{}: {}{}", e.input == FitInputError::Input::data ? data_name : name, key, e.what()));
-    }
+    std::vector<study::KeyBounds> given;
+    for (const auto& [key, b] : bounds) given.push_back({key, b.first, b.second});
+    std::vector<FreeKey> keys = study::free_keys_argument(pc.c, free, given, argument_names);
+    study::check_fit_data(pc.mat, data, keys.size(), data_name);
+    return keys;
 }
 
-py::array_t<double> array(const std::vector<double>& x) {
-    return py::array_t<double>(static_cast<py::ssize_t>(x.size()), x.data());
-}
+// What FitResult.curve needs, kept by the result until the curve is first asked for: the band
+// costs 200 draws x 121 velocities of impacts, which `microimpact fit` pays only with --out.
+struct FitCurveSource {
+    FitResult fit;
+    CorData data;
+    FitOptions options;  // without progress
+};
 
-// The fitted curve and its band as fit_curve.csv's columns, numpy arrays.
-py::dict curve_columns(const FitBand& band) {
-    py::dict d;
-    d["v0"] = array(band.v0);
-    d["cor"] = array(band.cor);
-    d["band_lo"] = array(band.lo);
-    d["band_hi"] = array(band.hi);
-    return d;
+// The fitted curve and its band of `fit --out`'s fit_curve.csv (study::fit_curve) as numpy
+// arrays, computed without the GIL.
+py::dict fit_curve(const FitCurveSource& s) {
+    FitBand band;
+    run_interruptible([&](WorkState&) { band = study::fit_curve(s.fit, s.data, s.options); }, 0, py::none());
+    return numpy_table(fit_curve_columns(), curve_points(band));
 }
 
 // The JSON of `microimpact fit --json`, its report (the case named by its file, else
-// "Case(...)"; the data by theirs, else "data"), the curve and band of `fit --out`'s
-// fit_curve.csv, and the command line's warnings. data_path: the file, or empty with
-// `columns`. progress: None or a callable (solver iterations done, 0: no total).
-std::tuple<std::string, std::string, py::dict, std::vector<std::string>> fit(
+// "Case(...)"; the data by theirs, else "data"), fit.csv's points as numpy arrays (the
+// outcome a code into OUTCOMES), what fit_curve needs, and the command line's warnings. data_path: the file, or empty with `columns`. progress: None or a callable
+// (solver iterations done, 0: no total).
+using FitReturn = std::tuple<std::string, std::string, py::dict, FitCurveSource, std::vector<std::string>>;
+FitReturn fit(
     const PyCase& pc, const std::string& data_path, const std::optional<std::vector<std::vector<double>>>& columns,
     const std::vector<std::string>& free, const std::map<std::string, std::pair<double, double>>& bounds,
-    const std::string& integrator, long long starts, long long seed, long long jobs, long long max_iterations,
-    const std::string& sigma, const py::object& progress) {
+    const std::string& integrator, const py::int_& starts, const py::int_& seed, const py::int_& jobs,
+    const py::int_& max_iterations, const std::string& sigma, const py::object& progress) {
     const CorDataFile file = fit_data(data_path, columns);
     const CorData& data = file.data;
     FitOptions f = fit_options(integrator, starts, seed, jobs, max_iterations, sigma);
@@ -123,7 +102,6 @@ std::tuple<std::string, std::string, py::dict, std::vector<std::string>> fit(
     const std::vector<FreeKey> keys = checked_keys(pc, data, data_name, free, bounds);
     FitResult r;
     std::optional<FittedThresholds> th;
-    FitBand band;
     run_interruptible(
         [&](WorkState& state) {
             f.progress = [&state](const FitProgress&) {
@@ -132,7 +110,6 @@ std::tuple<std::string, std::string, py::dict, std::vector<std::string>> fit(
             };
             r = study::fit_search(pc.c, data, keys, f, data_name);
             th = fitted_thresholds(r, f.integrator, f.jobs);
-            band = study::fit_curve(r, data, f);
         },
         0, progress);
     f.progress = nullptr;
@@ -141,7 +118,9 @@ std::tuple<std::string, std::string, py::dict, std::vector<std::string>> fit(
     for (std::string& w : fit_warnings(r)) warnings.push_back(std::move(w));
     const std::string report =
         study::fit_text_report(r, *th, pc.source.empty() ? "Case(...)" : pc.source, data_name, f.integrator);
-    return {fit_json(r, *th, {data_path, f}, provenance), report, curve_columns(band), warnings};
+    std::string json = fit_json(r, *th, {data_path, f}, provenance);
+    py::dict points = numpy_table(fit_point_columns(), r.points);
+    return {std::move(json), report, std::move(points), FitCurveSource{std::move(r), data, f}, warnings};
 }
 
 }  // namespace
@@ -150,6 +129,8 @@ void bind_fit(py::module_& m) {
     m.def("fit", &fit, py::arg("case"), py::arg("data_path"), py::arg("columns"), py::arg("free"), py::arg("bounds"),
           py::arg("integrator"), py::arg("starts"), py::arg("seed"), py::arg("jobs"), py::arg("max_iterations"),
           py::arg("sigma"), py::arg("progress"));
+    py::class_<FitCurveSource>(m, "FitCurveSource", "what FitResult.curve is computed from (not made in Python)");
+    m.def("fit_curve", &fit_curve, py::arg("source"));
 }
 
 }  // namespace microimpact::python

@@ -1,5 +1,5 @@
-// Case.run and Case.check: one impact as `microimpact run --json` makes it (cpp/app/cmd_run.cpp),
-// the pre-run checks of `microimpact check` (cmd_check.cpp).
+// Case.run and Case.check: one impact as `microimpact run --json` makes it (study run, as
+// cpp/app/cmd_run.cpp), the pre-run checks of `microimpact check` (cmd_check.cpp).
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -9,20 +9,15 @@
 
 #include "py_bindings.hpp"
 #include "py_checks.hpp"
+#include "py_tables.hpp"
 #include "microimpact/core/integrator.hpp"
+#include "microimpact/core/sweep.hpp"
 #include "microimpact/io/messages.hpp"
 #include "microimpact/io/tables.hpp"
 #include "microimpact/study/run.hpp"
 
 namespace microimpact::python {
 namespace {
-
-// Every step of a reference impact, kept for numpy (56 bytes a step).
-class TraceRows : public TraceSink {
-public:
-    void record(const TraceRow& row) override { rows.push_back(row); }
-    std::vector<TraceRow> rows;
-};
 
 template <typename T, typename Get>
 py::array_t<T> column_of(const std::vector<TraceRow>& rows, Get get) {
@@ -32,7 +27,42 @@ py::array_t<T> column_of(const std::vector<TraceRow>& rows, Get get) {
     return a;
 }
 
-// The trace table of docs/formats.md as arrays; branch as codes into BRANCHES.
+double impact_velocity(const PyCase& pc, const py::object& v0) {
+    const std::optional<double> given = v0.is_none() ? std::nullopt : std::optional(real_argument("v0", v0));
+    return study::impact_velocity(pc.c, given, pc.source, argument_names);
+}
+
+// (report JSON, trace arrays or None, notices): the arguments are checked first, as the
+// command line checks its flags before the case.
+py::tuple run(const PyCase& pc, const py::object& v0_argument, const std::string& integrator_name, bool trace) {
+    const Integrator integrator = integrator_argument(integrator_name);
+    study::trace_argument(trace, integrator, argument_names);
+    const double v0 = impact_velocity(pc, v0_argument);
+    try {
+        refuse_oblique(pc.c.oblique);  // the module simulates head-on impacts only (docs/python.md)
+    } catch (const ParameterError& e) {
+        pc.refuse(e);
+    }
+    study::TraceRows rows;  // every step, kept for numpy (56 bytes a step)
+    study::RunResult result;
+    try {
+        const py::gil_scoped_release nogil;
+        result = study::run(pc.c, pc.mat, {v0, "v0", integrator, trace ? &rows : nullptr, argument_names});
+    } catch (const ParameterError& e) {
+        pc.refuse(e);
+    }
+    Notices notices;
+    add_notices(pc, result.diagnostics, notices);
+    const Provenance provenance{"run", pc.source, pc.c, to_string(integrator)};
+    return py::make_tuple(report_json(result.report, &provenance),
+                          trace ? py::object(trace_arrays(rows.rows)) : py::object(py::none()), notice_list(notices));
+}
+
+// What `microimpact check` checks: a sweep over the grid and, with a v0 key, an impact at it.
+py::list check(const PyCase& pc) { return notice_list(check_case(pc)); }
+
+}  // namespace
+
 py::dict trace_arrays(const std::vector<TraceRow>& rows) {
     py::dict d;
     d["step"] = column_of<std::int64_t>(rows, [](const TraceRow& r) { return r.step; });
@@ -44,45 +74,6 @@ py::dict trace_arrays(const std::vector<TraceRow>& rows) {
     d["branch"] = column_of<std::int8_t>(rows, [](const TraceRow& r) { return static_cast<std::int8_t>(r.branch); });
     return d;
 }
-
-double impact_velocity(const PyCase& pc, const py::object& v0) {
-    if (!v0.is_none()) return real_argument("v0", v0);
-    if (!pc.c.v0) value_error("v0: not given, and " + (pc.source.empty() ? std::string("the case") : pc.source) +
-                              " has no v0 key");
-    return *pc.c.v0;
-}
-
-// (report JSON, trace arrays or None, notices): the arguments are checked first, as the
-// command line checks its flags before the case.
-py::tuple run(const PyCase& pc, const py::object& v0_argument, const std::string& integrator_name, bool trace) {
-    const Integrator integrator = integrator_argument(integrator_name);
-    if (trace && integrator != Integrator::reference)
-        value_error("trace: only available with integrator=\"reference\" (the trace is of the fixed-step scheme)");
-    const double v0 = impact_velocity(pc, v0_argument);
-    try {
-        refuse_oblique(pc.c.oblique);  // the module simulates head-on impacts only (docs/python.md)
-    } catch (const ParameterError& e) {
-        pc.refuse(e);
-    }
-    Notices notices;
-    prepare_impact(pc, v0, notices);
-    ImpactReport rep;
-    TraceRows rows;
-    {
-        const py::gil_scoped_release nogil;
-        rep = trace ? simulate_impact(pc.mat, v0, pc.c.reference, &rows)
-                    : simulate_with(integrator, pc.mat, v0, pc.c.reference);
-    }
-    add_notices(pc, study::impact_diagnostics(rep, pc.c), notices);
-    const Provenance provenance{"run", pc.source, pc.c, to_string(integrator)};
-    return py::make_tuple(report_json(rep, &provenance), trace ? py::object(trace_arrays(rows.rows)) : py::object(py::none()),
-                          notice_list(notices));
-}
-
-// What `microimpact check` checks: a sweep over the grid and, with a v0 key, an impact at it.
-py::list check(const PyCase& pc) { return notice_list(check_case(pc)); }
-
-}  // namespace
 
 void bind_run(py::module_& m) {
     m.def("run", &run, py::arg("case"), py::arg("v0"), py::arg("integrator"), py::arg("trace"));

@@ -46,12 +46,21 @@ headon(agree.silica_pair_d035_predictor agree ${HERE}/cases/pair_pf500_d035.toml
        --bound 1e-9 --pstyle "damping_velocity predictor")
 headon(agree.silica_pair_elastic_d015_predictor agree ${HERE}/cases/pair_elastic_d015.toml --v0 ${VELOCITIES}
        --bound 1e-9 --pstyle "damping_velocity predictor")
+# compute pair microimpact's plastic and adhesive work (c_ID[10], c_ID[11]) against microimpact
+# run's W_plastic, W_adhesion (rebounds with yield, detached flattened at 20 m/s), with the
+# predictor: the same history to rounding, 1e-9 E_in; the budget closes within 2e-5 E_in
+# (run's closed form 1e-5 E_in and the damping quadrature 1e-5 E_in, docs/lammps.md).
+headon(budget.silica_pair_d035 budget ${HERE}/cases/pair_pf500_d035.toml --v0 0.3,1,5,20 --bound 1e-9
+       --closure 2e-5 --pstyle "damping_velocity predictor")
 headon(damping_velocity_dt dtconv ${HERE}/cases/pair_pf500_d035.toml --v0 5 --ratio 1.7)
 
 if(MICROIMPACT_MPIRUN)
   # The same COR, to the bit, on 1, 2 and 4 ranks (the atoms on different ranks), newton on/off.
   headon(ranks.silica_pair_d035 ranks ${HERE}/cases/pair_pf500_d035.toml --v0 1 --bound 1e-4)
   headon(ranks.small_on_frozen_large ranks ${HERE}/cases/small_on_fixed_large.toml --v0 1 --bound 1e-9)
+  # The plastic and adhesive works with the atoms on 2 ranks, newton on and off: those of 1 rank.
+  headon(ranks.budget_silica_pair_d035 budget ${HERE}/cases/pair_pf500_d035.toml --v0 1,20 --bound 1e-9
+         --closure 2e-5 --pstyle "damping_velocity predictor" --ranks)
   # Restart files written in mid-contact (loading, unloading, tail), read on 1 or 2 ranks.
   headon(restart.silica_pair_d035 restart ${HERE}/cases/pair_pf500_d035.toml --v0 1 --at 0.1,0.25,0.6)
   headon(restart.silica_pair_d035_predictor restart ${HERE}/cases/pair_pf500_d035.toml --v0 1 --at 0.25
@@ -85,6 +94,25 @@ if(MICROIMPACT_MPIRUN)
   # Four atoms at once, sorted every step, passing each other and the ranks' boundary in contact.
   wall(wall.row row --v0 0.3,1,3,1)
   wall(wall.restart_predictor restart --v0 1 --at 0.25 --fstyle "damping_velocity predictor")
+endif()
+# Friction at the wall (docs/lammps.md "Friction at the wall"): oblique impacts of the spinning
+# sphere with every friction term against microimpact run (its normal is fixed, as the wall's),
+# against fix wall/gran granular in the non-adhesive, non-yielding limit, the energy budget per
+# mechanism, restart files and rank changes in mid-contact.
+function(wall_friction name check)
+  add_test(NAME lammps.${name}
+           COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/wall_friction.py ${check}
+                   ${PROJECT_SOURCE_DIR}/cases/cor_pf500_d035.toml ${ARGN} --microimpact $<TARGET_FILE:microimpact>
+                   --lmp $<TARGET_FILE:lmp_microimpact> --work ${WORK}/${name})
+  set_tests_properties(lammps.${name} PROPERTIES LABELS "lammps" TIMEOUT 300)
+endfunction()
+set(WALL_ANGLES 10,20,30,45,60,70,80)
+wall_friction(wall.friction_run run --angles ${WALL_ANGLES} --bound 1e-9 --fstyle "damping_velocity predictor")
+wall_friction(wall.friction_run_half_step run --angles ${WALL_ANGLES} --bound 1e-3)
+wall_friction(wall.friction_granular granular --angles ${WALL_ANGLES} --bound 1e-12)
+wall_friction(wall.friction_budget budget --angles 45)
+if(MICROIMPACT_MPIRUN)
+  wall_friction(wall.friction_restart restart --angles 45 --at 0.1,0.25)
 endif()
 add_test(NAME lammps.wall.errors
          COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/wall_errors.py $<TARGET_FILE:lmp_microimpact> ${HERE}/in.wall_errors
@@ -160,7 +188,29 @@ add_test(NAME lammps.errors
 # load by LAMMPS's PLUGIN package is lammps.plugin_load above, docs/lammps.md "Validation").
 add_test(NAME lammps.plugin_entry_point
          COMMAND ${CMAKE_COMMAND} -DPLUGIN=$<TARGET_FILE:microimpactplugin> -P ${HERE}/entry_point.cmake)
-set_tests_properties(lammps.errors lammps.plugin_entry_point lammps.pour_cutoff lammps.pull_off_radius PROPERTIES LABELS "lammps" TIMEOUT 300)
+# A restart file of this build is read mid-contact; one of a build before history layout 2
+# (cases/layout1_contact.restart) is refused with one ERROR.
+add_test(NAME lammps.restart_layout
+         COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/restart_layout.py $<TARGET_FILE:lmp_microimpact>
+                 ${HERE}/in.restart_layout ${WORK}/restart_layout)
+# A pair_coeff between runs applies to the contacts that exist (in.coeff_change: the RESULT
+# of the build that derived each contact's material at every step, to the bit).
+file(MAKE_DIRECTORY ${WORK}/coeff_change)
+add_test(NAME lammps.coeff_change
+         COMMAND $<TARGET_FILE:lmp_microimpact> -in ${HERE}/in.coeff_change -log none -echo none -nocite
+         WORKING_DIRECTORY ${WORK}/coeff_change)
+set_tests_properties(lammps.coeff_change PROPERTIES PASS_REGULAR_EXPRESSION
+                     "RESULT attached=0 vrel=0.021713442741801502 h=-4.5320622956515203e-09")
+# Radii changed by fix adapt within a run: the contact's material follows them (in.adapt: the
+# RESULT of the build that derived it at every step, to the bit).
+file(MAKE_DIRECTORY ${WORK}/adapt)
+add_test(NAME lammps.adapt
+         COMMAND $<TARGET_FILE:lmp_microimpact> -in ${HERE}/in.adapt -log none -echo none -nocite
+         WORKING_DIRECTORY ${WORK}/adapt)
+set_tests_properties(lammps.adapt PROPERTIES PASS_REGULAR_EXPRESSION
+                     "RESULT attached=1 vrel=0.119995536057542 h=1.3812124073238799e-10")
+set_tests_properties(lammps.errors lammps.plugin_entry_point lammps.pour_cutoff lammps.pull_off_radius
+                     lammps.restart_layout lammps.coeff_change lammps.adapt PROPERTIES LABELS "lammps" TIMEOUT 300)
 
 # The deposition example (lammps/examples/deposit, docs/lammps.md "Example: deposition and an
 # agglomerate") at its test size, 200 + 20 spheres, 900 000 steps, 1 rank: the energy budget

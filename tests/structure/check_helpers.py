@@ -11,8 +11,11 @@ from pathlib import Path
 # name -> the layer that holds it (the lowest that needs it), and old names that must not return.
 HELPERS = {
     "shortest": ("cpp/kernels/", ()),   # numbers in messages: the shortest text that reads back
+    "got": ("cpp/kernels/", ()),        # " (got VALUE)", the end of every layer's words for a rule
     "json_string": ("cpp/io/", ("json_quoted",)),  # a JSON string literal
     "finite": ("cpp/core/", ()),        # |x| <= DBL_MAX, also under -ffinite-math-only
+    "csv_real": ("cpp/io/", ("field",)),  # a real as a CSV field: empty where undefined or not finite
+    "json_bool": ("cpp/io/", ("boolean",)),  # a flag as JSON: true or false
 }
 root = Path(sys.argv[1]).resolve()
 problems = []

@@ -3,6 +3,7 @@
 #include "microimpact/io/fit_tables.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <utility>
 
@@ -15,19 +16,19 @@
 namespace microimpact {
 namespace {
 
-std::string number(const std::optional<double>& x) {
-    if (!x || !std::isfinite(*x)) return "null";
-    return fmt::format("{}", *x);
+// A 95 % interval [lo, hi], or null without one.
+std::string ci_json(const std::optional<std::array<double, 2>>& ci) {
+    return ci ? fmt::format("[{}, {}]", json_number((*ci)[0]), json_number((*ci)[1])) : "null";
 }
-std::string_view boolean(bool b) { return b ? "true" : "false"; }
 
 std::string key_json(const FittedKey& k) {
-    const std::string ci = k.ci95 ? fmt::format("[{}, {}]", number((*k.ci95)[0]), number((*k.ci95)[1])) : "null";
+    const std::string ci = ci_json(k.ci95);
     const std::string why = k.determined ? "null" : json_string(k.undetermined_reason);
     return fmt::format("{{\"value\": {}, \"stderr\": {}, \"ci95\": {}, \"determined\": {}, \"undetermined_reason\": {}, "
                        "\"at_bound\": {}, \"bounds\": [{}, {}], \"scale\": {}, \"start\": {}}}",
-                       number(k.value), number(k.stderr_value), ci, boolean(k.determined), why, boolean(k.at_bound),
-                       number(k.free.lo), number(k.free.hi), json_string(to_string(k.free.scale)), number(k.start));
+                       json_number(k.value), json_number(k.stderr_value), ci, json_bool(k.determined), why,
+                       json_bool(k.at_bound), json_number(k.free.lo), json_number(k.free.hi),
+                       json_string(to_string(k.free.scale)), json_number(k.start));
 }
 
 std::string parameters_json(const FitResult& fit) {
@@ -41,7 +42,7 @@ std::string matrix_json(const FitResult& fit) {
     std::string rows;
     for (const auto& row : fit.correlation) {
         std::string r;
-        for (const auto& x : row) r += (r.empty() ? "" : ", ") + number(x);
+        for (const auto& x : row) r += (r.empty() ? "" : ", ") + json_number(x);
         rows += fmt::format("{}\n    [{}]", rows.empty() ? "" : ",", r);
     }
     return "[" + rows + (rows.empty() ? "]" : "\n  ]");
@@ -51,7 +52,7 @@ std::string covariance_json(const FitResult& fit) {
     std::string rows;
     for (const auto& row : fit.covariance) {
         std::string r;
-        for (const double x : row) r += (r.empty() ? "" : ", ") + number(x);
+        for (const double x : row) r += (r.empty() ? "" : ", ") + json_number(x);
         rows += fmt::format("{}\n    [{}]", rows.empty() ? "" : ",", r);
     }
     return "[" + rows + (rows.empty() ? "]" : "\n  ]");
@@ -68,11 +69,11 @@ std::string combinations_json(const FitResult& fit) {
     for (const DeterminedCombination& c : fit.combinations) {
         std::string exponents, scales;
         for (std::size_t a = 0; a < c.keys.size(); ++a) {
-            exponents += (a ? ", " : "") + number(c.exponents[a]);
+            exponents += (a ? ", " : "") + json_number(c.exponents[a]);
             scales += (a ? ", " : "") + json_string(to_string(c.scales[a]));
         }
         s += fmt::format("{}\n    {{\"keys\": {}, \"scales\": [{}], \"exponents\": [{}], \"stderr\": {}}}",
-                         s.empty() ? "" : ",", strings_json(c.keys), scales, exponents, number(c.stderr_s));
+                         s.empty() ? "" : ",", strings_json(c.keys), scales, exponents, json_number(c.stderr_s));
     }
     return "[" + s + (s.empty() ? "]" : "\n  ]");
 }
@@ -82,8 +83,8 @@ std::string sigma_bins_json(const FitResult& fit) {
     for (const SigmaBin& b : fit.sigma_bins)
         s += fmt::format("{}\n    {{\"v0_range\": [{}, {}], \"points\": {}, \"residuals\": {}, \"sigma\": {}, "
                          "\"floored\": {}}}",
-                         s.empty() ? "" : ",", number(b.v_lo), number(b.v_hi), b.points, b.residuals, number(b.sigma),
-                         boolean(b.floored));
+                         s.empty() ? "" : ",", json_number(b.v_lo), json_number(b.v_hi), b.points, b.residuals,
+                         json_number(b.sigma), json_bool(b.floored));
     return "[" + s + (s.empty() ? "]" : "\n  ]");
 }
 
@@ -95,36 +96,78 @@ std::string keys_json(const FitResult& fit) {
 
 std::string points_json(const FitResult& fit) {
     std::string s;
-    for (const PointFit& p : fit.points)
-        s += fmt::format("{}\n    {{\"v0\": {}, \"cor\": {}, \"sigma\": {}, \"model\": {}, \"residual\": {}, "
-                         "\"outcome\": {}, \"yielded\": {}, \"stuck_both\": {}, \"near_yield_jump\": {}, "
-                         "\"at_sticking_threshold\": {}}}",
-                         s.empty() ? "" : ",", number(p.v0), number(p.cor), number(p.sigma), number(p.model),
-                         number(p.residual), json_string(to_string(p.outcome)), boolean(p.yielded),
-                         boolean(p.stuck_both), boolean(p.near_yield_jump), boolean(p.at_sticking_threshold));
+    for (const PointFit& p : fit.points) s += (s.empty() ? "\n    " : ",\n    ") + json_object(fit_point_columns(), p);
     return "[" + s + "\n  ]";
+}
+
+using Real = std::optional<double>;
+
+Columns<PointFit> make_point_columns() {
+    using P = const PointFit&;
+    return {
+        {"v0", "m/s", "the data point's velocity", CellKind::real, [](P p) -> Cell { return Real(p.v0); }},
+        {"cor", "-", "the data point's COR", CellKind::real, [](P p) -> Cell { return Real(p.cor); }},
+        {"sigma", "-", "the point's sigma: as given, binned, or 1", CellKind::real, [](P p) -> Cell { return Real(p.sigma); }},
+        {"model", "-", "the fitted model's COR (0: stick)", CellKind::real, [](P p) -> Cell { return Real(p.model); }},
+        {"residual", "-", "(model - cor) / sigma", CellKind::real, [](P p) -> Cell { return Real(p.residual); }},
+        {"outcome", "", "the model's outcome: rebound, stick, unfinished or failed", CellKind::label,
+         [](P p) -> Cell { return Label{to_string(p.outcome), static_cast<int>(p.outcome)}; }},
+        {"yielded", "", "the model's impact yielded", CellKind::flag, [](P p) -> Cell { return p.yielded; }},
+        {"stuck_both", "", "data and model stick: no residual", CellKind::flag, [](P p) -> Cell { return p.stuck_both; }},
+        {"near_yield_jump", "", "the yield jump lies within the interval here", CellKind::flag,
+         [](P p) -> Cell { return p.near_yield_jump; }},
+        {"at_sticking_threshold", "", "the model's stick/rebound changes within a difference step", CellKind::flag,
+         [](P p) -> Cell { return p.at_sticking_threshold; }},
+    };
+}
+
+Columns<CurvePoint> make_curve_columns() {
+    using C = const CurvePoint&;
+    return {
+        {"v0", "m/s", "velocity of the fine grid", CellKind::real, [](C c) -> Cell { return Real(c.v0); }},
+        {"cor", "-", "the fitted curve's COR", CellKind::real, [](C c) -> Cell { return Real(c.cor); }},
+        {"band_lo", "-", "2.5 percentile of the COR over the drawn parameter vectors", CellKind::real,
+         [](C c) -> Cell { return Real(c.band_lo); }},
+        {"band_hi", "-", "97.5 percentile of the COR over the drawn parameter vectors", CellKind::real,
+         [](C c) -> Cell { return Real(c.band_hi); }},
+    };
+}
+
+// A column of fit_point_columns, read from a drawn point's point.
+Column<DrawnPoint> of_point(std::string_view name) {
+    const Columns<PointFit>& all = fit_point_columns();
+    const auto c = std::find_if(all.begin(), all.end(), [&](const Column<PointFit>& c) { return c.name == name; });
+    return {c->name, c->unit, c->meaning, c->kind, [get = c->value](const DrawnPoint& d) { return get(d.point); }};
+}
+
+Columns<DrawnPoint> make_drawn_columns() {
+    return {of_point("v0"), of_point("cor"),
+            {"error", "-", "the error bar drawn: sigma, or sqrt(chi2_reduced) without sigma (0: none)",
+             CellKind::real, [](const DrawnPoint& d) -> Cell { return Real(d.error); }},
+            of_point("model")};
 }
 
 // One threshold with its delta-method interval; the gradient by free key.
 std::string interval_json(const FitResult& fit, const ThresholdInterval& t) {
     std::string gradient;
     for (std::size_t j = 0; j < t.gradient.size(); ++j)
-        gradient += fmt::format("{}{}: {}", j ? ", " : "", json_string(fit.keys[j].free.key), number(t.gradient[j]));
-    const std::string ci = t.ci95 ? fmt::format("[{}, {}]", number((*t.ci95)[0]), number((*t.ci95)[1])) : "null";
+        gradient +=
+            fmt::format("{}{}: {}", j ? ", " : "", json_string(fit.keys[j].free.key), json_number(t.gradient[j]));
+    const std::string ci = ci_json(t.ci95);
     return fmt::format("{{\"threshold\": {}, \"value\": {}, \"ci95\": {}, \"stderr_ln\": {}, \"extrapolated\": {}, "
                        "\"method\": \"delta\", \"gradient_ln\": {{{}}}, \"reason\": {}}}",
-                       json_string(to_string(t.kind)), number(t.value), ci, number(t.stderr_ln),
-                       boolean(t.extrapolated), gradient, t.reason.empty() ? "null" : json_string(t.reason));
+                       json_string(to_string(t.kind)), json_number(t.value), ci, json_number(t.stderr_ln),
+                       json_bool(t.extrapolated), gradient, t.reason.empty() ? "null" : json_string(t.reason));
 }
 
 std::string thresholds_member(const FitResult& fit, const FittedThresholds& th) {
     if (!th.thresholds) return fmt::format("null,\n  \"thresholds_reason\": {}", json_string(th.reason));
     std::string v, intervals;
-    for (const StickingVelocity& s : th.thresholds->sticking) v += (v.empty() ? "" : ", ") + number(s.v0);
+    for (const StickingVelocity& s : th.thresholds->sticking) v += (v.empty() ? "" : ", ") + json_number(s.v0);
     for (const ThresholdInterval& t : th.intervals)
         intervals += fmt::format("{}\n    {}", intervals.empty() ? "" : ",", interval_json(fit, t));
     return fmt::format("{{\"sticking_velocities\": [{}], \"yield_velocity\": {}, \"intervals\": [{}{}]}}", v,
-                       number(th.thresholds->yield_velocity), intervals, intervals.empty() ? "" : "\n  ");
+                       json_number(th.thresholds->yield_velocity), intervals, intervals.empty() ? "" : "\n  ");
 }
 
 std::string request_json(const FitRequest& rq) {
@@ -154,7 +197,7 @@ std::string fitted_comment(const FittedKey& k) {
                                           printable(k.undetermined_reason));
     if (!k.ci95) return fmt::format("# {}: fitted, no interval (no scatter estimate)\n", k.free.key);
     return fmt::format("# {}: fitted, standard error {}, 95 % interval [{}, {}]\n", k.free.key,
-                       number(k.stderr_value), number((*k.ci95)[0]), number((*k.ci95)[1]));
+                       json_number(k.stderr_value), json_number((*k.ci95)[0]), json_number((*k.ci95)[1]));
 }
 
 bool is_free(const FitResult& fit, std::string_view key) {
@@ -179,10 +222,49 @@ std::string substrate_lines(std::span<const CaseSetting> settings, const FitResu
 
 }  // namespace
 
+const Columns<PointFit>& fit_point_columns() {
+    static const Columns<PointFit> columns = make_point_columns();
+    return columns;
+}
+
+std::optional<double> drawn_error(const FitResult& fit, const PointFit& point) {
+    if (fit.sigma_given) return point.sigma;
+    if (fit.chi2_reduced) return std::sqrt(*fit.chi2_reduced);
+    return std::nullopt;
+}
+
+const Columns<DrawnPoint>& fit_drawn_columns() {
+    static const Columns<DrawnPoint> columns = make_drawn_columns();
+    return columns;
+}
+
+std::string fit_points_csv(const FitResult& fit) {
+    std::string s = csv_header(fit_drawn_columns());
+    for (const PointFit& p : fit.points) s += csv_row(fit_drawn_columns(), {p, drawn_error(fit, p).value_or(0.0)});
+    return s;
+}
+
+const Columns<CurvePoint>& fit_curve_columns() {
+    static const Columns<CurvePoint> columns = make_curve_columns();
+    return columns;
+}
+
+std::vector<CurvePoint> curve_points(const FitBand& band) {
+    std::vector<CurvePoint> points;
+    for (std::size_t i = 0; i < band.v0.size(); ++i) points.push_back({band.v0[i], band.cor[i], band.lo[i], band.hi[i]});
+    return points;
+}
+
+std::string fit_curve_csv(const FitBand& band) {
+    std::string s = csv_header(fit_curve_columns());
+    for (const CurvePoint& c : curve_points(band)) s += csv_row(fit_curve_columns(), c);
+    return s;
+}
+
 std::string fitted_case_text(std::span<const CaseSetting> settings, const FitResult& fit, const std::string& source) {
     std::string s = fmt::format("# the fitted case: microimpact fit of {}\n", printable(source));
     s += fmt::format("# chi2 = {} over {} points, converged = {} ({}); the other keys as in the case\n",
-                     number(fit.chi2), fit.n, boolean(fit.converged), fit.stop_reason);
+                     json_number(fit.chi2), fit.n, json_bool(fit.converged), fit.stop_reason);
     std::vector<char> written(fit.keys.size(), 0);
     const auto fitted_line = [&](std::size_t j) {
         written[j] = 1;
@@ -202,24 +284,24 @@ std::string fitted_case_text(std::span<const CaseSetting> settings, const FitRes
 std::string fit_json(const FitResult& fit, const FittedThresholds& th, const FitRequest& rq, const Provenance& prov) {
     std::string s = "{\n";
     s += "  \"parameters\": " + parameters_json(fit) + ",\n";
-    s += fmt::format("  \"chi2\": {},\n  \"chi2_reduced\": {},\n  \"sigma_given\": {},\n", number(fit.chi2),
-                     number(fit.chi2_reduced), boolean(fit.sigma_given));
+    s += fmt::format("  \"chi2\": {},\n  \"chi2_reduced\": {},\n  \"sigma_given\": {},\n", json_number(fit.chi2),
+                     json_number(fit.chi2_reduced), json_bool(fit.sigma_given));
     s += fmt::format("  \"sigma_source\": {},\n  \"sigma_bins\": {},\n", json_string(to_string(fit.sigma_source)),
                      sigma_bins_json(fit));
     s += fmt::format("  \"n\": {},\n  \"p\": {},\n  \"n_stuck_both\": {},\n  \"dof\": {},\n  \"quantile\": {},\n",
-                     fit.n, fit.p, fit.n_stuck_both, fit.dof, number(fit.quantile));
+                     fit.n, fit.p, fit.n_stuck_both, fit.dof, json_number(fit.quantile));
     s += "  \"keys\": " + keys_json(fit) + ",\n";
     s += "  \"correlation\": " + matrix_json(fit) + ",\n";
     s += "  \"covariance_scaled\": " + covariance_json(fit) + ",\n";
-    s += fmt::format("  \"degenerate\": {},\n  \"undetermined\": {},\n", boolean(fit.degenerate),
+    s += fmt::format("  \"degenerate\": {},\n  \"undetermined\": {},\n", json_bool(fit.degenerate),
                      strings_json(fit.undetermined));
     s += "  \"determined_combinations\": " + combinations_json(fit) + ",\n";
     s += "  \"thresholds\": " + thresholds_member(fit, th) + ",\n";
-    s += fmt::format("  \"predicted_decrease\": {},\n", number(fit.predicted_decrease));
+    s += fmt::format("  \"predicted_decrease\": {},\n", json_number(fit.predicted_decrease));
     s += fmt::format("  \"converged\": {},\n  \"stop_reason\": {},\n  \"iterations\": {},\n"
                      "  \"total_iterations\": {},\n  \"starts\": {},\n  \"probes\": {},\n  \"screened\": {},\n"
                      "  \"invalid_points\": {},\n  \"yield_cells\": {},\n  \"impacts\": {},\n",
-                     boolean(fit.converged), json_string(fit.stop_reason), fit.iterations, fit.total_iterations,
+                     json_bool(fit.converged), json_string(fit.stop_reason), fit.iterations, fit.total_iterations,
                      fit.starts, fit.probes, fit.screened, fit.invalid_points, fit.yield_cells, fit.impacts);
     s += "  \"points\": " + points_json(fit) + ",\n";
     s += "  \"request\": " + request_json(rq) + ",\n";
@@ -257,13 +339,8 @@ void write_fit_comments(std::ostream& out, const FitResult& fit, const FitReques
 }
 
 void write_fit_csv(std::ostream& out, const FitResult& fit) {
-    out << "v0[m/s],cor[-],sigma[-],model[-],residual[-],outcome,yielded,stuck_both,near_yield_jump,"
-           "at_sticking_threshold\n";
-    for (const PointFit& p : fit.points)
-        out << fmt::format("{},{},{},{},{},{},{},{},{},{}\n", format_real(p.v0), format_real(p.cor),
-                           format_real(p.sigma), format_real(p.model), format_real(p.residual), to_string(p.outcome),
-                           p.yielded ? 1 : 0, p.stuck_both ? 1 : 0, p.near_yield_jump ? 1 : 0,
-                           p.at_sticking_threshold ? 1 : 0);
+    out << csv_header(fit_point_columns());
+    for (const PointFit& p : fit.points) out << csv_row(fit_point_columns(), p);
 }
 
 }  // namespace microimpact

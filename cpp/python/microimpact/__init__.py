@@ -25,13 +25,13 @@ from ._fit import Correlation, FitResult, Param, fit_arguments as _fit_arguments
     max_iterations_argument as _max_iterations
 from ._progress import progress_callback as _progress, run_with_bar as _run_with_bar
 from ._records import ImpactWarning, Provenance, parse as _parse
-from ._results import COLUMNS, Band, Percentiles, RunReport, Scatter, Sticking, Sweep, Thresholds, ThresholdSpread, \
-    sweep_attrs as _sweep_attrs, sweep_keys as _sweep_keys
-from ._scatter import band_table as _band_table, vary_texts as _vary_texts
+from ._results import COLUMNS, Band, Percentiles, Reproduction, RunReport, Scatter, Sticking, Sweep, Thresholds, \
+    ThresholdSpread, sweep_attrs as _sweep_attrs, sweep_keys as _sweep_keys
+from ._scatter import vary_texts as _vary_texts
 
 __version__ = _core.__version__
 __all__ = ["Case", "RunReport", "Sweep", "Thresholds", "Sticking", "Scatter", "Band", "ThresholdSpread", "Percentiles",
-           "FitResult", "Param", "Correlation", "Provenance", "ImpactWarning", "MicroimpactWarning",
+           "FitResult", "Param", "Correlation", "Reproduction", "reproduce", "Provenance", "ImpactWarning", "MicroimpactWarning",
            "NumericalFailureWarning", "NumericalFailure", "KEYS", "COLUMNS", "TRACE_COLUMNS", "THRESHOLD_CLASSES"]
 
 KEYS = _keys.KEYS
@@ -66,6 +66,13 @@ def _warn(notices, stacklevel=2):
         warnings.warn(text, category, stacklevel=stacklevel + 1)
 
 
+def _raise_search_error(error):
+    """What stopped a threshold search (_core's search_error), raised as the command line fails."""
+    if error is not None:
+        kind, message = error
+        raise (NumericalFailure if kind == "failure" else RuntimeError)(message)
+
+
 def _check_type(name, value, kind):
     if kind is int and (isinstance(value, bool) or not isinstance(value, numbers.Integral)):
         raise TypeError(f"{name}: expected an integer, got {type(value).__name__}")
@@ -75,10 +82,7 @@ def _check_type(name, value, kind):
 
 
 def _jobs(jobs):
-    jobs = int(_check_type("jobs", jobs, int))
-    if not 0 <= jobs <= _core.MAX_JOBS:  # study's bound; beyond it the text of study's jobs_argument
-        raise ValueError(f"jobs: must be an integer from 0 (all cores) to {_core.MAX_JOBS} (got {jobs})")
-    return jobs
+    return int(_check_type("jobs", jobs, int))  # its range: study's, in _core
 
 
 def _velocities(v0):
@@ -256,9 +260,7 @@ class Case(collections.abc.Mapping):
         bar = _progress(progress, "thresholds " + self._label())
         text, notices, error = _run_with_bar(bar, lambda: _core.thresholds(data, jobs, bar))
         _warn(notices)
-        if error is not None:
-            kind, message = error
-            raise (NumericalFailure if kind == "failure" else RuntimeError)(message)
+        _raise_search_error(error)
         return _parse(text, Thresholds, v0=None if v0 is None else velocities)
 
     def scatter(self, vary, samples, seed, integrator="adaptive", jobs=0, progress=None):
@@ -278,19 +280,13 @@ class Case(collections.abc.Mapping):
         seed = int(_check_type("seed", seed, int))
         _check_type("integrator", integrator, str)
         jobs = _jobs(jobs)
-        if not -2**63 <= samples < 2**63:
-            raise ValueError(f"samples: must be an integer from 1 to 1000000 (got {samples})")
-        if not 0 <= seed < 2**64:
-            raise ValueError(f"seed: must be an integer from 1 to 4294967295 (got {seed})")
         bar = _progress(progress, "scatter " + self._label())
-        text, table, notices = _run_with_bar(
+        text, table, bands, notices = _run_with_bar(
             bar, lambda: _core.scatter(self._data, texts, samples, seed, integrator, jobs, bar))
         _warn(notices)
         for name in ("v_c_status", "v_Y_status"):
             table[name] = _THRESHOLD_CLASSES[table[name]]
-        report = _parse(text, Scatter, sample_table=table)
-        object.__setattr__(report, "band_table", _band_table(report.bands))
-        return report
+        return _parse(text, Scatter, sample_table=table, band_table=bands)
 
     def fit(self, data, free, bounds=None, integrator="adaptive", starts=8, seed=1, jobs=0, max_iterations=100,
             progress=None, sigma=None):
@@ -312,10 +308,10 @@ class Case(collections.abc.Mapping):
             raise TypeError(f"progress: expected None or a callable (done, total), got {type(progress).__name__}")
         if sigma is not None and not isinstance(sigma, str):
             raise TypeError(f"sigma: expected None or \"binned\", got {type(sigma).__name__}")
-        text, report, curve, notices = _core.fit(self._data, *args, _max_iterations(max_iterations), sigma or "",
+        text, report, points, curve_source, notices = _core.fit(self._data, *args, _max_iterations(max_iterations), sigma or "",
                                                  progress)
         _warn([("warning", w) for w in notices])
-        return _fit_result(text, self, notices, curve, report)
+        return _fit_result(text, self, notices, points, curve_source, report)
 
     def _with_grid(self, velocities):
         """The case's data with `velocities` as its grid; the list's rules refuse them named as
@@ -334,6 +330,34 @@ class Case(collections.abc.Mapping):
 
 Case.__init__.__doc__ += _keys.key_lines(Case())
 Case.__doc__ += "\n\n" + Case.__init__.__doc__
+
+
+def reproduce(cases_dir, jobs=0, progress=None):
+    """The numbers of ``microimpact reproduce --cases CASES_DIR`` (its tables; no figures):
+    every COR curve of CASES_DIR/cor_*.toml with its thresholds, then every trajectory of
+    CASES_DIR/traj_*.toml at its v0, `jobs` curves at once (0: all cores; the results do not
+    depend on it); progress: None, True, False or a callable (cases done, cases). Returns a
+    Reproduction. A directory that cannot be read or has no such case files, or a case the
+    command line refuses: ValueError with its words; a failed impact of a curve:
+    NumericalFailure (RuntimeError for an unfinished one of a search), as the command line
+    fails. Ctrl-C stops it between impacts."""
+    cases_dir = os.fspath(cases_dir)
+    jobs = _jobs(jobs)
+    bar = _progress(progress, "reproduce")
+    curves, trajectories, notices, error = _run_with_bar(bar, lambda: _core.reproduce(cases_dir, jobs, bar))
+    _warn(notices)
+    _raise_search_error(error)
+    options = {"v0": None, "jobs": jobs, "integrator": "reference"}
+    sweeps, thresholds, impacts = {}, {}, {}
+    for name, data, table, text in curves:
+        case = _made(data)
+        table["outcome"] = _OUTCOMES[table["outcome"]]
+        sweeps[name], thresholds[name] = Sweep(table, _sweep_attrs(case, options)), _parse(text, Thresholds)
+    for name, _, text, trace in trajectories:
+        trace["branch"] = _BRANCHES[trace["branch"]]
+        impacts[name] = _parse(text, RunReport, trace=trace)
+    attrs = _sweep_attrs(None, {"cases_dir": cases_dir, "jobs": jobs})
+    return Reproduction(sweeps, thresholds, impacts, [text for _, text in notices], attrs)
 
 
 def _case_value(value):

@@ -105,6 +105,15 @@ class Thresholds(_MappingRecord):
     provenance: Provenance
     v0: npt.NDArray[np.float64] | None
 
+class Reproduction:
+    curves: dict[str, Sweep]
+    thresholds: dict[str, Thresholds]
+    trajectories: dict[str, RunReport]
+    diagnostics: list[str]
+    attrs: dict[str, Any]
+    def __init__(self, curves: dict[str, Sweep], thresholds: dict[str, Thresholds],
+                 trajectories: dict[str, RunReport], diagnostics: list[str], attrs: dict[str, Any]) -> None: ...
+
 class Percentiles(_MappingRecord):
     p05: float | None
     p25: float | None
@@ -168,12 +177,12 @@ class FitResult:
     chi2_reduced: float | None
     case: Case
     points: _Columns
-    curve: _Columns
     document: Any
     report: str
     def __init__(self, success: bool, message: str, params: dict[str, Param], correlation: Correlation, chi2: float,
-                 chi2_reduced: float | None, case: Case, points: _Columns, curve: _Columns, document: Any,
-                 report: str) -> None: ...
+                 chi2_reduced: float | None, case: Case, points: _Columns, document: Any, report: str) -> None: ...
+    @property
+    def curve(self) -> _Columns: ...
 
 class Case(Mapping[str, Any]):
     """A case: the keys of a case file (docs/model.md section 1.1), validated. Case(*, KEY=VALUE, ...)
@@ -223,7 +232,7 @@ class Case(Mapping[str, Any]):
             work of adhesion w (2 gamma for like surfaces): as surface_energy
         pull_off: word; default absent; valid one of "dmt", "jkr", "tomas"; needs surface_energy or work_of_adhesion
             which pull-off force the surface energy gives
-        restitution: optional real, dimensionless; default absent; valid [0.0018674427318, 1]; the lower bound is the COR of damping = 2, rounded up; not with damping
+        restitution: optional real, dimensionless; default absent; valid [0.001867442731708021, 1]; the lower bound is the COR of damping = 2; not with damping
             COR of the adhesion-free, non-yielding contact: sets damping to its alpha_d
         n_hertz: integer; default 2000; valid integer in [50, 1e8]
             steps per Hertz contact time, at least
@@ -290,3 +299,5 @@ class Case(Mapping[str, Any]):
     def fit(self, data: _Data, free: Sequence[str] | str, bounds: Mapping[str, tuple[float, float]] | None = None,
             integrator: str = "adaptive", starts: int = 8, seed: int = 1, jobs: int = 0, max_iterations: int = 100,
             progress: Callable[[int, int], object] | None = None, sigma: str | None = None) -> FitResult: ...
+
+def reproduce(cases_dir: str | os.PathLike[str], jobs: int = 0, progress: _Progress = None) -> Reproduction: ...

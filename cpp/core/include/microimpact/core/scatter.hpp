@@ -7,6 +7,7 @@
 #include <array>
 #include <atomic>
 #include <cstdint>
+#include <exception>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -58,6 +59,8 @@ inline constexpr std::int64_t max_scatter_impacts = 100000000;
 // ScatterError unless 1 <= seed <= max_seed; unless 1 <= samples <= max_scatter_samples and
 // samples x grid_points <= max_scatter_impacts. The messages name no flag.
 void validate_seed(std::uint64_t seed);
+// validate_seed's refusal of a seed given as `got` (a negative one, one beyond 64 bits).
+ScatterError seed_error(const std::string& got);
 void validate_samples(std::int64_t samples, std::int64_t grid_points);
 
 // Truncation: a draw whose case is not valid is rejected and drawn again. At least
@@ -73,20 +76,22 @@ struct Draws {
     std::int64_t rejected = 0;                // of them, outside the valid range
 };
 
-// Too many draws outside the valid range: the first one's rule broken, and the counts.
+// Too many draws outside the valid range: the counts, and the first one's refusal as it was
+// thrown (a ParameterError of the kernels or a RunParameterError of the core: never sliced).
 class RejectedDrawsError : public ScatterError {
 public:
-    RejectedDrawsError(std::int64_t rejected, std::int64_t draws, const ParameterError& first);
+    RejectedDrawsError(std::int64_t rejected, std::int64_t draws, std::exception_ptr first);
     std::int64_t rejected, draws;
-    ParameterError first;
+    std::exception_ptr first;
 };
 
 // The nominal case with the sample's values set (a varied key becomes present).
 Case sample_case(const Case& nominal, const std::vector<Variation>& vary, const std::vector<double>& values);
 
-// Why a sample's case cannot run (the rules of validate_case, derive_material and the
-// sweep's pre-run checks at `velocities`, as for `microimpact sweep`), or nothing.
-std::optional<ParameterError> sample_problem(const Case& c, const std::vector<double>& velocities);
+// Why a sample's case cannot run (the ParameterError, as thrown, of validate_case,
+// derive_material and the sweep's pre-run checks at `velocities`, as for `microimpact sweep`),
+// or null.
+std::exception_ptr sample_problem(const Case& c, const std::vector<double>& velocities);
 
 // All samples, serially, from one generator: sample k's values depend only on the seed and k,
 // never on how the impacts are later spread over threads. Each draw takes one value per
@@ -124,6 +129,9 @@ enum class ThresholdClass { located, below_grid, none_on_grid, undetermined };
 ThresholdClass classify_rebound_onset(const SampleThresholds& t);
 ThresholdClass classify_yield_velocity(const SampleThresholds& t);
 std::string_view to_string(ThresholdClass c);
+
+// How many impacts of a sample's curve ended with outcome o.
+std::int64_t outcome_count(Outcome o, const SampleResult& s);
 
 // The curve and the thresholds of one case with `integrator` (the impacts of the threshold
 // search too: impact_function).

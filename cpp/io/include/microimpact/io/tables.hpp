@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "microimpact/core/case.hpp"
+#include "microimpact/core/case_keys.hpp"
 #include "microimpact/core/impact_checks.hpp"
 #include "microimpact/core/impact_report.hpp"
 #include "microimpact/core/reference_integrator.hpp"
@@ -26,6 +27,10 @@ struct DerivedInput {
     double value;
     std::string_view how;
 };
+
+// A key's value as the tables write it (reals in full precision), or nothing when absent;
+// json: as a JSON value (numbers shortest, strings quoted).
+std::optional<std::string> key_value(const Case& c, const CaseKey& key, bool json);
 
 // What effective_modulus, restitution, surface_energy or work_of_adhesion set in `mat`; empty
 // without them.
@@ -94,5 +99,7 @@ std::string provenance_json(const Provenance& p);
 // or infinity. JSON strings (the text is taken as it is: no quotes or control characters).
 std::string json_number(const std::optional<double>& x);
 std::string json_string(std::string_view s);
+// A flag as JSON: true or false.
+std::string_view json_bool(bool b);
 
 }  // namespace microimpact

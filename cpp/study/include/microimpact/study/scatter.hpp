@@ -18,8 +18,8 @@ namespace microimpact::study {
 // and the text ("--vary TEXT: ...") otherwise.
 std::vector<Variation> vary_argument(const std::vector<std::string>& texts, const ArgumentNames& names);
 // samples from 1 to max_scatter_samples, seed from 1 to max_seed: InputErrors naming them.
-std::int64_t samples_argument(long long samples, const ArgumentNames& names);
-std::uint64_t seed_argument(std::uint64_t seed, const ArgumentNames& names);
+std::int64_t samples_argument(const GivenInteger& samples, const ArgumentNames& names);
+std::uint64_t seed_argument(const GivenInteger& seed, const ArgumentNames& names);
 
 // The samples of the request, checked again with the case's grid; the messages name `source`
 // (the case file, or nothing for a case made from keywords).
@@ -33,9 +33,6 @@ struct ScatterStudy {
 // The samples of `draws` and the nominal case (core run_scatter); a failed impact makes a
 // failure Diagnostic (the outputs count them).
 ScatterStudy scatter(const Case& c, const ScatterRequest& req, const Draws& draws, const Work& work);
-
-// How many impacts of a sample's curve ended with outcome o.
-std::int64_t outcome_count(Outcome o, const SampleResult& s);
 
 // What a scatter met that is not a result: each kind said once, the counts of the outputs.
 Diagnostics scatter_diagnostics(const ScatterResult& r, const Case& c);
