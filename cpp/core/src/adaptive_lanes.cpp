@@ -1,7 +1,8 @@
 // simulate_adaptive_in_lanes: the adaptive impacts of a feed, several at a time on one thread.
 // Each impact's integration is a coroutine (adaptive/task.hpp) that runs until its next trial
 // step and leaves it in its lane's slot; then the lanes' trial steps run together, one stage
-// of all lanes at a time (adaptive/rk8pd_lanes.hpp, GSL's rk8pd bit for bit), and each lane
+// of all lanes at a time (adaptive/rk8pd_lanes.hpp, GSL's rk8pd bit for bit), then their
+// step-size controls side by side (adaptive/step_control.hpp, GSL's bits too), and each lane
 // goes on to its next trial step. A lane whose impact ends hands its report on and takes the
 // feed's next impact at once.
 #include <array>
@@ -48,11 +49,16 @@ void simulate_adaptive_in_lanes(const Material& mat, const AdaptiveOptions& opti
     for (unsigned k = 0; k < lanes; ++k) start_next(lane[k], mat, options, feed);
     for (;;) {
         std::array<adaptive::StepLane*, max_lanes> steps{};
+        std::array<adaptive::TrialSlot*, max_lanes> slots{};
         unsigned n = 0;
         for (unsigned k = 0; k < lanes; ++k)
-            if (lane[k].run) steps[n++] = &lane[k].slot.step;
+            if (lane[k].run) {
+                slots[n] = &lane[k].slot;
+                steps[n++] = &lane[k].slot.step;
+            }
         if (n == 0) return;
         adaptive::rk8pd_step({steps.data(), n});
+        adaptive::hadjust_lanes({slots.data(), n});
         for (unsigned k = 0; k < lanes; ++k) {
             if (!lane[k].run) continue;
             std::exchange(lane[k].slot.waiting, {}).resume();  // on to its next trial step

@@ -60,6 +60,7 @@ PhaseIntegrator::PhaseIntegrator(const Material& mat, double v0, const AdaptiveO
     control_.reset(gsl_odeiv2_control_scaled_new(abs_tol, options.rel_tol, 1.0, 0.0,
                                                  scale_.data(), dim));
     if (!step_ || !control_) throw std::bad_alloc();
+    lane_control_ = {abs_tol, options.rel_tol, 1.0, 0.0, scale_, gsl_odeiv2_step_order(step_.get())};
     gsys_ = {&rhs, nullptr, dim, &sys_};
     now_.Y = {0.0, 0.0, v0, 0.0};
 }
@@ -194,6 +195,7 @@ bool PhaseIntegrator::Trial::await_ready() {
         return true;
     }
     in.slot_->step = {&in.sys_, from.x, H, from.Y, from.G, {}, false};
+    in.slot_->control = controlled ? &in.lane_control_ : nullptr;
     return false;
 }
 
@@ -216,7 +218,7 @@ Task<bool> PhaseIntegrator::accepted_step(std::optional<double> x_end, double& H
         if (!(now_.x + H_ != now_.x)) co_return false;  // step below the resolution of x
         Point next;
         Vec err;
-        if (!co_await trial(now_, H_, next, err)) {
+        if (!co_await trial(now_, H_, next, err, true)) {
             // The gap clock breaks down where v reaches 0: no point in shrinking.
             if (sys_.clock == Clock::quartic_gap) co_return false;
             H_ *= 0.25;
@@ -224,9 +226,14 @@ Task<bool> PhaseIntegrator::accepted_step(std::optional<double> x_end, double& H
             continue;
         }
         double H_new = H_;
-        const int adjust = gsl_odeiv2_control_hadjust(control_.get(), step_.get(),
-                                                      next.Y.data(), err.data(),
-                                                      next.G.data(), &H_new);
+        int adjust = GSL_ODEIV_HADJ_NIL;
+        if (slot_) {  // the lanes' control, GSL's bits (step_control.hpp)
+            H_new = slot_->H_new;
+            adjust = slot_->adjust;
+        } else {
+            adjust = gsl_odeiv2_control_hadjust(control_.get(), step_.get(), next.Y.data(), err.data(),
+                                                next.G.data(), &H_new);
+        }
         if (adjust == GSL_ODEIV_HADJ_DEC) {
             H_ = H_new;
             grow_ = false;

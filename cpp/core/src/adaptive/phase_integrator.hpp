@@ -20,6 +20,7 @@
 #include "microimpact/core/reference_integrator.hpp"
 #include "phase_rhs.hpp"
 #include "rk8pd_lanes.hpp"
+#include "step_control.hpp"
 #include "task.hpp"
 
 namespace microimpact::adaptive {
@@ -46,13 +47,6 @@ struct Point {
 // Root s in (0, 1) of the cubic Hermite interpolant with p(0) = g0 < 0 <= p(1) = g1 and
 // slopes D0, D1 per unit s: the first guess of an event inside a step, no evaluations.
 double hermite_root(double g0, double D0, double g1, double D1);
-
-// Where the trial step of an impact in lanes waits: the step to take (then its result) and
-// the coroutine to go on with once the driver has taken it.
-struct TrialSlot {
-    StepLane step{};
-    std::coroutine_handle<> waiting;
-};
 
 class PhaseIntegrator {
 public:
@@ -97,19 +91,23 @@ private:
     double g_tolerance(Event e, const Vec& Y) const;
 
     // One Runge-Kutta step of length H from `from` (co_await: false if the force law failed):
-    // GSL's at once, or, in lanes, the lanes' step once the driver has taken it.
+    // GSL's at once, or, in lanes, the lanes' step once the driver has taken it, with the
+    // lanes' step-size control if `controlled` (its result in the slot).
     struct Trial {
         PhaseIntegrator& in;
         const Point& from;
         double H;
         Point& to;
         Vec& err;
+        bool controlled;
         bool ok = false;
         bool await_ready();
         void await_suspend(std::coroutine_handle<> h) { in.slot_->waiting = h; }
         bool await_resume();
     };
-    Trial trial(const Point& from, double H, Point& to, Vec& err) { return {*this, from, H, to, err}; }
+    Trial trial(const Point& from, double H, Point& to, Vec& err, bool controlled = false) {
+        return {*this, from, H, to, err, controlled};
+    }
     bool gsl_trial(const Point& from, double H, Point& to, Vec& err);
 
     // Advance now_ by one accepted step, whose length goes to H.
@@ -127,6 +125,7 @@ private:
     TrialSlot* slot_;
     std::unique_ptr<gsl_odeiv2_step, StepDeleter> step_;
     std::unique_ptr<gsl_odeiv2_control, ControlDeleter> control_;
+    StepControl lane_control_{};  // control_'s rule for the lanes (step_control.hpp)
     std::int64_t max_steps_;
     Vec scale_{};
     double rel_tol_ = 0.0;
