@@ -13,6 +13,7 @@
 #include <limits>
 #include <cstdint>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,35 @@ BOOST_DATA_TEST_CASE(simulate_all_is_simulate_with_bit_for_bit, bdata::make(inte
             for (std::size_t i = 0; i < v0s.size(); ++i)
                 test::check_identical(simulate_with(integrator, mat, v0s[i], c.reference), all[i], i);
         }
+    }
+}
+
+// Two adaptive impacts fail (v0 < 0) among good ones, on 2 threads: the error is always the
+// lower-index one's, as it is alone (before, it was the error of whichever thread came first in
+// parallel_for's order, either impact's). The reference scheme refuses only its options, the
+// same for every impact.
+BOOST_AUTO_TEST_CASE(simulate_all_throws_the_lowest_index_error) {
+    const Integrator integrator = Integrator::adaptive;
+    const Case c = test::paper_case("cor_pf500_d035");
+    const Material mat = test::material_of(c);
+    std::vector<double> v0s = velocity_grid(c.grid);  // 120: both threads under way at 60
+    v0s[60] = -1.0;
+    v0s[61] = -2.0;
+    std::string alone;
+    try {
+        simulate_with(integrator, mat, v0s[60], c.reference);
+    } catch (const std::exception& e) {
+        alone = e.what();
+    }
+    BOOST_TEST_REQUIRE(!alone.empty());
+    for (int round = 0; round < 40; ++round) {
+        std::string thrown;
+        try {
+            simulate_all(integrator, mat, v0s, c.reference, 2);
+        } catch (const std::exception& e) {
+            thrown = e.what();
+        }
+        BOOST_TEST(thrown == alone, "round " << round << ": " << thrown);
     }
 }
 

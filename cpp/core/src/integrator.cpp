@@ -29,22 +29,45 @@ AdaptiveOptions adaptive_options(const ReferenceOptions& options) {
     return adaptive;
 }
 
-// The adaptive impacts in lanes, default_lanes on each thread (docs/performance.md, "The
-// adaptive integrator in lanes"); each report that of simulate_with, bit for bit.
-std::vector<ImpactReport> adaptive_in_lanes(const Material& mat, const std::vector<double>& v0s,
-                                            const ReferenceOptions& options, unsigned jobs) {
+// One impact per velocity, default_lanes at a time on each thread: the reference scheme's
+// lanes or the adaptive mode's (docs/performance.md, "Lanes", "The adaptive integrator in
+// lanes"); each report that of simulate_with, bit for bit. Throws the error of the
+// lowest-index impact that fails, whatever the threads' timing: after an error the threads
+// stop, and the impacts not finished are run again one at a time in index order up to the
+// first that throws (each impact's error is a function of its arguments alone).
+std::vector<ImpactReport> all_in_lanes(Integrator integrator, const Material& mat, const std::vector<double>& v0s,
+                                       const ReferenceOptions& options, unsigned jobs) {
     std::vector<ImpactReport> reports(v0s.size());
+    std::vector<char> finished(v0s.size(), 0);  // one writer per element
     std::atomic<std::size_t> next{0};
+    std::atomic<bool> stopped{false};
+    const ImpactFeed feed{[&]() -> std::optional<std::size_t> {
+                              const std::size_t i = stopped ? v0s.size() : next.fetch_add(1);
+                              return i < v0s.size() ? std::optional(i) : std::nullopt;
+                          },
+                          [&](std::size_t i) { return v0s[i]; },
+                          [&](std::size_t i, ImpactReport&& r) {
+                              reports[i] = std::move(r);
+                              finished[i] = 1;
+                          }};
     const unsigned threads = resolve_jobs(jobs, v0s.size());
-    parallel_for(threads, threads, [&](std::size_t) {
-        const ImpactFeed feed{[&]() -> std::optional<std::size_t> {
-                                  const std::size_t i = next.fetch_add(1);
-                                  return i < v0s.size() ? std::optional(i) : std::nullopt;
-                              },
-                              [&](std::size_t i) { return v0s[i]; },
-                              [&](std::size_t i, ImpactReport&& r) { reports[i] = std::move(r); }};
-        simulate_adaptive_in_lanes(mat, adaptive_options(options), default_lanes, feed);
-    });
+    try {
+        parallel_for(threads, threads, [&](std::size_t) {
+            try {
+                if (integrator == Integrator::reference)
+                    simulate_in_lanes(mat, options, default_lanes, feed);
+                else
+                    simulate_adaptive_in_lanes(mat, adaptive_options(options), default_lanes, feed);
+            } catch (...) {
+                stopped = true;
+                throw;
+            }
+        });
+    } catch (...) {
+        for (std::size_t i = 0; i < v0s.size(); ++i)
+            if (!finished[i]) simulate_with(integrator, mat, v0s[i], options);  // throws the first error
+        throw;  // none of the impacts fails alone
+    }
     return reports;
 }
 
@@ -57,8 +80,7 @@ ImpactReport simulate_with(Integrator integrator, const Material& mat, double v0
 
 std::vector<ImpactReport> simulate_all(Integrator integrator, const Material& mat, const std::vector<double>& v0s,
                                        const ReferenceOptions& options, unsigned jobs) {
-    if (integrator == Integrator::reference) return run_sweep(mat, v0s, options, jobs);
-    return adaptive_in_lanes(mat, v0s, options, jobs);
+    return all_in_lanes(integrator, mat, v0s, options, jobs);
 }
 
 ImpactFunction impact_function(Integrator integrator, const Material& mat, const ReferenceOptions& options) {

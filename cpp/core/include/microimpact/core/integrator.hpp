@@ -25,10 +25,11 @@ std::optional<Integrator> parse_integrator(std::string_view name);
 // tolerances with the same step budget (options.max_steps).
 ImpactReport simulate_with(Integrator integrator, const Material& mat, double v0, const ReferenceOptions& options);
 
-// One impact per velocity, reports in the order of v0s, on `jobs` threads (0: all cores): the
-// reference scheme several impacts per thread at once (run_sweep's lanes), the adaptive mode
-// one impact after another (docs/performance.md, "Lanes"). Each report is simulate_with's bit
-// for bit. What scatter samples and fit evaluations run their velocities through.
+// One impact per velocity, reports in the order of v0s, on `jobs` threads (0: all cores),
+// several impacts per thread at once with either integrator (docs/performance.md, "Lanes",
+// "The adaptive integrator in lanes"). Each report is simulate_with's bit for bit. If impacts
+// fail, the error is that of the lowest-index one, whatever the threads' timing. What scatter
+// samples and fit evaluations run their velocities through.
 std::vector<ImpactReport> simulate_all(Integrator integrator, const Material& mat, const std::vector<double>& v0s,
                                        const ReferenceOptions& options, unsigned jobs);
 
