@@ -117,6 +117,13 @@ BOOST_AUTO_TEST_CASE(hadjust_is_gsl_bit_for_bit) {
         }
 }
 
+// The lanes' control takes rk8pd's order from the lane-wise step, not from a GSL step.
+BOOST_AUTO_TEST_CASE(rk8pd_order_is_gsl_s) {
+    gsl_odeiv2_step* step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, dim);
+    BOOST_TEST(rk8pd::order == gsl_odeiv2_step_order(step));
+    gsl_odeiv2_step_free(step);
+}
+
 BOOST_AUTO_TEST_CASE(lanes_are_each_lane_alone) {
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> u(0.0, 1.0);

@@ -48,7 +48,8 @@
 // Lanes: every function that takes trial steps is a coroutine (adaptive/task.hpp). Alone
 // (simulate_impact_adaptive) each trial step is GSL's at once; in lanes (adaptive_lanes.cpp,
 // the scatter's and fit's impacts) it waits until the driver has taken the lanes' trial steps
-// together in the lane-wise rk8pd step (adaptive/rk8pd_lanes.hpp), which gives GSL's bits.
+// together in the lane-wise rk8pd step (adaptive/rk8pd_lanes.hpp) and their step-size
+// controls side by side (adaptive/step_control.hpp), both of which give GSL's bits.
 //
 // Counting: report.steps are the accepted steps (the step that holds an event counts once),
 // bounded by options.max_steps; report.force_evaluations are all evaluations of the force law

@@ -6,7 +6,7 @@
 // goes on to its next trial step. A lane whose impact ends hands its report on and takes the
 // feed's next impact at once.
 #include <array>
-#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -20,7 +20,7 @@ using adaptive::ImpactRun;
 
 struct Lane {
     adaptive::TrialSlot slot;
-    std::unique_ptr<ImpactRun> run;  // none: the lane is empty
+    std::optional<ImpactRun> run;  // none: the lane is empty (in place: no allocation per impact)
     std::size_t index = 0;
 };
 
@@ -32,7 +32,7 @@ void start_next(Lane& lane, const Material& mat, const AdaptiveOptions& options,
         const std::optional<std::size_t> i = feed.next();
         if (!i) return;
         lane.index = *i;
-        lane.run = std::make_unique<ImpactRun>(mat, feed.v0(*i), options, &lane.slot);
+        lane.run.emplace(mat, feed.v0(*i), options, &lane.slot);
         lane.run->task.start();
         if (!lane.run->task.done()) return;
         feed.done(lane.index, lane.run->finish());  // ended before its first trial step

@@ -56,13 +56,15 @@ PhaseIntegrator::PhaseIntegrator(const Material& mat, double v0, const AdaptiveO
     scale_ = {t_H, std::min(mat.a0, h_hertz), v_ref, 0.5 * mat.m * v_ref * v_ref};
     rel_tol_ = options.rel_tol;
     const double abs_tol = options.abs_tol > 0.0 ? options.abs_tol : options.rel_tol;
+    gsys_ = {&rhs, nullptr, dim, &sys_};
+    now_.Y = {0.0, 0.0, v0, 0.0};
+    // In lanes the steps and their control are the lanes': no GSL objects to allocate.
+    lane_control_ = {abs_tol, options.rel_tol, 1.0, 0.0, scale_, rk8pd::order};
+    if (slot_) return;
     step_.reset(gsl_odeiv2_step_alloc(step_type(options.stepper), dim));
     control_.reset(gsl_odeiv2_control_scaled_new(abs_tol, options.rel_tol, 1.0, 0.0,
                                                  scale_.data(), dim));
     if (!step_ || !control_) throw std::bad_alloc();
-    lane_control_ = {abs_tol, options.rel_tol, 1.0, 0.0, scale_, gsl_odeiv2_step_order(step_.get())};
-    gsys_ = {&rhs, nullptr, dim, &sys_};
-    now_.Y = {0.0, 0.0, v0, 0.0};
 }
 
 // Go on from the current state with a new phase and clock; H is the first trial step in
@@ -80,7 +82,7 @@ bool PhaseIntegrator::enter(Phase phase, const ContactHistory& hist, Clock clock
     }
     H_ = H;
     grow_ = true;
-    gsl_odeiv2_step_reset(step_.get());
+    if (step_) gsl_odeiv2_step_reset(step_.get());
     return rhs(now_.x, now_.Y.data(), now_.G.data(), &sys_) == GSL_SUCCESS;
 }
 

@@ -123,9 +123,9 @@ private:
     PhaseSystem sys_;
     gsl_odeiv2_system gsys_{};
     TrialSlot* slot_;
-    std::unique_ptr<gsl_odeiv2_step, StepDeleter> step_;
-    std::unique_ptr<gsl_odeiv2_control, ControlDeleter> control_;
-    StepControl lane_control_{};  // control_'s rule for the lanes (step_control.hpp)
+    std::unique_ptr<gsl_odeiv2_step, StepDeleter> step_;           // none in lanes
+    std::unique_ptr<gsl_odeiv2_control, ControlDeleter> control_;  // none in lanes
+    StepControl lane_control_{};  // control_'s rule, for the lanes (step_control.hpp)
     std::int64_t max_steps_;
     Vec scale_{};
     double rel_tol_ = 0.0;

@@ -31,6 +31,7 @@ namespace microimpact::adaptive {
 namespace rk8pd {
 
 constexpr unsigned stages = 13;
+constexpr unsigned order = 8;  // of the solution: the step-size control's q (GSL's rk8pd order)
 using Row = std::array<double, stages>;
 
 // Nodes c_s.
