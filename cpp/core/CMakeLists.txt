@@ -14,7 +14,9 @@ add_library(microimpact_core
   src/run_error.cpp
   src/lanes.cpp
   src/adaptive/phase_integrator.cpp
+  src/adaptive/rk8pd_lanes.cpp
   src/adaptive_integrator.cpp
+  src/adaptive_lanes.cpp
   src/parallel.cpp
   src/scatter.cpp
   src/scatter_sampling.cpp

@@ -1,10 +1,13 @@
 // The machinery of the adaptive mode (adaptive_integrator.cpp says how it works): the state
 // Y = (t, h, v, W_damping), the phases and clocks, the events, and PhaseIntegrator, which
-// takes accepted GSL Runge-Kutta steps in one phase and locates the events inside them.
+// takes accepted Runge-Kutta steps in one phase and locates the events inside them. Its steps
+// are coroutines (task.hpp) whose trial steps are GSL's, or, for an impact in lanes, wait
+// for the lanes' step (rk8pd_lanes.hpp, the same bits).
 // Internal to the core library.
 #pragma once
 
 #include <array>
+#include <coroutine>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -14,36 +17,13 @@
 
 #include <gsl/gsl_odeiv2.h>
 
-#include "microimpact/core/adaptive_integrator.hpp"
+#include "microimpact/core/reference_integrator.hpp"
+#include "phase_rhs.hpp"
+#include "rk8pd_lanes.hpp"
+#include "step_control.hpp"
+#include "task.hpp"
 
 namespace microimpact::adaptive {
-
-constexpr std::size_t dim = 4;
-constexpr std::size_t it = 0, ih = 1, iv = 2, iw = 3;  // Y = (t, h, v, W_damping)
-using Vec = std::array<double, dim>;
-
-constexpr double eps = std::numeric_limits<double>::epsilon();
-constexpr int max_rejections = 100;          // in a row, before giving up (unfinished)
-constexpr int max_location_iterations = 60;  // Newton + bisection on one event
-// Loading leaves t = x^4 for t itself at this fraction of the Hertz contact time: past the
-// start the solution is smooth in t, where the step size need not shrink as x grows.
-constexpr double quartic_time_span = 0.03;
-
-enum class Phase { loading, unloading, tail };
-enum class Clock { time, quartic_time, quartic_gap };  // x = t, t = x^4, h - h_A = x^4
-
-// What the right-hand side needs: one phase's force law, the clock, the evaluation counter.
-struct PhaseSystem {
-    const Material& mat;
-    Phase phase;
-    Clock clock;
-    ContactHistory hist;  // frozen on unloading and tail; unused on loading
-    std::int64_t evaluations;
-};
-
-ContactForce phase_force(PhaseSystem& sys, double h, double v);
-
-int rhs(double x, const double Y[], double dY[], void* params);
 
 const gsl_odeiv2_step_type* step_type(AdaptiveStepper stepper);
 
@@ -70,7 +50,8 @@ double hermite_root(double g0, double D0, double g1, double D1);
 
 class PhaseIntegrator {
 public:
-    PhaseIntegrator(const Material& mat, double v0, const AdaptiveOptions& options);
+    // With a slot (rk8pd only), the trial steps wait there for the lanes; without, GSL's.
+    PhaseIntegrator(const Material& mat, double v0, const AdaptiveOptions& options, TrialSlot* slot = nullptr);
 
     PhaseIntegrator(const PhaseIntegrator&) = delete;
     PhaseIntegrator& operator=(const PhaseIntegrator&) = delete;
@@ -86,7 +67,7 @@ public:
 
     // One accepted step, not beyond x_end if given (landing on it exactly), then the
     // earliest of `events` inside it: the current point is then the event.
-    Result advance(std::span<const Event> events, std::optional<double> x_end, Event& fired);
+    Task<Result> advance(std::span<const Event> events, std::optional<double> x_end, Event& fired);
 
     // In the unloading phase: is the particle about to reach h_A fast enough that the last
     // part is best integrated in x = (h - h_A)^(1/4)? It must arrive within about two trial
@@ -109,23 +90,42 @@ private:
     // level in the component that g measures, or its rounding level if that is larger.
     double g_tolerance(Event e, const Vec& Y) const;
 
-    // One Runge-Kutta step of length H from `from`; false if the force law failed.
-    bool trial(const Point& from, double H, Point& to, Vec& err);
+    // One Runge-Kutta step of length H from `from` (co_await: false if the force law failed):
+    // GSL's at once, or, in lanes, the lanes' step once the driver has taken it, with the
+    // lanes' step-size control if `controlled` (its result in the slot).
+    struct Trial {
+        PhaseIntegrator& in;
+        const Point& from;
+        double H;
+        Point& to;
+        Vec& err;
+        bool controlled;
+        bool ok = false;
+        bool await_ready();
+        void await_suspend(std::coroutine_handle<> h) { in.slot_->waiting = h; }
+        bool await_resume();
+    };
+    Trial trial(const Point& from, double H, Point& to, Vec& err, bool controlled = false) {
+        return {*this, from, H, to, err, controlled};
+    }
+    bool gsl_trial(const Point& from, double H, Point& to, Vec& err);
 
     // Advance now_ by one accepted step, whose length goes to H.
-    bool accepted_step(std::optional<double> x_end, double& H);
+    Task<bool> accepted_step(std::optional<double> x_end, double& H);
 
     // The point of event e inside the step of length H from `start` to `end`, which is past
     // the event: Newton on the fraction s of the step, kept inside the bracket [lo, hi] by
     // bisection. Ends at the first iterate with |g| within tolerance, or at the closest one
     // when the step fraction cannot be resolved further.
-    Point locate(Event e, const Point& start, const Point& end, double H);
+    Task<Point> locate(Event e, const Point& start, const Point& end, double H);
 
     const Material& mat_;
     PhaseSystem sys_;
     gsl_odeiv2_system gsys_{};
-    std::unique_ptr<gsl_odeiv2_step, StepDeleter> step_;
-    std::unique_ptr<gsl_odeiv2_control, ControlDeleter> control_;
+    TrialSlot* slot_;
+    std::unique_ptr<gsl_odeiv2_step, StepDeleter> step_;           // none in lanes
+    std::unique_ptr<gsl_odeiv2_control, ControlDeleter> control_;  // none in lanes
+    StepControl lane_control_{};  // control_'s rule, for the lanes (step_control.hpp)
     std::int64_t max_steps_;
     Vec scale_{};
     double rel_tol_ = 0.0;
@@ -135,4 +135,33 @@ private:
     std::int64_t steps_ = 0;
 };
 
+// One adaptive impact under way (adaptive_integrator.cpp): its integrator, its report so far
+// and the coroutine of its phases, not yet started. It stays in place: the coroutine refers to
+// its members. Throws std::invalid_argument for arguments out of range.
+struct ImpactRun {
+    ImpactRun(const Material& mat, double v0, const AdaptiveOptions& options, TrialSlot* slot);
+    ImpactRun(const ImpactRun&) = delete;
+    ImpactRun& operator=(const ImpactRun&) = delete;
+
+    // The report, once the task is done.
+    ImpactReport finish();
+
+    const Material& mat;
+    ImpactReport rep;
+    PhaseIntegrator in;
+    Task<Outcome> task;
+};
+
 }  // namespace microimpact::adaptive
+
+namespace microimpact {
+
+// The feed's impacts, `lanes` (1 to max_lanes) at a time on this thread, their trial steps
+// side by side (adaptive_lanes.cpp): each report is simulate_impact_adaptive's bit for bit.
+// Only rk8pd has a lane-wise step: with another stepper the impacts run one after another.
+// Throws std::invalid_argument for lanes out of range or arguments simulate_impact_adaptive
+// refuses.
+void simulate_adaptive_in_lanes(const Material& mat, const AdaptiveOptions& options, unsigned lanes,
+                                const ImpactFeed& feed);
+
+}  // namespace microimpact
