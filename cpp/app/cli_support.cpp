@@ -200,7 +200,7 @@ study::GivenInteger integer_text(const std::string& text) {
     return {std::nullopt, integer ? std::string(digits) : "\"" + one_line(text) + "\""};
 }
 
-unsigned parse_jobs(long long jobs) { return study::jobs_argument(jobs, flag_names); }
+unsigned parse_jobs(const std::string& jobs) { return study::jobs_argument(integer_text(jobs), flag_names); }
 
 void make_output_directory(const std::filesystem::path& dir) {
     std::error_code ec;

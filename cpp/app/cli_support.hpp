@@ -136,7 +136,7 @@ double parse_v0(const std::string& text);
 study::GivenInteger integer_text(const std::string& text);
 
 // --jobs: 0 = all cores, at most study's max_jobs.
-unsigned parse_jobs(long long jobs);
+unsigned parse_jobs(const std::string& jobs);
 
 // A directory for outputs, created with its parents if needed; an OutputError otherwise.
 void make_output_directory(const std::filesystem::path& dir);

@@ -35,11 +35,11 @@ struct FitCommandOptions {
     std::vector<std::string> free, bounds;
     std::string integrator = "adaptive";
     bool json = false, no_figures = false;
-    int starts = 8;
-    int max_iterations = 100;
+    std::string starts = "8";
+    std::string max_iterations = "100";
     std::string seed = "1";
     std::string sigma;  // empty: the data's column, else pooled; "binned"
-    long long jobs = 0;
+    std::string jobs = "0";  // text: a value beyond 64 bits gets study's message
 };
 
 // Everything --out DIR holds after a fit: one result (docs/robustness.md).
@@ -73,9 +73,9 @@ std::vector<FreeKey> free_keys(const FitCommandOptions& o, const Case& c) {
 FitOptions fit_options(const FitCommandOptions& o, ProgressDisplay& progress, const std::string& label) {
     FitOptions f;
     const Integrator integrator = study::integrator_argument(o.integrator, flag_names);
-    f.starts = study::starts_argument(o.starts, flag_names);
+    f.starts = study::starts_argument(integer_text(o.starts), flag_names);
     f.integrator = integrator;
-    f.max_iterations = study::max_iterations_argument(o.max_iterations, flag_names);
+    f.max_iterations = study::max_iterations_argument(integer_text(o.max_iterations), flag_names);
     f.seed = study::fit_seed_argument(integer_text(o.seed), flag_names);
     f.binned_sigma = study::binned_sigma_argument(o.sigma, flag_names);
     f.jobs = parse_jobs(o.jobs);

@@ -14,7 +14,7 @@ namespace {
 struct ReproduceFlags {
     std::string out_dir = default_output_dir;
     std::string cases_dir = MICROIMPACT_DEFAULT_CASES_DIR;
-    long long jobs = 0;
+    std::string jobs = "0";  // text: a value beyond 64 bits gets study's message
     bool no_figures = false;
     bool report = false;
     std::string fortran;

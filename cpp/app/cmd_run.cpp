@@ -29,7 +29,7 @@ struct RunOptions {
     std::string v0_text;
     CLI::Option* v0_option = nullptr;  // given or not
     std::string trace_path;
-    long long trace_every = 1;  // --trace-every
+    std::string trace_every = "1";  // --trace-every
     std::string out_path;
     bool json = false;
     std::string integrator = "reference";

@@ -29,10 +29,10 @@ namespace fs = std::filesystem;
 struct ScatterFlags {
     CaseArguments input;
     std::vector<std::string> vary;
-    long long samples = 0;
+    std::string samples;
     std::string seed;
     std::string out_dir;
-    long long jobs = 0;
+    std::string jobs = "0";  // text: a value beyond 64 bits gets study's message
     std::string integrator = "adaptive";
     bool json = false;
     bool no_figures = false;
@@ -43,7 +43,7 @@ ScatterRequest parse_request(const ScatterFlags& f) {
     ScatterRequest req;
     req.integrator = parse_integrator(f.integrator).value();  // CLI11 checked the name
     req.vary = study::vary_argument(f.vary, flag_names);
-    req.samples = study::samples_argument(f.samples, flag_names);
+    req.samples = study::samples_argument(integer_text(f.samples), flag_names);
     req.seed = study::seed_argument(integer_text(f.seed), flag_names);
     return req;
 }

@@ -25,7 +25,7 @@ struct SweepOptions {
     std::string v0_list;
     std::string plot;
     bool json = false;
-    long long jobs = 0;
+    std::string jobs = "0";  // text: a value beyond 64 bits gets study's message
 };
 
 // What `sweep --plot` prints without --out, in place of the table: the table is long, the

@@ -22,7 +22,7 @@ struct ThresholdsOptions {
     std::string v0_list;
     std::string plot;
     bool json = false;
-    long long jobs = 0;
+    std::string jobs = "0";  // text: a value beyond 64 bits gets study's message
 };
 
 std::string yield_text(const Thresholds& th, const LoadedCase& lc) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <optional>
 
 #include <fmt/format.h>
@@ -53,9 +54,8 @@ void warn_if_large(const LoadedCase& lc, double v0, std::int64_t every) {
 
 }  // namespace
 
-std::int64_t parse_trace_every(long long every) {
-    if (every < 1) throw InputError(fmt::format("--trace-every: must be an integer >= 1 (got {})", every));
-    return every;
+std::int64_t parse_trace_every(const std::string& every) {
+    return study::integer_argument(integer_text(every), 1, std::numeric_limits<std::int64_t>::max(), "--trace-every");
 }
 
 TraceEstimate expected_trace_size(const LoadedCase& lc, double v0, std::int64_t every) {

@@ -26,7 +26,7 @@ struct TraceEstimate {
 TraceEstimate expected_trace_size(const LoadedCase& lc, double v0, std::int64_t every);
 
 // --trace-every: an integer >= 1, or an InputError.
-std::int64_t parse_trace_every(long long every);
+std::int64_t parse_trace_every(const std::string& every);
 
 // The impact of `req` (study run_impact), its trace written to `path`: the header and the size
 // warning once the checks have passed, then the rows.

@@ -394,7 +394,34 @@ cli_failure(NAME trace_needs_reference REGEX "--trace: only available with --int
             COMMAND run ${tiny} --v0 1 --integrator adaptive --trace ${OUT}/adaptive_trace.csv)
 cli_failure(NAME jobs_negative REGEX "--jobs: must be an integer from 0 \\(all cores\\) to [0-9]+ \\(got -1\\)$"
             COMMAND sweep ${tiny} --jobs -1)
-cli_failure(NAME jobs_not_a_number REGEX "sweep: .*--jobs" COMMAND sweep ${tiny} --jobs many)
+cli_failure(NAME jobs_not_a_number REGEX "--jobs: must be an integer from 0 \\(all cores\\) to 1024 \\(got \"many\"\\)$"
+            COMMAND sweep ${tiny} --jobs many)
+# An integer flag beyond 64 bits (name|message|value|arguments): the project's line with the
+# flag, its range and the digits as given (CLI11 clamped --jobs and --samples to 2^63 - 1 and
+# said so in the message, took --trace-every 1e20 as 2^63 - 1 and ran, and refused --starts
+# in words of its own).
+set(beyond_64_bits 99999999999999999999)
+set(integer_flags
+  "jobs|--jobs: must be an integer from 0 \\(all cores\\) to 1024|${beyond_64_bits}|sweep ${tiny} --jobs"
+  "jobs_negative|--jobs: must be an integer from 0 \\(all cores\\) to 1024|-${beyond_64_bits}|sweep ${tiny} --jobs"
+  "thresholds_jobs|--jobs: must be an integer from 0 \\(all cores\\) to 1024|${beyond_64_bits}|thresholds ${tiny} --jobs"
+  "reproduce_jobs|--jobs: must be an integer from 0 \\(all cores\\) to 1024|${beyond_64_bits}|reproduce --no-figures --out ${OUT}/beyond_64_bits --jobs"
+  "samples|--samples: must be an integer from 1 to 1000000|${beyond_64_bits}|scatter ${tiny} --vary damping=uniform:0.1:0.2 --seed 1 --samples"
+  "scatter_jobs|--jobs: must be an integer from 0 \\(all cores\\) to 1024|${beyond_64_bits}|scatter ${tiny} --vary damping=uniform:0.1:0.2 --seed 1 --samples 3 --jobs"
+  "trace_every|--trace-every: must be an integer from 1 to 9223372036854775807|${beyond_64_bits}|run ${tiny} --v0 1 --trace ${OUT}/beyond_64_bits.csv --trace-every"
+  "fit_starts|--starts: must be an integer from 1 to 1000|${beyond_64_bits}|fit ${tiny} --data ${DATA}/fit/above_vc.csv --free damping --starts"
+  "fit_max_iterations|--max-iterations: must be an integer from 1 to 100000|${beyond_64_bits}|fit ${tiny} --data ${DATA}/fit/above_vc.csv --free damping --max-iterations"
+  "fit_jobs|--jobs: must be an integer from 0 \\(all cores\\) to 1024|${beyond_64_bits}|fit ${tiny} --data ${DATA}/fit/above_vc.csv --free damping --jobs")
+foreach(entry IN LISTS integer_flags)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  list(GET parts 2 value)
+  list(GET parts 3 args)
+  separate_arguments(args)
+  cli_failure(NAME beyond_64_bits.${name} REGEX "${regex} \\(got ${value}\\)$"
+              NO_FILE ${OUT}/beyond_64_bits.csv COMMAND ${args} ${value})
+endforeach()
 
 # ---- inputs that must not hang or crash ----------------------------------------------
 cli_failure(NAME truncated_number REGEX ".*truncated_number.toml:2:13: radius: an exponent needs digits \\(1e-6, not 1e\\)$"

@@ -62,7 +62,7 @@ set(scatter_refused
   "varied_twice|--vary damping=normal:0.1:0.01 --vary damping=uniform:0:1|--vary damping=uniform:0:1: damping is varied twice$"
   "samples_zero|--samples 0|--samples: must be an integer from 1 to 1000000 \\(got 0\\)$"
   "samples_too_many|--samples 1000001|--samples: must be an integer from 1 to 1000000 \\(got 1000001\\)$"
-  "samples_not_a_number|--samples many|scatter: Could not convert: --samples = many"
+  "samples_not_a_number|--samples many|--samples: must be an integer from 1 to 1000000 \\(got \"many\"\\)$"
   "seed_zero|--seed 0|--seed: must be an integer from 1 to 4294967295 \\(gsl_rng_mt19937 uses 32 bits of the seed and takes 0 as its default 4357. got 0\\)$"
   "seed_too_large|--seed 4294967296|--seed: must be an integer from 1 to 4294967295 \\(.* got 4294967296\\)$"
   "seed_negative|--seed -1|--seed: must be an integer from 1 to 4294967295 \\(gsl_rng_mt19937 .* got -1\\)$"

@@ -83,7 +83,7 @@ add_test(NAME files.trace_every
                  -DDIR=${OUT}/trace_every -DN=7 -P ${HERE}/trace_every.cmake)
 add_test(NAME files.trace_every_zero
          COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};run;${DATA}/long_trace.toml;--trace;${OUT}/every0.csv;--trace-every;0"
-                 -DEXPECT_RC=2 "-DEXPECT_REGEX=^microimpact: error: --trace-every: must be an integer >= 1 \\(got 0\\)$"
+                 -DEXPECT_RC=2 "-DEXPECT_REGEX=^microimpact: error: --trace-every: must be an integer from 1 to 9223372036854775807 \\(got 0\\)$"
                  -DNO_FILES=${OUT}/every0.csv -P ${EXPECT_FAILURE})
 add_test(NAME files.trace_every_needs_trace
          COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};run;${DATA}/long_trace.toml;--trace-every;5" -DEXPECT_RC=2
