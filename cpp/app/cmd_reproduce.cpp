@@ -51,6 +51,8 @@ Command add_reproduce_command(CLI::App& parent) {
         "the thresholds, the trajectories and the provenance; its path is printed on stdout. The\n"
         "Fortran program is microimpact_f90 beside this program unless --fortran names one; when\n"
         "it is missing the page says so, red.\n"
+        "A failed impact (exit 3) or a trajectory or threshold search unfinished within max_steps\n"
+        "(exit 1) ends the command before any output, naming its case file.\n"
         "A progress bar goes to stderr when it is a terminal."));
     cmd->add_option("--out", f->out_dir, "output directory, created if needed")->type_name("DIR")->capture_default_str();
     cmd->add_option("--cases", f->cases_dir, "directory of the case files")->type_name("DIR")->capture_default_str();

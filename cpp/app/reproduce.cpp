@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <iostream>
 #include <map>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,16 @@ void fail_on_stopped_curves(const std::map<std::string, Curve>& curves) {
     for (const auto& [name, curve] : curves) {
         if (curve.failed_impact) fail_on_numerical_failures(curve.lc, {*curve.failed_impact});
         fail_on_search_stop(curve.lc, curve.search_stopped_by);
+    }
+}
+
+// A trajectory of the paper is one impact: failed (exit 3) or unfinished (exit 1, as an
+// unfinished impact of a threshold search) it is no trajectory, and the set is not written.
+void fail_on_stopped_trajectories(const std::map<std::string, Trajectory>& trajectories) {
+    for (const auto& [name, traj] : trajectories) {
+        fail_on_failure(traj.lc, traj.diagnostics);
+        if (traj.report.outcome == Outcome::unfinished)
+            throw std::runtime_error(traj.lc.path + ": " + unfinished_text(traj.report, traj.lc.c.reference.max_steps));
     }
 }
 
@@ -137,11 +148,14 @@ void write_summaries(const std::map<std::string, Curve>& curves, const fs::path&
                           [&](std::ostream& out) { write_thresholds_summary_md(out, ordered); });
 }
 
-// The tables of every curve and trajectory (a failed curve ends the command first), and the
-// warnings they met.
+// The tables of every curve and trajectory (a failed curve or a failed or unfinished
+// trajectory ends the command first), and the warnings they met: the checks' and each
+// sweep's tally (unfinished impacts, sticks after yield), as `sweep` says them.
 void write_tables(const Computed& computed, const fs::path& cases_dir, const fs::path& staged) {
     fail_on_stopped_curves(computed.curves);
+    fail_on_stopped_trajectories(computed.trajectories);
     warn_about_sweeps(computed.curves, cases_dir);
+    for (const auto& [name, curve] : computed.curves) warn_diagnostics(curve.lc, curve.diagnostics);
     for (const auto& [name, traj] : computed.trajectories) warn_diagnostics(traj.lc, traj.diagnostics);
     for (const auto& [name, curve] : computed.curves) write_curve(curve, staged / "curves");
     for (const auto& [name, traj] : computed.trajectories) write_trajectory(traj, staged / "trajectories");

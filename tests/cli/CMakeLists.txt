@@ -453,6 +453,25 @@ add_test(NAME cli.reproduce_one_overlap_warning
                  "-DABOUT=overlaps? more than"
                  "-DEXPECT_REGEX=^microimpact: warning: [^ ]*/reproduce_fast: the sweeps of its 2 cor_\\*\\.toml cases \\(the worst in cor_pf300_fast\\): 4 impacts overlap more than 0\\.05 R = 3e-08 m \\(the largest about [0-9.]+e-08 m, at 50 m/s\\): Hertz theory holds only for h << R$"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/one_warning.cmake)
+# A trajectory is one impact: failed (exit 3) or unfinished (exit 1) it is no result, and no
+# set is written (was exit 0, the set written, the failure not said at all); a sweep's
+# unfinished impacts are said as `sweep` says them (were not said).
+foreach(stop IN ITEMS "failed|3|traj_failed.toml: numerical failure of the impact at v0 = 0\\.015 m/s: E_out = "
+                      "unfinished|1|traj_budget.toml: the impact at v0 = 1 m/s is unfinished after max_steps = 1500 steps: no COR \\(raise max_steps\\)$")
+  string(REPLACE "|" ";" parts "${stop}")
+  list(GET parts 0 outcome)
+  list(GET parts 1 rc)
+  list(GET parts 2 regex)
+  add_test(NAME cli.reproduce_${outcome}_trajectory
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};reproduce;--no-figures;--cases;${DATA}/reproduce_${outcome};--out;${OUT}/reproduce_${outcome}"
+                   -DEXPECT_RC=${rc} "-DEXPECT_REGEX=^microimpact: error: [^ ]*/reproduce_${outcome}/${regex}"
+                   -DALLOW_WARNINGS=1 -DALLOW_PROGRESS=1 -DNO_FILES=${OUT}/reproduce_${outcome} -P ${EXPECT_FAILURE})
+endforeach()
+add_test(NAME cli.reproduce_tallies_unfinished
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};reproduce;--no-figures;--cases;${DATA}/reproduce_tally;--out;${OUT}/reproduce_tally"
+                 "-DABOUT=unfinished"
+                 "-DEXPECT_REGEX=^microimpact: warning: [^ ]*/reproduce_tally/cor_budget.toml: 3 of 6 impacts unfinished within max_steps = 4000$"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/one_warning.cmake)
 cli_failure(NAME reproduce_out_unwritable REGEX "/proc/microimpact-repro: cannot create the directory: "
             COMMAND reproduce --no-figures --out /proc/microimpact-repro)
 # The report measures the figures' curves: it needs them drawn.

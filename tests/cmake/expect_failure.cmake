@@ -1,6 +1,7 @@
 # Run a command that must fail cleanly: exit status EXPECT_RC, stderr matching EXPECT_REGEX
 # (one line), and no file left at each path of NO_FILES (a ;-list, removed before the run).
 # ALLOW_WARNINGS: "prog: warning: ..." lines about the case may come before that line.
+# ALLOW_PROGRESS: progress lines "[N/M] ..." (reproduce's finished cases) may come before it.
 # NO_GLOB: a pattern (a temporary file's, say) that nothing may match after the run.
 # INPUT: a file fed to the command's standard input.
 #   cmake -DCMD="prog;arg;..." -DEXPECT_RC=2 -DEXPECT_REGEX=... -DNO_FILES=... [-DALLOW_WARNINGS=1]
@@ -16,6 +17,9 @@ execute_process(COMMAND ${CMD} ${input_args} RESULT_VARIABLE rc OUTPUT_VARIABLE 
 set(err_lines "${err}")
 if(ALLOW_WARNINGS)
   string(REGEX REPLACE "[^\n]*: warning: [^\n]*\n" "" err_lines "${err}")
+endif()
+if(ALLOW_PROGRESS)
+  string(REGEX REPLACE "\\[[0-9]+/[0-9]+\\] [^\n]*\n" "" err_lines "${err_lines}")
 endif()
 string(STRIP "${err_lines}" err_stripped)
 if(NOT rc STREQUAL "${EXPECT_RC}")
