@@ -171,9 +171,11 @@ int run_command(const RunOptions& o) {
     const study::RunRequest req = run_request(o, lc);
     const study::RunResult result =
         o.trace_path.empty() ? run_impact(lc, req) : run_with_trace(lc, req, o.trace_path, trace_every);
+    // The warnings before the report they qualify; a failure (exit 3) after it, the last line.
+    warn_diagnostics(lc, result.diagnostics);
     if (!o.out_path.empty()) write_report_table(o, lc, result.report);
     write_stdout(rendered(o, lc, result));
-    report_diagnostics(lc, result.diagnostics);
+    fail_on_failure(lc, result.diagnostics);
     return 0;
 }
 

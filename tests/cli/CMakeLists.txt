@@ -472,6 +472,21 @@ add_test(NAME cli.reproduce_tallies_unfinished
                  "-DABOUT=unfinished"
                  "-DEXPECT_REGEX=^microimpact: warning: [^ ]*/reproduce_tally/cor_budget.toml: 3 of 6 impacts unfinished within max_steps = 4000$"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/one_warning.cmake)
+# run: its warnings (the checks' and an unfinished impact's) come before the report they
+# qualify, as sweep's come before its table (were after it, below a screen of report).
+set(GUARD_DATA ${PROJECT_SOURCE_DIR}/tests/guards/data)
+foreach(warned IN ITEMS "overlap|paper_fast.toml|50|the largest overlap of an impact at 50 m/s is about"
+                        "unfinished|budget_1500.toml|1|the impact at v0 = 1 m/s is unfinished after max_steps = 1500")
+  string(REPLACE "|" ";" parts "${warned}")
+  list(GET parts 0 name)
+  list(GET parts 1 case)
+  list(GET parts 2 v0)
+  list(GET parts 3 regex)
+  add_test(NAME cli.run_warns_before_report.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=sh;-c;exec \"$0\" run \"$1\" --v0 \"$2\" 2>&1;${MI};${GUARD_DATA}/${case};${v0}"
+                   "-DEXPECT_REGEX=^microimpact: warning: [^\n]*${case}: ${regex}[^\n]*\nmicroimpact run: "
+                   -P ${EXPECT_OUTPUT})
+endforeach()
 cli_failure(NAME reproduce_out_unwritable REGEX "/proc/microimpact-repro: cannot create the directory: "
             COMMAND reproduce --no-figures --out /proc/microimpact-repro)
 # The report measures the figures' curves: it needs them drawn.
