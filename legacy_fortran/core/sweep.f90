@@ -80,6 +80,9 @@ contains
                        'must hold at most 1000000 velocities: a longer sweep runs for days', 0.0_dp, &
                        size(v, kind=i8))
     end if
+    ! Allocated before the loop: gfortran -Wall -O2 cannot see that the first assignment in
+    ! the loop sets key's length and warned "'.key' may be used uninitialized" (harmless).
+    key = ''
     do i = 1, size(v)
       if (err%failed) return
       key = list_key(int(i, i8))

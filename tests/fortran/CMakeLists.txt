@@ -96,3 +96,19 @@ fortran_bad_cli(missing_deck "no_such.nml: cannot open" sweep ${OUT}/no_such.nml
 fortran_bad_cli(unwritable_output "no_such_dir/x.txt: cannot write" sweep ${good_deck} ${OUT}/no_such_dir/x.txt)
 # A write error after a successful open (/dev/full, a full disk): tests/files (files.fortran_*,
 # files.full_disk), side by side with the C++ program.
+
+# gfortran -Wall at -O2 on the core, warnings as errors: sweep.f90 drew "'.key' may be used
+# uninitialized" (-Wmaybe-uninitialized, harmless: a deferred-length string assigned in a
+# loop), which a build at the project's own flags shows only with optimisation.
+if(CMAKE_Fortran_COMPILER_ID STREQUAL "GNU")
+  set(fortran_modules ${CMAKE_BINARY_DIR}/legacy_fortran/modules)
+  file(MAKE_DIRECTORY ${OUT}/modules_wall)
+  foreach(source IN ITEMS core/case_data core/impact_checks core/impact core/sweep core/thresholds)
+    string(REPLACE "/" "_" name ${source})
+    add_test(NAME fortran.no_warnings.${name}
+             COMMAND ${CMAKE_Fortran_COMPILER} -std=f2008 -Wall -fimplicit-none -O2 -Werror -c
+                     ${PROJECT_SOURCE_DIR}/legacy_fortran/${source}.f90 -I${fortran_modules}
+                     -J${OUT}/modules_wall -o ${OUT}/modules_wall/${name}.o)
+    set_tests_properties(fortran.no_warnings.${name} PROPERTIES LABELS "fortran")
+  endforeach()
+endif()
