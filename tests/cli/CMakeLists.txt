@@ -487,6 +487,27 @@ foreach(warned IN ITEMS "overlap|paper_fast.toml|50|the largest overlap of an im
                    "-DEXPECT_REGEX=^microimpact: warning: [^\n]*${case}: ${regex}[^\n]*\nmicroimpact run: "
                    -P ${EXPECT_OUTPUT})
 endforeach()
+# --out under a regular file (fails as root too: no permission is involved), for every
+# subcommand that writes: one line naming the path, exit 2, nothing made.
+set(under_file ${tiny}/out)
+set(out_under_file
+  "run|${under_file}/r.csv: cannot write: directory [^ ]*tiny.toml/out does not exist|run ${tiny} --v0 1 --out ${under_file}/r.csv"
+  "run_trace|${under_file}/t.csv: cannot write: directory [^ ]*tiny.toml/out does not exist|run ${tiny} --v0 1 --trace ${under_file}/t.csv"
+  "sweep|${tiny}/s.csv: cannot write: [^ ]*tiny.toml is not a directory|sweep ${tiny} --out ${tiny}/s.csv"
+  "sweep_plot|--plot: ${under_file}/s.png: directory [^ ]*tiny.toml/out does not exist|sweep ${tiny} --plot ${under_file}/s.png"
+  "thresholds|${tiny}/t.csv: cannot write: [^ ]*tiny.toml is not a directory|thresholds ${tiny} --out ${tiny}/t.csv"
+  "deck|${tiny}/d.nml: cannot write: [^ ]*tiny.toml is not a directory|deck ${tiny} --out ${tiny}/d.nml"
+  "scatter|${under_file}: cannot create the directory: Not a directory|scatter ${tiny} --vary damping=uniform:0.1:0.2 --samples 3 --seed 1 --no-figures --out ${under_file}"
+  "fit|${under_file}: cannot create the directory: Not a directory|fit ${tiny} --data ${DATA}/fit/above_vc.csv --free damping --no-figures --out ${under_file}"
+  "reproduce|${under_file}: cannot create the directory: Not a directory|reproduce --no-figures --cases ${DATA}/reproduce_fast --out ${under_file}")
+foreach(entry IN LISTS out_under_file)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  list(GET parts 2 args)
+  separate_arguments(args)
+  cli_failure(NAME out_under_a_file.${name} REGEX "${regex}$" COMMAND ${args})
+endforeach()
 cli_failure(NAME reproduce_out_unwritable REGEX "/proc/microimpact-repro: cannot create the directory: "
             COMMAND reproduce --no-figures --out /proc/microimpact-repro)
 # The report measures the figures' curves: it needs them drawn.
