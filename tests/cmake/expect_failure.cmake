@@ -1,5 +1,6 @@
 # Run a command that must fail cleanly: exit status EXPECT_RC, stderr matching EXPECT_REGEX
-# (one line), and no file left at each path of NO_FILES (a ;-list, removed before the run).
+# (one line), and no file or directory left at each path of NO_FILES (a ;-list, removed
+# before the run).
 # ALLOW_WARNINGS: "prog: warning: ..." lines about the case may come before that line.
 # ALLOW_PROGRESS: progress lines "[N/M] ..." (reproduce's finished cases) may come before it.
 # NO_GLOB: a pattern (a temporary file's, say) that nothing may match after the run.
@@ -7,7 +8,7 @@
 #   cmake -DCMD="prog;arg;..." -DEXPECT_RC=2 -DEXPECT_REGEX=... -DNO_FILES=... [-DALLOW_WARNINGS=1]
 #         [-DNO_GLOB=pattern] [-DINPUT=file] -P expect_failure.cmake
 foreach(f IN LISTS NO_FILES)
-  file(REMOVE "${f}")
+  file(REMOVE_RECURSE "${f}")  # a directory of outputs too
 endforeach()
 set(input_args "")
 if(INPUT)
