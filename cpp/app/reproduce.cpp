@@ -63,13 +63,15 @@ void fail_on_stopped_curves(const std::map<std::string, Curve>& curves) {
     }
 }
 
-// A trajectory of the paper is one impact: failed (exit 3) or unfinished (exit 1, as an
-// unfinished impact of a threshold search) it is no trajectory, and the set is not written.
+// A failed trajectory (exit 3) or an unfinished one (exit 1, as an unfinished impact of a
+// threshold search), the first in name order: the set is not written.
 void fail_on_stopped_trajectories(const std::map<std::string, Trajectory>& trajectories) {
     for (const auto& [name, traj] : trajectories) {
-        fail_on_failure(traj.lc, traj.diagnostics);
-        if (traj.report.outcome == Outcome::unfinished)
-            throw std::runtime_error(traj.lc.path + ": " + unfinished_text(traj.report, traj.lc.c.reference.max_steps));
+        const std::optional<study::TrajectoryStop> stop = study::trajectory_stop(traj, traj.lc.c);
+        if (!stop) continue;
+        const std::string text = traj.lc.path + ": " + stop->text;
+        if (stop->failed) throw NumericalFailure(text);
+        throw std::runtime_error(text);
     }
 }
 

@@ -2,6 +2,7 @@
 // cpp/app/reproduce.cpp), every curve with its thresholds and every trajectory with its steps,
 // without the GIL and stoppable by Ctrl-C between impacts. No tables or figures are written.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -47,7 +48,8 @@ py::tuple trajectory_tuple(const PyCase& pc, const std::string& name, const stud
     return py::make_tuple(name, pc, report_json(traj.report, &provenance), trace_arrays(traj.rows));
 }
 
-// (curves, trajectories, notices, search_error of the first stopped curve or None).
+// (curves, trajectories, notices, search_error of the first stopped curve, or the first failed
+// or unfinished trajectory (study trajectory_stop), or None).
 py::tuple reproduce(const std::string& cases_dir, const py::int_& jobs_argument, const py::object& progress) {
     const unsigned jobs = parse_jobs(jobs_argument);
     const study::PaperCaseFiles files = study::paper_case_files(cases_dir);
@@ -71,8 +73,12 @@ py::tuple reproduce(const std::string& cases_dir, const py::int_& jobs_argument,
         curves.append(curve_tuple(cor[i], files.curves[i].name, r.curves[i], notices));
         if (error.is_none()) error = search_error(cor[i], r.curves[i].failed_impact, r.curves[i].search_stopped_by);
     }
-    for (std::size_t i = 0; i < r.trajectories.size(); ++i)
+    for (std::size_t i = 0; i < r.trajectories.size(); ++i) {
         trajectories.append(trajectory_tuple(traj[i], files.trajectories[i].name, r.trajectories[i], notices));
+        const std::optional<study::TrajectoryStop> stop = study::trajectory_stop(r.trajectories[i], traj[i].c);
+        if (error.is_none() && stop)
+            error = py::make_tuple(stop->failed ? "failure" : "unfinished", traj[i].located(stop->text));
+    }
     return py::make_tuple(curves, trajectories, notice_list(notices), error);
 }
 

@@ -2,6 +2,7 @@
 curve's columns and thresholds, every trajectory's steps), and its refusals of a cases directory
 with the command line's words."""
 import csv
+import warnings
 
 import numpy as np
 import pytest
@@ -86,6 +87,21 @@ def test_a_failed_curve_fails_with_the_command_lines_words(tmp_path):
     done = cli("reproduce", "--no-figures", "--cases", tmp_path, "--out", tmp_path / "out", expect=3)
     with pytest.warns(microimpact.NumericalFailureWarning):
         with pytest.raises(microimpact.NumericalFailure) as refused:
+            microimpact.reproduce(tmp_path)
+    assert [str(refused.value)] == cli_lines(done.stderr, "error")
+
+
+@pytest.mark.parametrize("lines, expect, raised", [("tail_eps = 1\nv0 = 0.015\n", 3, microimpact.NumericalFailure),
+                                                  ("max_steps = 1500\nv0 = 1\n", 1, RuntimeError)],
+                         ids=["failed", "unfinished"])
+def test_a_stopped_trajectory_fails_with_the_command_lines_words(tmp_path, lines, expect, raised):
+    """A trajectory is one impact: failed or unfinished it is no result (study trajectory_stop)."""
+    (tmp_path / "traj_stopped.toml").write_text(lines)
+    done = cli("reproduce", "--no-figures", "--cases", tmp_path, "--out", tmp_path / "out", expect=expect)
+    assert not (tmp_path / "out").exists()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")  # the impact's own warning, as run gives it
+        with pytest.raises(raised) as refused:
             microimpact.reproduce(tmp_path)
     assert [str(refused.value)] == cli_lines(done.stderr, "error")
 

@@ -115,6 +115,13 @@ PaperCaseFiles paper_case_files(const std::filesystem::path& cases_dir) {
     return files;
 }
 
+std::optional<TrajectoryStop> trajectory_stop(const PaperTrajectory& traj, const Case& c) {
+    if (traj.report.outcome == Outcome::failed) return TrajectoryStop{true, failure_text(traj.report)};
+    if (traj.report.outcome == Outcome::unfinished)
+        return TrajectoryStop{false, unfinished_text(traj.report, c.reference.max_steps)};
+    return std::nullopt;
+}
+
 ReproduceResult reproduce(const ReproduceRequest& req, const Work& work) {
     ReproduceResult result;
     result.curves.resize(req.curves.size());

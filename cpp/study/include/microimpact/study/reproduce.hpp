@@ -88,6 +88,14 @@ struct ReproduceResult {
     std::vector<PaperTrajectory> trajectories;   // none when a curve failed or its search stopped
 };
 
+// A trajectory that failed or ended unfinished is one impact and no result: both front ends
+// stop on it (the command line with exit 3 or 1, Python with NumericalFailure or RuntimeError).
+struct TrajectoryStop {
+    bool failed;       // else unfinished
+    std::string text;  // failure_text, or unfinished_text naming max_steps
+};
+std::optional<TrajectoryStop> trajectory_stop(const PaperTrajectory& traj, const Case& c);
+
 // The curves side by side (work.jobs of them at once, each sweep and search serial inside,
 // identical to a serial run), then the trajectories. A refusal of a case is an InputError
 // naming its source.
