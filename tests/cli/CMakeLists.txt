@@ -394,7 +394,34 @@ cli_failure(NAME trace_needs_reference REGEX "--trace: only available with --int
             COMMAND run ${tiny} --v0 1 --integrator adaptive --trace ${OUT}/adaptive_trace.csv)
 cli_failure(NAME jobs_negative REGEX "--jobs: must be an integer from 0 \\(all cores\\) to [0-9]+ \\(got -1\\)$"
             COMMAND sweep ${tiny} --jobs -1)
-cli_failure(NAME jobs_not_a_number REGEX "sweep: .*--jobs" COMMAND sweep ${tiny} --jobs many)
+cli_failure(NAME jobs_not_a_number REGEX "--jobs: must be an integer from 0 \\(all cores\\) to 1024 \\(got \"many\"\\)$"
+            COMMAND sweep ${tiny} --jobs many)
+# An integer flag beyond 64 bits (name|message|value|arguments): the project's line with the
+# flag, its range and the digits as given (CLI11 clamped --jobs and --samples to 2^63 - 1 and
+# said so in the message, took --trace-every 1e20 as 2^63 - 1 and ran, and refused --starts
+# in words of its own).
+set(beyond_64_bits 99999999999999999999)
+set(integer_flags
+  "jobs|--jobs: must be an integer from 0 \\(all cores\\) to 1024|${beyond_64_bits}|sweep ${tiny} --jobs"
+  "jobs_negative|--jobs: must be an integer from 0 \\(all cores\\) to 1024|-${beyond_64_bits}|sweep ${tiny} --jobs"
+  "thresholds_jobs|--jobs: must be an integer from 0 \\(all cores\\) to 1024|${beyond_64_bits}|thresholds ${tiny} --jobs"
+  "reproduce_jobs|--jobs: must be an integer from 0 \\(all cores\\) to 1024|${beyond_64_bits}|reproduce --no-figures --out ${OUT}/beyond_64_bits --jobs"
+  "samples|--samples: must be an integer from 1 to 1000000|${beyond_64_bits}|scatter ${tiny} --vary damping=uniform:0.1:0.2 --seed 1 --samples"
+  "scatter_jobs|--jobs: must be an integer from 0 \\(all cores\\) to 1024|${beyond_64_bits}|scatter ${tiny} --vary damping=uniform:0.1:0.2 --seed 1 --samples 3 --jobs"
+  "trace_every|--trace-every: must be an integer from 1 to 9223372036854775807|${beyond_64_bits}|run ${tiny} --v0 1 --trace ${OUT}/beyond_64_bits.csv --trace-every"
+  "fit_starts|--starts: must be an integer from 1 to 1000|${beyond_64_bits}|fit ${tiny} --data ${DATA}/fit/above_vc.csv --free damping --starts"
+  "fit_max_iterations|--max-iterations: must be an integer from 1 to 100000|${beyond_64_bits}|fit ${tiny} --data ${DATA}/fit/above_vc.csv --free damping --max-iterations"
+  "fit_jobs|--jobs: must be an integer from 0 \\(all cores\\) to 1024|${beyond_64_bits}|fit ${tiny} --data ${DATA}/fit/above_vc.csv --free damping --jobs")
+foreach(entry IN LISTS integer_flags)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  list(GET parts 2 value)
+  list(GET parts 3 args)
+  separate_arguments(args)
+  cli_failure(NAME beyond_64_bits.${name} REGEX "${regex} \\(got ${value}\\)$"
+              NO_FILE ${OUT}/beyond_64_bits.csv COMMAND ${args} ${value})
+endforeach()
 
 # ---- inputs that must not hang or crash ----------------------------------------------
 cli_failure(NAME truncated_number REGEX ".*truncated_number.toml:2:13: radius: an exponent needs digits \\(1e-6, not 1e\\)$"
@@ -426,6 +453,61 @@ add_test(NAME cli.reproduce_one_overlap_warning
                  "-DABOUT=overlaps? more than"
                  "-DEXPECT_REGEX=^microimpact: warning: [^ ]*/reproduce_fast: the sweeps of its 2 cor_\\*\\.toml cases \\(the worst in cor_pf300_fast\\): 4 impacts overlap more than 0\\.05 R = 3e-08 m \\(the largest about [0-9.]+e-08 m, at 50 m/s\\): Hertz theory holds only for h << R$"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/one_warning.cmake)
+# A trajectory is one impact: failed (exit 3) or unfinished (exit 1) it is no result, and no
+# set is written (was exit 0, the set written, the failure not said at all); a sweep's
+# unfinished impacts are said as `sweep` says them (were not said).
+foreach(stop IN ITEMS "failed|3|traj_failed.toml: numerical failure of the impact at v0 = 0\\.015 m/s: E_out = "
+                      "unfinished|1|traj_budget.toml: the impact at v0 = 1 m/s is unfinished after max_steps = 1500 steps: no COR \\(raise max_steps\\)$")
+  string(REPLACE "|" ";" parts "${stop}")
+  list(GET parts 0 outcome)
+  list(GET parts 1 rc)
+  list(GET parts 2 regex)
+  add_test(NAME cli.reproduce_${outcome}_trajectory
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};reproduce;--no-figures;--cases;${DATA}/reproduce_${outcome};--out;${OUT}/reproduce_${outcome}"
+                   -DEXPECT_RC=${rc} "-DEXPECT_REGEX=^microimpact: error: [^ ]*/reproduce_${outcome}/${regex}"
+                   -DALLOW_WARNINGS=1 -DALLOW_PROGRESS=1 -DNO_FILES=${OUT}/reproduce_${outcome} -P ${EXPECT_FAILURE})
+endforeach()
+add_test(NAME cli.reproduce_tallies_unfinished
+         COMMAND ${CMAKE_COMMAND} "-DCMD=${MI};reproduce;--no-figures;--cases;${DATA}/reproduce_tally;--out;${OUT}/reproduce_tally"
+                 "-DABOUT=unfinished"
+                 "-DEXPECT_REGEX=^microimpact: warning: [^ ]*/reproduce_tally/cor_budget.toml: 3 of 6 impacts unfinished within max_steps = 4000$"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/one_warning.cmake)
+# run: its warnings (the checks' and an unfinished impact's) come before the report they
+# qualify, as sweep's come before its table (were after it, below a screen of report).
+set(GUARD_DATA ${PROJECT_SOURCE_DIR}/tests/guards/data)
+foreach(warned IN ITEMS "overlap|paper_fast.toml|50|the largest overlap of an impact at 50 m/s is about"
+                        "unfinished|budget_1500.toml|1|the impact at v0 = 1 m/s is unfinished after max_steps = 1500")
+  string(REPLACE "|" ";" parts "${warned}")
+  list(GET parts 0 name)
+  list(GET parts 1 case)
+  list(GET parts 2 v0)
+  list(GET parts 3 regex)
+  add_test(NAME cli.run_warns_before_report.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=sh;-c;exec \"$0\" run \"$1\" --v0 \"$2\" 2>&1;${MI};${GUARD_DATA}/${case};${v0}"
+                   "-DEXPECT_REGEX=^microimpact: warning: [^\n]*${case}: ${regex}[^\n]*\nmicroimpact run: "
+                   -P ${EXPECT_OUTPUT})
+endforeach()
+# --out under a regular file (fails as root too: no permission is involved), for every
+# subcommand that writes: one line naming the path, exit 2, nothing made.
+set(under_file ${tiny}/out)
+set(out_under_file
+  "run|${under_file}/r.csv: cannot write: directory [^ ]*tiny.toml/out does not exist|run ${tiny} --v0 1 --out ${under_file}/r.csv"
+  "run_trace|${under_file}/t.csv: cannot write: directory [^ ]*tiny.toml/out does not exist|run ${tiny} --v0 1 --trace ${under_file}/t.csv"
+  "sweep|${tiny}/s.csv: cannot write: [^ ]*tiny.toml is not a directory|sweep ${tiny} --out ${tiny}/s.csv"
+  "sweep_plot|--plot: ${under_file}/s.png: directory [^ ]*tiny.toml/out does not exist|sweep ${tiny} --plot ${under_file}/s.png"
+  "thresholds|${tiny}/t.csv: cannot write: [^ ]*tiny.toml is not a directory|thresholds ${tiny} --out ${tiny}/t.csv"
+  "deck|${tiny}/d.nml: cannot write: [^ ]*tiny.toml is not a directory|deck ${tiny} --out ${tiny}/d.nml"
+  "scatter|${under_file}: cannot create the directory: Not a directory|scatter ${tiny} --vary damping=uniform:0.1:0.2 --samples 3 --seed 1 --no-figures --out ${under_file}"
+  "fit|${under_file}: cannot create the directory: Not a directory|fit ${tiny} --data ${DATA}/fit/above_vc.csv --free damping --no-figures --out ${under_file}"
+  "reproduce|${under_file}: cannot create the directory: Not a directory|reproduce --no-figures --cases ${DATA}/reproduce_fast --out ${under_file}")
+foreach(entry IN LISTS out_under_file)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  list(GET parts 2 args)
+  separate_arguments(args)
+  cli_failure(NAME out_under_a_file.${name} REGEX "${regex}$" COMMAND ${args})
+endforeach()
 cli_failure(NAME reproduce_out_unwritable REGEX "/proc/microimpact-repro: cannot create the directory: "
             COMMAND reproduce --no-figures --out /proc/microimpact-repro)
 # The report measures the figures' curves: it needs them drawn.
