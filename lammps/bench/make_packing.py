@@ -3,9 +3,11 @@
 (atom_style sphere): radii uniform in [0.4, 1.2] um, types 1 and 2 at random, density 2000
 kg/m^3. Random sequential attachment inside a sphere of the given solid fraction: each new
 sphere touches a random earlier one at the overlap h0 and overlaps no other, so every contact
-has its own pair of radii (a tree of N - 1 contacts, coordination number about 2).
+has its own pair of radii (a tree of N - 1 contacts, coordination number about 2). The spheres
+spin at random (each component of omega uniform in [-W, W]; at W = 1e6 rad/s the surfaces slip
+at about 1 m/s), at rest otherwise: in.poly holds them in place, the spins load the friction.
 
-    make_packing.py N OUT.data [--h0 H] [--fraction F] [--seed S]
+    make_packing.py N OUT.data [--h0 H] [--fraction F] [--seed S] [--spin W]
 """
 import argparse
 import math
@@ -61,6 +63,7 @@ def main():
     p.add_argument("--h0", type=float, default=1e-9, help="the overlap of each new contact [m]")
     p.add_argument("--fraction", type=float, default=0.3)
     p.add_argument("--seed", type=int, default=7)
+    p.add_argument("--spin", type=float, default=1e6, help="the largest spin component [rad/s]")
     args = p.parse_args()
     rng = random.Random(args.seed)
     spheres, R_out = attach(args.n, args.h0, args.fraction, rng)
@@ -73,6 +76,10 @@ def main():
         fh.write("\nAtoms\n\n")
         for i, (c, r) in enumerate(spheres):
             fh.write(f"{i + 1} {rng.randint(1, 2)} {2.0 * r!r} 2000.0 {c[0]!r} {c[1]!r} {c[2]!r}\n")
+        fh.write("\nVelocities\n\n")
+        for i in range(len(spheres)):
+            w = [rng.uniform(-args.spin, args.spin) for _ in range(3)]
+            fh.write(f"{i + 1} 0.0 0.0 0.0 {w[0]!r} {w[1]!r} {w[2]!r}\n")
     print(f"{len(spheres)} spheres in a sphere of radius {R_out:.3e} m")
 
 

@@ -209,6 +209,14 @@ add_test(NAME lammps.adapt
          WORKING_DIRECTORY ${WORK}/adapt)
 set_tests_properties(lammps.adapt PROPERTIES PASS_REGULAR_EXPRESSION
                      "RESULT attached=1 vrel=0.119995536057542 h=1.3812124073238799e-10")
+if(MICROIMPACT_MPIRUN)
+  # The polydisperse benchmark (lammps/bench/bench.sh, a small packing): every style keeps the
+  # same contacts at every step, on 1 and 2 ranks (like with like; the speeds are not tested).
+  add_test(NAME lammps.bench_held
+           COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/bench_held.py ${PROJECT_SOURCE_DIR}/lammps/bench/bench.sh
+                   $<TARGET_FILE:lmp_microimpact>)
+  set_tests_properties(lammps.bench_held PROPERTIES LABELS "lammps" TIMEOUT 300)
+endif()
 set_tests_properties(lammps.errors lammps.plugin_entry_point lammps.pour_cutoff lammps.pull_off_radius
                      lammps.restart_layout lammps.coeff_change lammps.adapt PROPERTIES LABELS "lammps" TIMEOUT 300)
 
