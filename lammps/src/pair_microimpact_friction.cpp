@@ -55,13 +55,13 @@ void PairMicroimpact::tangential(int i, int j, const Material& mat, const Contac
 // Torques of the stored forces: F_t at the contact point (R_i n x F_t on i, R_j n x F_t on j),
 // the rolling pseudo-force's R n x F_roll and the twisting M n, opposite on j.
 void PairMicroimpact::apply_torques(int i, int j, const Material& mat, const Vec3& n, const double* slots) {
-    const Vec3 F = load_vec(slots + F_t);
+    const Vec3 n_x_F = cross(n, load_vec(slots + F_t));
     const Vec3 T_pair = mat.R * cross(n, load_vec(slots + F_roll)) + slots[M_twist] * n;
-    const Vec3 t_i = atom->radius[i] * cross(n, F) + T_pair;
+    const Vec3 t_i = atom->radius[i] * n_x_F + T_pair;
     double** torque = atom->torque;
     for (int k = 0; k < 3; k++) torque[i][k] += t_i[k];
     if (!force->newton_pair && j >= atom->nlocal) return;
-    const Vec3 t_j = atom->radius[j] * cross(n, F) - T_pair;
+    const Vec3 t_j = atom->radius[j] * n_x_F - T_pair;
     for (int k = 0; k < 3; k++) torque[j][k] += t_j[k];
 }
 

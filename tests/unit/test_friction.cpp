@@ -1,7 +1,7 @@
 // The tangential, rolling and twisting kernels against closed forms (docs/model.md section 13):
 // Mindlin's stiffness 8 G* a, the onset of sliding at the Coulomb limit (with and without the
 // adhesion term), the history rotation that keeps the magnitude, the rescaling of a shrinking
-// contact, and no energy lost over a closed elastic loop.
+// contact, no energy lost over a closed elastic loop, and terms that are off touch nothing.
 #define BOOST_TEST_MODULE friction
 #include <boost/test/unit_test.hpp>
 
@@ -158,4 +158,25 @@ BOOST_AUTO_TEST_CASE(rolling_and_twisting_resist_relative_spin) {
     BOOST_TEST(-s.M_twist == (2.0 / 3.0) * a * 0.3 * 1e-6, boost::test_tools::tolerance(1e-12));
     BOOST_TEST(s.work.rolling > 0.0);
     BOOST_TEST(s.work.twisting > 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(a_term_that_is_off_leaves_its_history_alone) {
+    // Rolling and twisting off: friction_step neither turns nor rescales their springs (they stay
+    // zero in a run; a spring left by an earlier pair_coeff with the term on keeps its value)
+    // and they take no work, also when the contact area goes to zero.
+    const FrictionLaw law = silica_law(0.3);
+    FrictionHistory hist;
+    hist.a = 20e-9;
+    hist.xi_roll = {1e-10, 0.0, 1e-10};
+    hist.xi_twist = 1e-3;
+    const ContactState tilted{{0.6, 0.0, 0.8}, 10e-9, 1.8e-15, 0.6e-6, 1e-6, 0.0, 0.0};
+    const FrictionForce f = friction_step(law, tilted, slip(1e-3), 1e-12, hist);
+    BOOST_TEST(hist.xi_roll[0] == 1e-10);
+    BOOST_TEST(hist.xi_roll[2] == 1e-10);
+    BOOST_TEST(hist.xi_twist == 1e-3);
+    BOOST_TEST(f.work.rolling == 0.0);
+    BOOST_TEST(f.work.twisting == 0.0);
+    const FrictionForce gone = friction_step(law, contact(0.0, 0.0), slip(1.0), 1e-12, hist);
+    BOOST_TEST(gone.work.rolling == 0.0);
+    BOOST_TEST(hist.xi_roll[0] == 1e-10);
 }

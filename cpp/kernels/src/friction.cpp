@@ -28,7 +28,7 @@ ContactState contact_state(const Material& mat, double h, const ContactForce& f,
                            const Vec3& n) {
     const bool touching = (f.branch == Branch::A || f.branch == Branch::B) && h > 0.0;
     const double a = touching ? std::sqrt(mat.R * h) : 0.0;
-    return {n, a, mat.m, mat.R, f.F_c, f.F_d, settled(mat, hist).F_HA};
+    return {n, a, mat.m, mat.R, f.F_c, f.F_d, settled_pull_off(mat, hist)};
 }
 
 Vec3 rotate_into_plane(const Vec3& xi, const Vec3& n) {
@@ -73,16 +73,17 @@ FrictionForce friction_step(const FrictionLaw& law, const ContactState& c, const
     const double kw_old = 0.5 * k_old * hist.a * hist.a;
     const double kw = 0.5 * k_t * c.a * c.a;
     // The springs lie in the current tangent plane; a shrinking contact carries less load
-    // (LAMMPS mindlin_rescale); no contact area releases everything.
+    // (LAMMPS mindlin_rescale); no contact area releases everything. A term that is off keeps
+    // its spring at zero, which turning and rescaling leave at zero: skipped.
     hist.xi_t = rotate_into_plane(hist.xi_t, c.n);
-    hist.xi_roll = rotate_into_plane(hist.xi_roll, c.n);
+    if (law.rolling) hist.xi_roll = rotate_into_plane(hist.xi_roll, c.n);
     const double shrink = c.a < hist.a ? c.a / hist.a : 1.0;
     f.work.t_spring = rescale(k_old, k_t, shrink, hist.xi_t);
     Vec3 twist{hist.xi_twist, 0.0, 0.0};
-    f.work.twisting = rescale(kw_old, kw, shrink, twist);
+    if (law.twisting) f.work.twisting = rescale(kw_old, kw, shrink, twist);
     hist.a = c.a;
     if (!(c.a > 0.0)) {
-        f.work.rolling = rescale(law.k_roll, law.k_roll, 0.0, hist.xi_roll);
+        if (law.rolling) f.work.rolling = rescale(law.k_roll, law.k_roll, 0.0, hist.xi_roll);
         hist.xi_twist = 0.0;
         return f;
     }

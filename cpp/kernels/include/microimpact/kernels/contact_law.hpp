@@ -40,10 +40,15 @@ ContactHistory initial_history(const Material& mat);
 // The next three are inline: the reference scheme calls them every step, in a sweep for
 // several impacts at once (docs/performance.md, "Lanes"); the same operations wherever compiled.
 
+// settled(mat, hist).F_HA without its h_A (a pow): what friction's Coulomb limit needs.
+inline double settled_pull_off(const Material& mat, const ContactHistory& hist) {
+    return hist.pull_off_pending ? pull_off_force(mat, hist.h_U, hist.F_U) : hist.F_HA;
+}
+
 // The history with F_HA and h_A of its load whatever comes next: for a report or a copy.
 inline ContactHistory settled(const Material& mat, ContactHistory hist) {
     if (!hist.pull_off_pending) return hist;
-    hist.F_HA = pull_off_force(mat, hist.h_U, hist.F_U);
+    hist.F_HA = settled_pull_off(mat, hist);
     hist.h_A = unloading_end(mat, hist.h_U, hist.F_U, hist.F_HA);
     hist.pull_off_pending = false;
     return hist;
