@@ -193,9 +193,14 @@ add_test(NAME lammps.pour_cutoff
 add_test(NAME lammps.pull_off_radius
          COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/pull_off.py $<TARGET_FILE:lmp_microimpact> ${HERE}/in.pull_off
                  ${WORK}/pull_off)
-add_test(NAME lammps.errors
-         COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/lammps_errors.py $<TARGET_FILE:lmp_microimpact> ${HERE}/in.errors
-                 ${WORK}/errors)
+# In four parts (lammps.errors.1 ... .4), each its own work directory: about 50 LAMMPS starts, of up
+# to 10 s each on a bare machine (Open MPI's start; 0.5 s here), would not fit one test's timeout.
+foreach(part 1 2 3 4)
+  add_test(NAME lammps.errors.${part}
+           COMMAND ${MICROIMPACT_LAMMPS_PYTHON} ${HERE}/lammps_errors.py $<TARGET_FILE:lmp_microimpact>
+                   ${HERE}/in.errors ${WORK}/errors${part} ${part}/4)
+  set_tests_properties(lammps.errors.${part} PROPERTIES LABELS "lammps" TIMEOUT 300)
+endforeach()
 # An MPI_Finalize that crashes (error->all calls it before exit(); Open MPI 4.1's does now and
 # then) keeps the banner and the ERROR line on stdout: lmp_microimpact writes it line by line.
 add_library(crash_in_finalize MODULE crash_in_finalize.c)
@@ -237,7 +242,7 @@ if(MICROIMPACT_MPIRUN)
                    $<TARGET_FILE:lmp_microimpact>)
   set_tests_properties(lammps.bench_held PROPERTIES LABELS "lammps" TIMEOUT 300)
 endif()
-set_tests_properties(lammps.errors lammps.errors_crash_in_finalize lammps.plugin_entry_point lammps.pour_cutoff
+set_tests_properties(lammps.errors_crash_in_finalize lammps.plugin_entry_point lammps.pour_cutoff
                      lammps.pull_off_radius lammps.restart_layout lammps.coeff_change lammps.adapt
                      PROPERTIES LABELS "lammps" TIMEOUT 300)
 

@@ -4,7 +4,7 @@
 A second pair_coeff of a pair that drops keys of the first runs with one WARNING naming them;
 fix wall/gran beside the pair style runs with one WARNING that it is LAMMPS's own physics.
 
-    lammps_errors.py LMP_MICROIMPACT in.errors WORKDIR
+    lammps_errors.py LMP_MICROIMPACT in.errors WORKDIR [PART/PARTS]
 """
 import os
 import re
@@ -137,13 +137,14 @@ def how_it_ended(r, tail=1500):
     return "\n".join([f"  {status}"] + streams)
 
 
-def check_inputs(lmp, script, work, cases, warnings=()):
-    """The good input runs, each case of `cases` stops with its ERROR line, each of `warnings`
-    runs with its one WARNING (or none); prints one line per input, returns the exit status."""
+def check_inputs(lmp, script, work, cases, warnings=(), good_input=True):
+    """The good input runs (unless good_input is False), each case of `cases` stops with its
+    ERROR line, each of `warnings` runs with its one WARNING (or none); prints one line per
+    input, returns the exit status."""
     os.makedirs(work, exist_ok=True)
     failures = 0
-    good = run(lmp, script, work, {})
-    if good.returncode != 0 or "RESULT ran" not in good.stdout:
+    good = run(lmp, script, work, {}) if good_input else None
+    if good is not None and (good.returncode != 0 or "RESULT ran" not in good.stdout):
         print(f"FAIL the good input does not run:\n{how_it_ended(good, 3000)}")
         failures += 1
     for name, overrides, regex in cases:
@@ -156,13 +157,16 @@ def check_inputs(lmp, script, work, cases, warnings=()):
             print(how_it_ended(r))
     for name, overrides, regex in warnings:
         failures += not check_warning(lmp, script, work, name, overrides, regex)
-    print(f"{len(cases) + len(warnings) + 1 - failures} passed, {failures} failed")
+    print(f"{len(cases) + len(warnings) + good_input - failures} passed, {failures} failed")
     return 1 if failures else 0
 
 
 def main():
+    """PART/PARTS (default 1/1) takes every PARTS-th input from the PART-th: one LAMMPS start costs
+    up to 10 s on a bare machine (Open MPI's start), so the parts keep each test short."""
     lmp, script, work = sys.argv[1], os.path.abspath(sys.argv[2]), sys.argv[3]
-    return check_inputs(lmp, script, work, CASES, WARNINGS)
+    part, parts = (int(k) for k in (sys.argv[4] if len(sys.argv) > 4 else "1/1").split("/"))
+    return check_inputs(lmp, script, work, CASES[part - 1::parts], WARNINGS[part - 1::parts], part == 1)
 
 
 if __name__ == "__main__":
