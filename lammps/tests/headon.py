@@ -334,16 +334,21 @@ def budget(args, case_path, case):
         E_in = run["E_in"]
         lost = 0.5 * m1 * v0 * v0 - 0.5 * m1 * w["vx1"] ** 2 - (0.0 if frozen else 0.5 * m2 * w["vx2"] ** 2)
         closure = (lost - w["damping"] - w["plastic"] - w["adhesive"]) / E_in
-        d_p = (w["plastic"] - run["W_plastic"]) / E_in
-        d_a = (w["adhesive"] - run["W_adhesion"]) / E_in
-        ok = (outcome == "rebound" and run["yielded"] and not attached and
-              max(abs(d_p), abs(d_a)) <= args.bound and abs(closure) <= args.closure)
-        failures += not ok
-        print(f"v0 {v0:g} m/s: W_plastic {run['W_plastic']:.6e} J, compute {w['plastic']:.6e} J ({d_p:+.2e} E_in); "
-              f"W_adhesion {run['W_adhesion']:.6e} J, compute {w['adhesive']:.6e} J ({d_a:+.2e} E_in); "
-              f"lost - works {closure:+.2e} E_in {'ok' if ok else 'FAIL'}")
+        failures += not works_agree(args, v0, run, w, closure, "compute", outcome == "rebound" and not attached)
     print(f"bounds {args.bound:g} E_in (works), {args.closure:g} E_in (closure): {'PASS' if not failures else 'FAIL'}")
     return failures
+
+
+def works_agree(args, v0, run, w, closure, source, rebound):
+    """One line of a budget test: LAMMPS's plastic and adhesive works (from `source`) against
+    `microimpact run`'s, within --bound E_in, and the closure within --closure E_in."""
+    E_in = run["E_in"]
+    d_p, d_a = (w["plastic"] - run["W_plastic"]) / E_in, (w["adhesive"] - run["W_adhesion"]) / E_in
+    ok = rebound and run["yielded"] and max(abs(d_p), abs(d_a)) <= args.bound and abs(closure) <= args.closure
+    print(f"v0 {v0:g} m/s: W_plastic {run['W_plastic']:.6e} J, {source} {w['plastic']:.6e} J ({d_p:+.2e} E_in); "
+          f"W_adhesion {run['W_adhesion']:.6e} J, {source} {w['adhesive']:.6e} J ({d_a:+.2e} E_in); "
+          f"lost - works {closure:+.2e} E_in {'ok' if ok else 'FAIL'}")
+    return bool(ok)
 
 
 def works_line(stdout):

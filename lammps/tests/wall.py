@@ -116,13 +116,8 @@ def budget(args, case_path, case):
         W_damping = float(re.search(r"RESULT .* damping=(\S+) ", headon.run_lammps.stdout).group(1))
         E_in = run["E_in"]
         closure = (0.5 * m * (v0 * v0 - lammps.v_end ** 2) - W_damping - w["plastic"] - w["adhesive"]) / E_in
-        d_p, d_a = (w["plastic"] - run["W_plastic"]) / E_in, (w["adhesive"] - run["W_adhesion"]) / E_in
-        ok = (outcome == "rebound" and run["yielded"] and not attached and w["adhesive"] > 0.0 and
-              max(abs(d_p), abs(d_a)) <= args.bound and abs(closure) <= args.closure)
-        failures += not ok
-        print(f"v0 {v0:g} m/s: W_plastic {run['W_plastic']:.6e} J, wall {w['plastic']:.6e} J ({d_p:+.2e} E_in); "
-              f"W_adhesion {run['W_adhesion']:.6e} J, wall {w['adhesive']:.6e} J ({d_a:+.2e} E_in); "
-              f"lost - works {closure:+.2e} E_in {'ok' if ok else 'FAIL'}")
+        rebound = outcome == "rebound" and not attached and w["adhesive"] > 0.0
+        failures += not headon.works_agree(args, v0, run, w, closure, "wall", rebound)
     print(f"bounds {args.bound:g} E_in (works), {args.closure:g} E_in (closure): {'PASS' if not failures else 'FAIL'}")
     return failures
 
